@@ -1,0 +1,45 @@
+# Shared settings for the FIBERFRIC tools/ scripts; source it, do not run it.
+#   FIBERFRIC_REPO       the repository root (found from this file)
+#   FIBERFRIC_BUILD_DIR  the CMake build folder (default <repo>/build)
+#   FIBERFRIC_JOBS       parallel build jobs (default: all cores)
+FIBERFRIC_REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+FIBERFRIC_BUILD_DIR=${FIBERFRIC_BUILD_DIR:-$FIBERFRIC_REPO/build}
+FIBERFRIC_JOBS=${FIBERFRIC_JOBS:-$(nproc 2>/dev/null || getconf _NPROCESSORS_ONLN 2>/dev/null || echo 2)}
+
+say() { echo "[fiberfric] $*" >&2; }
+die() { echo "[fiberfric] ERROR: $*" >&2; exit 1; }
+
+# Open MPI refuses to start as root unless told; CI containers run as root.
+# Allow more ranks than cores (the MPI tests use 2 ranks on any machine).
+fiberfric_mpi_env() {
+  if [ "$(id -u)" -eq 0 ]; then
+    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  fi
+  export OMPI_MCA_rmaps_base_oversubscribe=${OMPI_MCA_rmaps_base_oversubscribe:-1}
+}
+
+# Print a python3 that can import numpy and matplotlib (the analysis scripts
+# need both). Tries $FIBERFRIC_PYTHON, then every python3 on PATH, then
+# Debian's /usr/bin/python3 (python3-numpy, python3-matplotlib).
+fiberfric_find_python() {
+  local cand seen=" "
+  local IFS_old=$IFS
+  local cands="${FIBERFRIC_PYTHON:-}"
+  IFS=:
+  for d in $PATH; do cands="$cands $d/python3"; done
+  IFS=$IFS_old
+  cands="$cands /usr/bin/python3 /usr/local/bin/python3"
+  for cand in $cands; do
+    [ -x "$cand" ] || continue
+    case "$seen" in *" $cand "*) continue ;; esac
+    seen="$seen$cand "
+    if MPLBACKEND=Agg "$cand" -c 'import numpy, matplotlib' >/dev/null 2>&1; then
+      echo "$cand"
+      return 0
+    fi
+  done
+  echo "[fiberfric] ERROR: no python3 that can import numpy and matplotlib;" \
+       "install Debian's python3-numpy python3-matplotlib (tools/install-deps.sh)" \
+       "or set FIBERFRIC_PYTHON" >&2
+  return 1
+}
