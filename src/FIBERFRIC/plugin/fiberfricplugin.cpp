@@ -10,6 +10,7 @@
 
 #include "angle_fiber_bend.h"
 #include "bond_fiber_stretch.h"
+#include "pair_fiber_hertz.h"
 
 using namespace LAMMPS_NS;
 
@@ -41,4 +42,6 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (lammpsplugin_factory1 *) &create<BondFiberStretch, Bond>, lmp, handle, reg);
   add("angle", "fiber/bend", "FIBERFRIC fiber bending",
       (lammpsplugin_factory1 *) &create<AngleFiberBend, Angle>, lmp, handle, reg);
+  add("pair", "fiber/hertz", "FIBERFRIC segment-segment Hertz contact",
+      (lammpsplugin_factory1 *) &create<PairFiberHertz, Pair>, lmp, handle, reg);
 }

@@ -1,0 +1,589 @@
+/* ----------------------------------------------------------------------
+   FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
+   This software is distributed under the GNU General Public License.
+------------------------------------------------------------------------- */
+
+// Hertz repulsion between fiber segments (bonds) whose axes come closer than
+// the fiber diameter. Every atom owns the segments to its bond partners with
+// larger tags; the neighbor list of owners (cutoff D + 2 segmax) then visits
+// every pair of segments that can touch exactly once.
+
+#include "pair_fiber_hertz.h"
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "bond.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fiber_contact_laws.h"
+#include "fiber_geometry.h"
+#include "fiber_version.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using FiberGeometry::SegmentPair;
+
+// default segmax, relative to the longest equilibrium bond length
+static constexpr double SEGMAX_MARGIN = 1.2;
+
+/* ---------------------------------------------------------------------- */
+
+PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
+    Pair(lmp), diam(nullptr), kn(nullptr), segmax(0.0), segmax_user(0), cut_global(0.0),
+    partner_tag(nullptr), partner(nullptr), nmax_partner(0), ncontact(0)
+{
+  single_enable = 1;
+  restartinfo = 1;
+  // contact forces act at points between the atoms: virial tallied per contact
+  no_virial_fdotr_compute = 1;
+  comm_forward = 2;
+  comm_reverse = 10;
+  nextra = 1;
+  pvector = new double[nextra];
+  pvector[0] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairFiberHertz::~PairFiberHertz()
+{
+  if (copymode) return;
+  delete[] pvector;
+  memory->sfree(partner_tag);
+  memory->sfree(partner);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(diam);
+    memory->destroy(kn);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertz::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  double **f = atom->f;
+  // without newton the integrator neither clears nor sums ghost forces; the
+  // owner list is newton-on, so this style sums its own
+  if (!force->newton) {
+    for (int i = nlocal; i < nall; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+    if (eflag_atom) memset(&eatom[nlocal], 0, sizeof(double) * (nall - nlocal));
+    if (vflag_atom) memset(&vatom[nlocal][0], 0, sizeof(double) * 6 * (nall - nlocal));
+  }
+  if (neighbor->ago == 0) {
+    build_partners();
+    check_segment_lengths();
+  }
+
+  double **x = atom->x;
+  const tagint *tag = atom->tag;
+  const int *type = atom->type;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  ncontact = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int ki = 0; ki < 2; ki++) {
+      if (partner_tag[i][ki] <= tag[i]) continue;
+      const int ia = partner[i][ki];
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const int jtype = type[j];
+        for (int kj = 0; kj < 2; kj++) {
+          if (partner_tag[j][kj] <= tag[j]) continue;
+          const int jb = partner[j][kj];
+          SegmentPair c;
+          double delta;
+          if (!contact(i, ia, j, jb, itype, jtype, c, delta)) continue;
+          apply_contact(i, ia, j, jb, c, delta, kn[itype][jtype], eflag);
+        }
+      }
+    }
+  }
+  pvector[0] = ncontact;
+
+  if (!force->newton) comm_ghost_forces();
+}
+
+/* ----------------------------------------------------------------------
+   segments (a0,a1) and (b0,b1) touch: closest points c and overlap delta;
+   false if they share a node, are apart, or the closest point is not a local
+   minimum of the distance between the two fiber polylines
+------------------------------------------------------------------------- */
+
+bool PairFiberHertz::contact(int a0, int a1, int b0, int b1, int itype, int jtype, SegmentPair &c,
+                             double &delta) const
+{
+  const tagint *tag = atom->tag;
+  if (b1 < 0)
+    error->one(FLERR, "Pair fiber/hertz: bond partner {} of atom {} is beyond the ghost cutoff",
+               partner_tag[b0][0] > tag[b0] ? partner_tag[b0][0] : partner_tag[b0][1], tag[b0]);
+  if (tag[a0] == tag[b0] || tag[a0] == tag[b1] || tag[a1] == tag[b0] || tag[a1] == tag[b1])
+    return false;
+
+  double **x = atom->x;
+  c = FiberGeometry::segment_closest(x[a0], x[a1], x[b0], x[b1]);
+  delta = diam[itype][jtype] - c.dist;
+  if (delta <= 0.0) return false;
+  return polyline_minimum(a0, a1, c.s, x[b0], x[b1]) && polyline_minimum(b0, b1, c.t, x[a0], x[a1]);
+}
+
+/* ----------------------------------------------------------------------
+   a closest point at parameter s of segment (n0,n1) to segment (q0,q1) is a
+   local minimum of the polyline's distance unless it sits on a joint and the
+   other segment at that joint comes closer. A joint belongs to one of its two
+   segments (the one whose far node has the smaller tag), so that a contact on
+   a joint is counted once.
+------------------------------------------------------------------------- */
+
+bool PairFiberHertz::polyline_minimum(int n0, int n1, double s, const double *q0,
+                                      const double *q1) const
+{
+  if (s > 0.0 && s < 1.0) return true;
+  const tagint *tag = atom->tag;
+  const int joint = (s == 0.0) ? n0 : n1;
+  const int far = (s == 0.0) ? n1 : n0;
+  const int k = (partner_tag[joint][0] == tag[far]) ? 1 : 0;
+  const tagint next = partner_tag[joint][k];
+  if (next == 0) return true;    // free fiber end
+  if (next < tag[far]) return false;
+  const int m = partner[joint][k];
+  if (m < 0)
+    error->one(FLERR,
+               "Pair fiber/hertz: fiber node {} is beyond the ghost cutoff; "
+               "increase it with comm_modify cutoff",
+               next);
+  double **x = atom->x;
+  return FiberGeometry::segment_closest(x[m], x[joint], q0, q1).s == 1.0;
+}
+
+/* ----------------------------------------------------------------------
+   Hertz force along the normal at the closest points, shared between each
+   segment's nodes with the barycentric weights; energy and virial tallied
+   once per contact (owner list is newton-on)
+------------------------------------------------------------------------- */
+
+void PairFiberHertz::apply_contact(int a0, int a1, int b0, int b1, const SegmentPair &c,
+                                   double delta, double kn_one, int eflag)
+{
+  const FiberContact::Hertz law{kn_one};
+  const double fn = law.force(delta);
+  const double F[3] = {fn * c.n[0], fn * c.n[1], fn * c.n[2]};
+  const double w[4] = {1.0 - c.s, c.s, -(1.0 - c.t), -c.t};
+  const int node[4] = {a0, a1, b0, b1};
+  double **f = atom->f;
+  for (int k = 0; k < 4; k++)
+    for (int d = 0; d < 3; d++) f[node[k]][d] += w[k] * F[d];
+  ncontact++;
+
+  if (!evflag) return;
+  const double e = eflag ? law.energy(delta, fn) : 0.0;
+  // virial of equal and opposite forces at the closest points p - q = dist n
+  double v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  if (vflag_either) {
+    const double r[3] = {c.dist * c.n[0], c.dist * c.n[1], c.dist * c.n[2]};
+    v[0] = r[0] * F[0];
+    v[1] = r[1] * F[1];
+    v[2] = r[2] * F[2];
+    v[3] = r[0] * F[1];
+    v[4] = r[0] * F[2];
+    v[5] = r[1] * F[2];
+  }
+  if (eflag_global) eng_vdwl += e;
+  if (vflag_global)
+    for (int d = 0; d < 6; d++) virial[d] += v[d];
+  // per-atom shares: half to each segment, split by the barycentric weights
+  if (eflag_atom)
+    for (int k = 0; k < 4; k++) eatom[node[k]] += 0.5 * std::fabs(w[k]) * e;
+  if (vflag_atom)
+    for (int k = 0; k < 4; k++)
+      for (int d = 0; d < 6; d++) vatom[node[k]][d] += 0.5 * std::fabs(w[k]) * v[d];
+}
+
+/* ----------------------------------------------------------------------
+   bond partners of every owned and ghost atom, from the 1-2 special list;
+   ghosts get their partners' tags by forward communication
+------------------------------------------------------------------------- */
+
+void PairFiberHertz::build_partners()
+{
+  if (atom->nmax > nmax_partner) {
+    nmax_partner = atom->nmax;
+    partner_tag = (tagint(*)[2]) memory->srealloc(partner_tag, sizeof(tagint[2]) * nmax_partner,
+                                                  "pair:partner_tag");
+    partner = (int(*)[2]) memory->srealloc(partner, sizeof(int[2]) * nmax_partner, "pair:partner");
+  }
+
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  int **nspecial = atom->nspecial;
+  tagint **special = atom->special;
+  int flag = 0;
+  for (int i = 0; i < nlocal; i++) {
+    const int n12 = nspecial[i][0];
+    if (n12 > 2) flag = 1;
+    partner_tag[i][0] = n12 > 0 ? special[i][0] : 0;
+    partner_tag[i][1] = n12 > 1 ? special[i][1] : 0;
+  }
+  int flagall;
+  MPI_Allreduce(&flag, &flagall, 1, MPI_INT, MPI_MAX, world);
+  if (flagall)
+    error->all(FLERR,
+               "Pair fiber/hertz: an atom has more than 2 bond partners; fibers must be "
+               "linear chains of bonds");
+
+#if LAMMPS_VERSION_NUMBER >= 20220324
+  comm->forward_comm(this);
+#else
+  comm->forward_comm_pair(this);
+#endif
+
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 2; k++)
+      partner[i][k] = partner_tag[i][k] ? domain->closest_image(i, atom->map(partner_tag[i][k]))
+                                        : -1;
+}
+
+/* ----------------------------------------------------------------------
+   the cutoffs assume no segment is longer than segmax
+------------------------------------------------------------------------- */
+
+void PairFiberHertz::check_segment_lengths()
+{
+  double **x = atom->x;
+  const tagint *tag = atom->tag;
+  double lmax = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < 2; k++) {
+      if (partner_tag[i][k] <= tag[i]) continue;
+      const int j = partner[i][k];
+      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      lmax = std::fmax(lmax, FiberGeometry::dot(d, d));
+    }
+  double lmaxall;
+  MPI_Allreduce(&lmax, &lmaxall, 1, MPI_DOUBLE, MPI_MAX, world);
+  lmaxall = std::sqrt(lmaxall);
+  if (lmaxall > segmax)
+    error->all(FLERR,
+               "Pair fiber/hertz: a segment of length {:.6g} is longer than segmax {:.6g}; "
+               "set a larger segmax in pair_style",
+               lmaxall, segmax);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertz::comm_ghost_forces()
+{
+#if LAMMPS_VERSION_NUMBER >= 20220324
+  comm->reverse_comm(this);
+#else
+  comm->reverse_comm_pair(this);
+#endif
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertz::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(diam, n + 1, n + 1, "pair:diam");
+  memory->create(kn, n + 1, n + 1, "pair:kn");
+}
+
+/* ----------------------------------------------------------------------
+   pair_style fiber/hertz [segmax L]
+------------------------------------------------------------------------- */
+
+void PairFiberHertz::settings(int narg, char **arg)
+{
+  segmax_user = 0;
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "segmax") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Pair style fiber/hertz: segmax needs a value");
+      segmax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (segmax <= 0.0)
+        error->all(FLERR, "Pair style fiber/hertz: segmax = {} must be > 0", segmax);
+      segmax_user = 1;
+      iarg += 2;
+    } else
+      error->all(FLERR, "Pair style fiber/hertz: unknown keyword {} (allowed: segmax)", arg[iarg]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J D k_n
+------------------------------------------------------------------------- */
+
+void PairFiberHertz::coeff(int narg, char **arg)
+{
+  if (narg != 4)
+    error->all(FLERR, "Pair fiber/hertz coefficients need 4 arguments (I J D k_n), got {}", narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  const double d_one = utils::numeric(FLERR, arg[2], false, lmp);
+  const double kn_one = utils::numeric(FLERR, arg[3], false, lmp);
+  if (d_one <= 0.0) error->all(FLERR, "Pair fiber/hertz: diameter D = {} must be > 0", d_one);
+  if (kn_one <= 0.0) error->all(FLERR, "Pair fiber/hertz: k_n = {} must be > 0", kn_one);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      diam[i][j] = d_one;
+      kn[i][j] = kn_one;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Pair fiber/hertz: no type pair in {} {}", arg[0], arg[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertz::init_style()
+{
+  if (atom->molecular != Atom::MOLECULAR || !atom->avec->bonds_allow)
+    error->all(FLERR, "Pair style fiber/hertz needs an atom style with bonds (fiber segments)");
+  if (atom->map_style == Atom::MAP_NONE)
+    error->all(FLERR, "Pair style fiber/hertz needs an atom map");
+  if (force->special_lj[1] != 1.0 || force->special_lj[2] != 1.0 || force->special_lj[3] != 1.0)
+    error->all(FLERR,
+               "Pair style fiber/hertz needs special_bonds lj 1 1 1: segments of one fiber "
+               "touch through pairs of its own atoms");
+  if (!force->bond) error->all(FLERR, "Pair style fiber/hertz needs a bond style");
+
+  if (!segmax_user) {
+    double lmax = 0.0;
+    for (int t = 1; t <= atom->nbondtypes; t++)
+      lmax = std::fmax(lmax, force->bond->equilibrium_distance(t));
+    segmax = SEGMAX_MARGIN * lmax;
+  }
+
+  // periodic images of one segment must be told apart by closest image
+  for (int d = 0; d < 3; d++)
+    if (domain->periodicity[d] && 2.0 * segmax >= domain->prd[d])
+      error->all(FLERR,
+                 "Pair style fiber/hertz: box length {:.6g} in dimension {} must exceed twice "
+                 "segmax {:.6g}",
+                 domain->prd[d], d, segmax);
+
+  // ghosts must include both nodes of every segment in reach, and the next
+  // node along the fiber for the joint test
+  double dmax = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j]) dmax = std::fmax(dmax, diam[i][j]);
+  const double need = dmax + 4.0 * segmax + neighbor->skin;
+  if (comm->cutghostuser < need) {
+    comm->cutghostuser = need;
+    if (comm->me == 0) utils::logmesg(lmp, "Pair fiber/hertz: ghost cutoff set to {:.6g}\n", need);
+  }
+
+#if LAMMPS_VERSION_NUMBER >= 20220324
+  neighbor->add_request(this, NeighConst::REQ_NEWTON_ON);
+#else
+  const int irequest = neighbor->request(this, instance_me);
+  neighbor->requests[irequest]->newton = 1;
+#endif
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairFiberHertz::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) {
+    diam[i][j] = mix_distance(diam[i][i], diam[j][j]);
+    kn[i][j] = sqrt(kn[i][i] * kn[j][j]);
+  }
+  diam[j][i] = diam[i][j];
+  kn[j][i] = kn[i][j];
+  return diam[i][j] + 2.0 * segmax;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertz::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        fwrite(&diam[i][j], sizeof(double), 1, fp);
+        fwrite(&kn[i][j], sizeof(double), 1, fp);
+      }
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertz::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        if (me == 0) {
+          utils::sfread(FLERR, &diam[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &kn[i][j], sizeof(double), 1, fp, nullptr, error);
+        }
+        MPI_Bcast(&diam[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&kn[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertz::write_restart_settings(FILE *fp)
+{
+  fwrite(&segmax, sizeof(double), 1, fp);
+  fwrite(&segmax_user, sizeof(int), 1, fp);
+  fwrite(&mix_flag, sizeof(int), 1, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertz::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &segmax, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &segmax_user, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &mix_flag, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&segmax, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&segmax_user, 1, MPI_INT, 0, world);
+  MPI_Bcast(&mix_flag, 1, MPI_INT, 0, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertz::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++) fprintf(fp, "%d %.15g %.15g\n", i, diam[i][i], kn[i][i]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertz::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      fprintf(fp, "%d %d %.15g %.15g\n", i, j, diam[i][j], kn[i][j]);
+}
+
+/* ----------------------------------------------------------------------
+   contact energy between the segments owned by atoms i and j; fforce is 0
+   because contact forces do not act along the line between i and j
+------------------------------------------------------------------------- */
+
+double PairFiberHertz::single(int i, int j, int itype, int jtype, double /*rsq*/,
+                              double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  fforce = 0.0;
+  const tagint *tag = atom->tag;
+  double energy = 0.0;
+  for (int ki = 0; ki < 2; ki++) {
+    if (partner_tag[i][ki] <= tag[i]) continue;
+    for (int kj = 0; kj < 2; kj++) {
+      if (partner_tag[j][kj] <= tag[j]) continue;
+      SegmentPair c;
+      double delta;
+      if (!contact(i, partner[i][ki], j, partner[j][kj], itype, jtype, c, delta)) continue;
+      const FiberContact::Hertz law{kn[itype][jtype]};
+      energy += law.energy(delta, law.force(delta));
+    }
+  }
+  return energy;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairFiberHertz::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                      int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    buf[m++] = ubuf(partner_tag[list[k]][0]).d;
+    buf[m++] = ubuf(partner_tag[list[k]][1]).d;
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertz::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    partner_tag[i][0] = (tagint) ubuf(buf[m++]).i;
+    partner_tag[i][1] = (tagint) ubuf(buf[m++]).i;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairFiberHertz::pack_reverse_comm(int n, int first, double *buf)
+{
+  double **f = atom->f;
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    for (int d = 0; d < 3; d++) buf[m++] = f[i][d];
+    if (eflag_atom) buf[m++] = eatom[i];
+    if (vflag_atom)
+      for (int d = 0; d < 6; d++) buf[m++] = vatom[i][d];
+  }
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertz::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  double **f = atom->f;
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int i = list[k];
+    for (int d = 0; d < 3; d++) f[i][d] += buf[m++];
+    if (eflag_atom) eatom[i] += buf[m++];
+    if (vflag_atom)
+      for (int d = 0; d < 6; d++) vatom[i][d] += buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairFiberHertz::memory_usage()
+{
+  return Pair::memory_usage() + (double) nmax_partner * (sizeof(tagint[2]) + sizeof(int[2]));
+}
