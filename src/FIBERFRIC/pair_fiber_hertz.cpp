@@ -19,6 +19,7 @@
 #include "fiber_contact_laws.h"
 #include "fiber_geometry.h"
 #include "fiber_version.h"
+#include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
@@ -38,7 +39,8 @@ static constexpr double SEGMAX_MARGIN = 1.2;
 
 PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
     Pair(lmp), diam(nullptr), kn(nullptr), segmax(0.0), segmax_user(0), cut_global(0.0),
-    partner_tag(nullptr), partner(nullptr), nmax_partner(0), ncontact(0)
+    partner_tag(nullptr), partner(nullptr), nmax_partner(0), ncontact(0), use_history(0),
+    fix_history(nullptr)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -96,27 +98,40 @@ void PairFiberHertz::compute(int eflag, int vflag)
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
 
+  // contact history (friction) is per owner pair: one slot per pair of
+  // their segments
+  int **firsttouch = fix_history ? fix_history->firstflag : nullptr;
+  double **firsthistory = fix_history ? fix_history->firstvalue : nullptr;
+
   ncontact = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    for (int ki = 0; ki < 2; ki++) {
-      if (partner_tag[i][ki] <= tag[i]) continue;
-      const int ia = partner[i][ki];
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const int jtype = type[j];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      double *history = firsthistory ? &firsthistory[i][SIZE_HISTORY * jj] : nullptr;
+      int touching = 0;
+      for (int ki = 0; ki < 2; ki++) {
+        if (partner_tag[i][ki] <= tag[i]) continue;
+        const int ia = partner[i][ki];
         for (int kj = 0; kj < 2; kj++) {
           if (partner_tag[j][kj] <= tag[j]) continue;
           const int jb = partner[j][kj];
+          double *slot = history ? &history[SLOT_SIZE * slot_index(i, ki, j, kj)] : nullptr;
           SegmentPair c;
           double delta;
-          if (!contact(i, ia, j, jb, itype, jtype, c, delta)) continue;
-          apply_contact(i, ia, j, jb, c, delta, kn[itype][jtype], eflag);
+          if (!contact(i, ia, j, jb, itype, jtype, c, delta)) {
+            if (slot) slot[0] = slot[1] = slot[2] = 0.0;
+            continue;
+          }
+          const double fn = apply_contact(i, ia, j, jb, c, delta, kn[itype][jtype], eflag);
+          if (slot) touching |= tangential(slot, i, ia, j, jb, c, fn, itype, jtype);
         }
       }
+      if (history) firsttouch[i][jj] = touching;
     }
   }
   pvector[0] = ncontact;
@@ -182,8 +197,8 @@ bool PairFiberHertz::polyline_minimum(int n0, int n1, double s, const double *q0
    once per contact (owner list is newton-on)
 ------------------------------------------------------------------------- */
 
-void PairFiberHertz::apply_contact(int a0, int a1, int b0, int b1, const SegmentPair &c,
-                                   double delta, double kn_one, int eflag)
+double PairFiberHertz::apply_contact(int a0, int a1, int b0, int b1, const SegmentPair &c,
+                                     double delta, double kn_one, int eflag)
 {
   const FiberContact::Hertz law{kn_one};
   const double fn = law.force(delta);
@@ -195,18 +210,29 @@ void PairFiberHertz::apply_contact(int a0, int a1, int b0, int b1, const Segment
     for (int d = 0; d < 3; d++) f[node[k]][d] += w[k] * F[d];
   ncontact++;
 
-  if (!evflag) return;
-  const double e = eflag ? law.energy(delta, fn) : 0.0;
-  // virial of equal and opposite forces at the closest points p - q = dist n
+  if (evflag) {
+    const double sep[3] = {c.dist * c.n[0], c.dist * c.n[1], c.dist * c.n[2]};
+    tally(node, w, eflag ? law.energy(delta, fn) : 0.0, F, sep);
+  }
+  return fn;
+}
+
+/* ----------------------------------------------------------------------
+   energy e and virial of force +F at a point of the first segment and -F at
+   a point of the second, sep apart, applied to the four nodes with weights w
+------------------------------------------------------------------------- */
+
+void PairFiberHertz::tally(const int node[4], const double w[4], double e, const double F[3],
+                           const double sep[3])
+{
   double v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   if (vflag_either) {
-    const double r[3] = {c.dist * c.n[0], c.dist * c.n[1], c.dist * c.n[2]};
-    v[0] = r[0] * F[0];
-    v[1] = r[1] * F[1];
-    v[2] = r[2] * F[2];
-    v[3] = r[0] * F[1];
-    v[4] = r[0] * F[2];
-    v[5] = r[1] * F[2];
+    v[0] = sep[0] * F[0];
+    v[1] = sep[1] * F[1];
+    v[2] = sep[2] * F[2];
+    v[3] = sep[0] * F[1];
+    v[4] = sep[0] * F[2];
+    v[5] = sep[1] * F[2];
   }
   if (eflag_global) eng_vdwl += e;
   if (vflag_global)
@@ -217,6 +243,23 @@ void PairFiberHertz::apply_contact(int a0, int a1, int b0, int b1, const Segment
   if (vflag_atom)
     for (int k = 0; k < 4; k++)
       for (int d = 0; d < 6; d++) vatom[node[k]][d] += 0.5 * std::fabs(w[k]) * v[d];
+}
+
+/* ----------------------------------------------------------------------
+   history slot of the segment pair (k-th partner of i, l-th partner of j):
+   an atom's owned segments are ranked by partner tag, so that the slot does
+   not depend on the order of the special list
+------------------------------------------------------------------------- */
+
+int PairFiberHertz::slot_index(int i, int k, int j, int l) const
+{
+  return 2 * owned_rank(i, k) + owned_rank(j, l);
+}
+
+int PairFiberHertz::owned_rank(int i, int k) const
+{
+  const tagint other = partner_tag[i][1 - k];
+  return (other > atom->tag[i] && other < partner_tag[i][k]) ? 1 : 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -406,10 +449,12 @@ void PairFiberHertz::init_style()
   }
 
 #if LAMMPS_VERSION_NUMBER >= 20220324
-  neighbor->add_request(this, NeighConst::REQ_NEWTON_ON);
+  neighbor->add_request(this,
+                        NeighConst::REQ_NEWTON_ON | (use_history ? NeighConst::REQ_HISTORY : 0));
 #else
   const int irequest = neighbor->request(this, instance_me);
   neighbor->requests[irequest]->newton = 1;
+  neighbor->requests[irequest]->history = use_history;
 #endif
 }
 

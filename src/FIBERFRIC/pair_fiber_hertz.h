@@ -53,12 +53,28 @@ class PairFiberHertz : public Pair {
 
   int ncontact;    // contacts found in the last force evaluation (this rank)
 
-  void allocate();
+  virtual void allocate();
   void build_partners();
   void check_segment_lengths();
   bool contact(int, int, int, int, int, int, FiberGeometry::SegmentPair &, double &) const;
   bool polyline_minimum(int, int, double, const double *, const double *) const;
-  void apply_contact(int, int, int, int, const FiberGeometry::SegmentPair &, double, double, int);
+  double apply_contact(int, int, int, int, const FiberGeometry::SegmentPair &, double, double, int);
+  void tally(const int[4], const double[4], double, const double[3], const double[3]);
+  int slot_index(int, int, int, int) const;
+  int owned_rank(int, int) const;
+
+  // contact history, used by the friction style: per owner pair, one slot of
+  // SLOT_SIZE values for each of the up to 2 x 2 pairs of their segments
+  static constexpr int SLOT_SIZE = 3;
+  static constexpr int SIZE_HISTORY = 4 * SLOT_SIZE;
+  int use_history;    // 1 if the style keeps contact history
+  class FixNeighHistory *fix_history;
+  // tangential force of one touching segment pair; returns 1 if it holds history
+  virtual int tangential(double *, int, int, int, int, const FiberGeometry::SegmentPair &, double,
+                         int, int)
+  {
+    return 0;
+  }
   void comm_ghost_forces();
 };
 

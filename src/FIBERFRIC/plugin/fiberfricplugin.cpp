@@ -11,6 +11,7 @@
 #include "angle_fiber_bend.h"
 #include "bond_fiber_stretch.h"
 #include "pair_fiber_hertz.h"
+#include "pair_fiber_hertz_history.h"
 
 using namespace LAMMPS_NS;
 
@@ -44,4 +45,6 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (lammpsplugin_factory1 *) &create<AngleFiberBend, Angle>, lmp, handle, reg);
   add("pair", "fiber/hertz", "FIBERFRIC segment-segment Hertz contact",
       (lammpsplugin_factory1 *) &create<PairFiberHertz, Pair>, lmp, handle, reg);
+  add("pair", "fiber/hertz/history", "FIBERFRIC Hertz contact with static friction",
+      (lammpsplugin_factory1 *) &create<PairFiberHertzHistory, Pair>, lmp, handle, reg);
 }
