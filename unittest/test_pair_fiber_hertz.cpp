@@ -1,0 +1,591 @@
+/* ----------------------------------------------------------------------
+   FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
+   This software is distributed under the GNU General Public License.
+
+   pair_style fiber/hertz (normal Hertz contact between fiber segments) in
+   a serial LAMMPS instance: hand-computed forces and energies, the joint
+   rule (sliding flatness, one contact on the outside of a bent joint),
+   forces = -grad E by finite differences on a dense random assembly,
+   Newton's third law and zero torque, the virial against a finite
+   difference of the energy under box strain, and bad-input errors.
+   Bonds and angles are bond_style/angle_style zero, so that all forces and
+   energies are the pair style's (pe = evdwl).
+------------------------------------------------------------------------- */
+
+#include "lammps_fixture.h"
+
+using namespace FiberTest;
+using ::testing::HasSubstr;
+
+namespace {
+
+/* box, zero bond/angle styles, special_bonds lj 1 1 1, pair fiber/hertz with
+   one type (D, kn) and the contact count as c_p[1] */
+void hertz_setup(Lammps &L, const Vec3 &lo, const Vec3 &hi, const std::string &periodicity,
+                 double D, double kn, double segmax)
+{
+  fiber_box(L, lo, hi, periodicity);
+  L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
+          "special_bonds lj 1 1 1",
+          fmt::format("pair_style fiber/hertz segmax {:.17g}", segmax),
+          fmt::format("pair_coeff 1 1 {:.17g} {:.17g}", D, kn),
+          "compute p all pair fiber/hertz",
+          "thermo_style custom step pe evdwl press pxx pyy pzz pxy pxz pyz c_p[1] vol",
+          "thermo_modify norm no"});
+}
+
+struct Eval {
+  double e, ncontact;
+  std::vector<double> f;
+};
+
+/* first element of compute p (number of contacts), as evaluated by the
+   thermo output of the last run (lammps_get_thermo knows no c_ keywords) */
+double ncontacts(Lammps &L)
+{
+  auto *v = (double *) lammps_extract_compute(L.lmp, "p", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR);
+  return v ? v[0] : -1.0;
+}
+
+Eval evaluate(Lammps &L)
+{
+  L.run0();
+  return {L.thermo("evdwl"), ncontacts(L), L.gather3("f")};
+}
+
+Vec3 sum_force(const std::vector<double> &f, int first, int n)
+{
+  Vec3 s = {0, 0, 0};
+  for (int i = first - 1; i < first - 1 + n; i++)
+    for (int d = 0; d < 3; d++) s[d] += f[3 * i + d];
+  return s;
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+// Two single-segment fibers crossed at 90 degrees: A along x through
+// s = 0.25, B along y through t = 0.2 at height d = 0.8 above A, D = 1,
+// k_n = 1000: delta = 0.2, F = k_n delta^1.5 along z, E = 0.4 k_n delta^2.5,
+// node forces split (0.75, 0.25) on A and (0.8, 0.2) on B, virial
+// W_zz = d F (the only nonzero component). Tolerance 1e-12 relative: a
+// handful of floating-point operations on exact inputs.
+TEST(PairFiberHertz, CrossedHandValues)
+{
+  Lammps L(MPI_COMM_SELF);
+  const double D = 1.0, kn = 1000.0, d = 0.8;
+  hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 2.5);
+  add_fiber(L, {{-0.5, 0, 0}, {1.5, 0, 0}}, 1);
+  add_fiber(L, {{0, -0.4, d}, {0, 1.6, d}}, 2);
+  const Eval r = evaluate(L);
+  const double delta = D - d, F = kn * std::pow(delta, 1.5), E = 0.4 * kn * std::pow(delta, 2.5);
+  EXPECT_NEAR(r.e, E, 1e-12 * E);
+  EXPECT_EQ(r.ncontact, 1.0);
+  const double fz[4] = {-0.75 * F, -0.25 * F, 0.8 * F, 0.2 * F};
+  for (int i = 0; i < 4; i++) {
+    EXPECT_NEAR(r.f[3 * i + 0], 0.0, 1e-12 * F);
+    EXPECT_NEAR(r.f[3 * i + 1], 0.0, 1e-12 * F);
+    EXPECT_NEAR(r.f[3 * i + 2], fz[i], 1e-12 * F) << "atom " << i + 1;
+  }
+  const double V = 1000.0;
+  EXPECT_NEAR(L.thermo("pzz"), d * F / V, 1e-12 * d * F / V);
+  EXPECT_NEAR(L.thermo("press"), d * F / V / 3, 1e-12 * d * F / V);
+  for (const char *k : {"pxx", "pyy", "pxy", "pxz", "pyz"})
+    EXPECT_NEAR(L.thermo(k), 0.0, 1e-14) << k;
+  // apart: no contact, no force
+  L.cmd("displace_atoms all move 0 0 0 units box");
+  L.cmd("group b id 3 4");
+  L.cmd("displace_atoms b move 0 0 0.25 units box");
+  const Eval r2 = evaluate(L);
+  EXPECT_EQ(r2.e, 0.0);
+  EXPECT_EQ(r2.ncontact, 0.0);
+  EXPECT_EQ(max_abs_diff(r2.f, std::vector<double>(12, 0.0)), 0.0);
+}
+
+// Parallel segments at distance d, overlapping over part of their length:
+// one point contact at the point of A nearest the middle of B (so the
+// force splits by that point's barycentric weights), F = k_n delta^1.5.
+// A: x in [0, 2]; B: x in [0.5, 1.3] at y = d: middle 0.9 -> s = 0.45, t = 0.5.
+TEST(PairFiberHertz, ParallelHandValues)
+{
+  Lammps L(MPI_COMM_SELF);
+  const double D = 0.5, kn = 200.0, d = 0.35;
+  hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 2.5);
+  add_fiber(L, {{0, 0, 0}, {2, 0, 0}}, 1);
+  add_fiber(L, {{0.5, d, 0}, {1.3, d, 0}}, 2);
+  const Eval r = evaluate(L);
+  const double delta = D - d, F = kn * std::pow(delta, 1.5), E = 0.4 * kn * std::pow(delta, 2.5);
+  EXPECT_NEAR(r.e, E, 1e-12 * E);
+  EXPECT_EQ(r.ncontact, 1.0);
+  const double fy[4] = {-0.55 * F, -0.45 * F, 0.5 * F, 0.5 * F};
+  for (int i = 0; i < 4; i++) {
+    EXPECT_NEAR(r.f[3 * i + 0], 0.0, 1e-12 * F);
+    EXPECT_NEAR(r.f[3 * i + 1], fy[i], 1e-12 * F) << "atom " << i + 1;
+    EXPECT_NEAR(r.f[3 * i + 2], 0.0, 1e-12 * F);
+  }
+}
+
+// End of B (a segment along z ending 0.3 above the middle of A, tilted):
+// the contact is between B's end node and A's point below it.
+// A: (-1,0,0)-(1,0,0); B: (0.2, 0.3, 0)-(0.2, 1.3, 0.5): closest s = 0.6, t = 0.
+TEST(PairFiberHertz, EndAgainstMiddle)
+{
+  Lammps L(MPI_COMM_SELF);
+  const double D = 0.4, kn = 50.0, d = 0.3;
+  hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 2.5);
+  add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
+  add_fiber(L, {{0.2, d, 0}, {0.2, 1.3, 0.5}}, 2);
+  const Eval r = evaluate(L);
+  const double delta = D - d, F = kn * std::pow(delta, 1.5), E = 0.4 * kn * std::pow(delta, 2.5);
+  EXPECT_NEAR(r.e, E, 1e-12 * E);
+  EXPECT_EQ(r.ncontact, 1.0);
+  const double fy[4] = {-0.4 * F, -0.6 * F, F, 0.0};
+  for (int i = 0; i < 4; i++) {
+    EXPECT_NEAR(r.f[3 * i + 0], 0.0, 1e-12 * F);
+    EXPECT_NEAR(r.f[3 * i + 1], fy[i], 1e-12 * F) << "atom " << i + 1;
+    EXPECT_NEAR(r.f[3 * i + 2], 0.0, 1e-12 * F);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+// Sliding flatness (joint rule). A: straight, 4 segments of length 1 along x
+// (nodes x = 0..4, z = 0). B: straight, 4 segments of length 1 in the plane
+// z = d at angle phi = 30, 60, 90 degrees to A, nodes
+// B_k = (X + (k - kc) cos phi, (k - kc) sin phi, d), so the crossing is at
+// x = X on A and at parameter kc (in segments) on B. Slid along A (X from 1
+// to 3 through A's nodes 1, 2, 3, with kc = 2 on B's node or kc = 1.5 mid
+// segment) and along B (kc from 1 to 3 through B's nodes, with X = 2 on A's
+// node or X = 2.5), 41 positions each (steps of 0.05, the nodes exactly).
+// The axes are always d apart, so the exact total force on each fiber is
+// F = k_n (D - d)^1.5 along z, from one contact. Required at every
+// position, including exactly on nodes of one or both fibers:
+// |Fz - F| <= 1e-10 F, in-plane components <= 1e-10 F, c_p[1] = 1.
+TEST(PairFiberHertz, SlidingFlatness)
+{
+  const double D = 0.6, kn = 100.0, d = 0.45;
+  const double F = kn * std::pow(D - d, 1.5);
+  double worst = 0.0;
+  for (double phideg : {30.0, 60.0, 90.0}) {
+    const double phi = phideg * M_PI / 180.0;
+    const double c = std::cos(phi), sn = std::sin(phi);
+    for (int along = 0; along < 2; along++)
+      for (int other = 0; other < 2; other++) {
+        Lammps L(MPI_COMM_SELF);
+        hertz_setup(L, {-6, -6, -6}, {10, 10, 6}, "f f f", D, kn, 1.5);
+        add_fiber(L, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}}, 1);
+        std::vector<Vec3> b;
+        for (int k = 0; k < 5; k++) b.push_back({2.0 + (k - 2) * c, (k - 2) * sn, d});
+        add_fiber(L, b, 2);
+        std::vector<double> x = L.gather3("x");
+        for (int i = 0; i <= 40; i++) {
+          const double slide = 1.0 + i * 0.05;    // exactly 1, 2, 3 at i = 0, 20, 40
+          const double X = along ? (other ? 2.5 : 2.0) : slide;
+          const double kc = along ? slide : (other ? 1.5 : 2.0);
+          for (int k = 0; k < 5; k++) {
+            x[3 * (5 + k) + 0] = X + (k - kc) * c;
+            x[3 * (5 + k) + 1] = (k - kc) * sn;
+            x[3 * (5 + k) + 2] = d;
+          }
+          L.scatter_x(x);
+          const Eval r = evaluate(L);
+          const Vec3 fa = sum_force(r.f, 1, 5), fb = sum_force(r.f, 6, 5);
+          const double err = std::max({std::fabs(fb[2] - F), std::fabs(fa[2] + F),
+                                       std::fabs(fa[0]), std::fabs(fa[1]), std::fabs(fb[0]),
+                                       std::fabs(fb[1])}) /
+              F;
+          worst = std::max(worst, err);
+          EXPECT_LT(err, 1e-10) << "phi " << phideg << " X " << X << " kc " << kc << " Fz "
+                                << fb[2] << " vs " << F;
+          EXPECT_EQ(r.ncontact, 1.0) << "phi " << phideg << " X " << X << " kc " << kc;
+          EXPECT_NEAR(r.e, 0.4 * F * (D - d), 1e-10 * F * (D - d));
+        }
+      }
+  }
+  std::printf("  sliding flatness: max relative deviation of total force %.3g\n", worst);
+}
+
+// A bent fiber (two segments meeting at the apex (0,0,0) at 2 x 26.6 degrees)
+// touched on the outside of its joint by a straight fiber passing above the
+// apex, along z and along x: exactly one contact, F = k_n delta^1.5 on the
+// apex node alone. Touched on the inside of the bend (below the apex, close
+// to both arms) it has two genuine local minima, one per arm.
+TEST(PairFiberHertz, BentJointOutsideOneContact)
+{
+  const double D = 0.5, kn = 100.0, d = 0.4;
+  const double F = kn * std::pow(D - d, 1.5);
+  const std::vector<std::vector<Vec3>> touch = {{{0, d, -1.5}, {0, d, 0.2}, {0, d, 1.5}},
+                                                {{-1.5, d, 0}, {0.3, d, 0}, {1.5, d, 0}}};
+  for (const auto &b : touch)
+    for (int order = 0; order < 2; order++) {    // bent fiber first or second (tags)
+      Lammps L(MPI_COMM_SELF);
+      hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 2.0);
+      const std::vector<Vec3> bent = {{-1, -0.5, 0}, {0, 0, 0}, {1, -0.5, 0}};
+      const int fb = order ? add_fiber(L, b, 1) : 0;
+      const int fa = add_fiber(L, bent, 2);
+      if (!order) add_fiber(L, b, 1);
+      const Eval r = evaluate(L);
+      EXPECT_EQ(r.ncontact, 1.0);
+      EXPECT_NEAR(r.e, 0.4 * F * (D - d), 1e-12 * F);
+      const int apex = fa + 1;
+      EXPECT_NEAR(r.f[3 * (apex - 1) + 1], -F, 1e-12 * F);
+      EXPECT_NEAR(r.f[3 * (fa - 1) + 1], 0.0, 1e-12 * F);
+      EXPECT_NEAR(r.f[3 * (fa + 1) + 1], 0.0, 1e-12 * F);
+      (void) fb;
+    }
+  // inside of the bend: a fiber along z at y = -0.3 is 0.3 below the apex and
+  // |(-0.3) * 2/sqrt(5)| = 0.268 from each arm's axis -> two contacts
+  Lammps L(MPI_COMM_SELF);
+  hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 2.0);
+  add_fiber(L, {{-1, -0.5, 0}, {0, 0, 0}, {1, -0.5, 0}}, 1);
+  add_fiber(L, {{0, -0.3, -1.5}, {0, -0.3, 0.1}, {0, -0.3, 1.5}}, 2);
+  const Eval r = evaluate(L);
+  EXPECT_EQ(r.ncontact, 2.0);
+  const double dist = 0.3 * 2.0 / std::sqrt(5.0);
+  EXPECT_NEAR(r.e, 2 * 0.4 * kn * std::pow(D - dist, 2.5), 1e-12 * kn);
+}
+
+/* ---------------------------------------------------------------------- */
+// dense random assembly: 80 fibers of 4 segments (random bends up to 60
+// degrees, lengths 1 +- 10%) in a periodic 6 x 6 x 6 box, D = 0.6
+void dense_assembly(Lammps &L, unsigned seed, bool periodic = true)
+{
+  hertz_setup(L, {0, 0, 0}, {6, 6, 6}, periodic ? "p p p" : "f f f", 0.6, 100.0, 1.3);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int m = 1; m <= 80; m++) {
+    Vec3 start = {6 * u(rng), 6 * u(rng), 6 * u(rng)};
+    auto nodes = random_fiber(rng, start, 4, 1.0, 0.1, 1.05);
+    if (!periodic)    // keep inside: reflect into [0.2, 5.8]
+      for (auto &p : nodes)
+        for (auto &c : p) c = std::min(5.8, std::max(0.2, c));
+    add_fiber(L, nodes, m);
+  }
+}
+
+// Forces are minus the gradient of the total energy: central differences
+// with h = 1e-6 on every coordinate of 100 random atoms. The truncation
+// error is h^2/6 |E'''| ~ 1e-12 k_n / sqrt(delta) and the rounding error
+// 1e-16 |E| / h ~ 1e-9, so the tolerance is 1e-6 of the largest force (the
+// measured error is reported). Hundreds of contacts, near-joint ones among
+// them (the random bends make many closest points land on joints).
+TEST(PairFiberHertz, ForcesAreMinusEnergyGradient)
+{
+  Lammps L(MPI_COMM_SELF);
+  dense_assembly(L, 11);
+  const Eval r0 = evaluate(L);
+  std::printf("  dense assembly: %d atoms, %g contacts, E = %.6g\n", L.natoms(), r0.ncontact,
+              r0.e);
+  ASSERT_GE(r0.ncontact, 200.0);
+  double fmax = 0.0;
+  for (double v : r0.f) fmax = std::max(fmax, std::fabs(v));
+  const std::vector<double> x0 = L.gather3("x");
+  const double h = 1e-6;
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> pick(0, L.natoms() - 1);
+  double worst = 0.0;
+  for (int n = 0; n < 100; n++) {
+    const int i = pick(rng);
+    for (int d = 0; d < 3; d++) {
+      std::vector<double> x = x0;
+      x[3 * i + d] = x0[3 * i + d] + h;
+      L.scatter_x(x);
+      const double ep = evaluate(L).e;
+      x[3 * i + d] = x0[3 * i + d] - h;
+      L.scatter_x(x);
+      const double em = evaluate(L).e;
+      const double fd = -(ep - em) / (2 * h);
+      const double err = std::fabs(fd - r0.f[3 * i + d]);
+      worst = std::max(worst, err);
+      EXPECT_LT(err, 1e-6 * fmax) << "atom " << i + 1 << " dim " << d << " force "
+                                  << r0.f[3 * i + d] << " fd " << fd;
+    }
+  }
+  L.scatter_x(x0);
+  std::printf("  max |F + dE/dx| = %.3g (max |F| = %.3g)\n", worst, fmax);
+}
+
+// Near-joint contacts, by construction: a straight fiber crossing a bent
+// 4-segment fiber (bends of 20 degrees at each inner node) on the outside,
+// with the crossing placed at offsets -0.1 .. 0.1 from a joint (including
+// 0 and +-1e-7, inside the finite-difference step): the closest point is
+// the joint node itself for |offset| < ~0.42 tan(10 deg) = 0.074 and moves
+// onto an arm beyond, so both the joint rule and the hand-over between the
+// joint and an arm are crossed; in both tag orders.
+// Forces = -grad E (h = 1e-6, tolerance 1e-6 max |F|, as above), and the
+// energy along the offset path is continuous: neighbouring offsets differ
+// by at most max|F| x (offset step) x 1.01.
+TEST(PairFiberHertz, NearJointFiniteDifference)
+{
+  const double D = 0.5, kn = 100.0;
+  const double th = 20.0 * M_PI / 180.0;
+  // bent fiber in the xy plane, joint 2 at the origin, arms bending down (-y)
+  std::vector<Vec3> bent = {{0, 0, 0}};
+  for (int side = -1; side <= 1; side += 2) {
+    Vec3 p = {0, 0, 0};
+    for (int k = 1; k <= 2; k++) {
+      const double ang = k * th;
+      p = {p[0] + side * std::cos(ang - th / 2), p[1] - std::sin(ang - th / 2), 0};
+      if (side < 0)
+        bent.insert(bent.begin(), p);
+      else
+        bent.push_back(p);
+    }
+  }
+  double worst = 0.0;
+  const std::vector<double> offsets = {-0.1, -0.08, -0.074, -0.06, -1e-2, -1e-3, -1e-7, 0.0,
+                                      1e-7,  1e-3,  1e-2,   0.06,  0.074, 0.08,  0.1};
+  for (int order = 0; order < 2; order++) {
+    double eprev = -1, oprev = 0, fmaxprev = 0;
+    for (double off : offsets) {
+      Lammps L(MPI_COMM_SELF);
+      hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 1.5);
+      const std::vector<Vec3> cross = {{off, 0.42, -1.2}, {off + 0.1, 0.40, 0.0}, {off, 0.41, 1.1}};
+      if (order) add_fiber(L, cross, 1);
+      add_fiber(L, bent, 2);
+      if (!order) add_fiber(L, cross, 1);
+      const Eval r0 = evaluate(L);
+      EXPECT_EQ(r0.ncontact, 1.0) << off;
+      double fmax = 0.0;
+      for (double v : r0.f) fmax = std::max(fmax, std::fabs(v));
+      ASSERT_GT(fmax, 0.0);
+      const std::vector<double> x0 = L.gather3("x");
+      const double h = 1e-6;
+      for (int i = 0; i < L.natoms(); i++)
+        for (int d = 0; d < 3; d++) {
+          std::vector<double> x = x0;
+          x[3 * i + d] += h;
+          L.scatter_x(x);
+          const double ep = evaluate(L).e;
+          x[3 * i + d] -= 2 * h;
+          L.scatter_x(x);
+          const double em = evaluate(L).e;
+          const double err = std::fabs(-(ep - em) / (2 * h) - r0.f[3 * i + d]);
+          worst = std::max(worst, err);
+          EXPECT_LT(err, 1e-6 * fmax) << "offset " << off << " atom " << i + 1 << " dim " << d;
+        }
+      if (eprev >= 0)
+        EXPECT_LE(std::fabs(r0.e - eprev), 1.01 * std::max(fmax, fmaxprev) * 2 * (off - oprev))
+            << off;
+      eprev = r0.e;
+      oprev = off;
+      fmaxprev = fmax;
+    }
+  }
+  std::printf("  near-joint contacts: max |F + dE/dx| = %.3g\n", worst);
+}
+
+// Newton's third law on the dense periodic assembly: total force zero to
+// 1e-12 of the sum of |F| (rounding of hundreds of contributions).
+TEST(PairFiberHertz, TotalForceZero)
+{
+  Lammps L(MPI_COMM_SELF);
+  dense_assembly(L, 12);
+  const Eval r = evaluate(L);
+  ASSERT_GE(r.ncontact, 200.0);
+  const Vec3 s = sum_force(r.f, 1, L.natoms());
+  double fabs_sum = 0.0;
+  for (double v : r.f) fabs_sum += std::fabs(v);
+  for (int d = 0; d < 3; d++) EXPECT_LT(std::fabs(s[d]), 1e-12 * fabs_sum) << d;
+  std::printf("  total force (%.3g, %.3g, %.3g), sum |f| = %.3g\n", s[0], s[1], s[2], fabs_sum);
+}
+
+// Total torque zero about the origin in a non-periodic box, for a pair of
+// touching bent fibers under 20 random rigid rotations (about the box
+// centre), and forces rotate with the configuration; plus the whole dense
+// assembly in a non-periodic box. Tolerance 1e-12 of sum |x||f|.
+TEST(PairFiberHertz, TotalTorqueZeroRotatedPair)
+{
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const std::vector<Vec3> a = {{-1.2, 0.1, 0.0}, {-0.2, 0.0, 0.1}, {0.7, 0.3, 0.0}};
+  const std::vector<Vec3> b = {{0.1, -1.0, 0.35}, {-0.1, 0.0, 0.3}, {0.2, 0.9, 0.4}};
+  auto torque_check = [](Lammps &L, const Eval &r) {
+    const std::vector<double> x = L.gather3("x");
+    Vec3 t = {0, 0, 0};
+    double scale = 0.0;
+    for (int i = 0; i < L.natoms(); i++) {
+      const double *xi = &x[3 * i], *fi = &r.f[3 * i];
+      t[0] += xi[1] * fi[2] - xi[2] * fi[1];
+      t[1] += xi[2] * fi[0] - xi[0] * fi[2];
+      t[2] += xi[0] * fi[1] - xi[1] * fi[0];
+      scale += std::sqrt(xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2]) *
+          std::sqrt(fi[0] * fi[0] + fi[1] * fi[1] + fi[2] * fi[2]);
+    }
+    for (int d = 0; d < 3; d++) EXPECT_LT(std::fabs(t[d]), 1e-12 * scale) << d;
+    const Vec3 s = sum_force(r.f, 1, L.natoms());
+    for (int d = 0; d < 3; d++) EXPECT_LT(std::fabs(s[d]), 1e-12 * scale) << d;
+  };
+  Eval ref;
+  for (int trial = 0; trial < 20; trial++) {
+    // random rotation matrix from a random unit quaternion
+    double q[4], qn = 0;
+    for (auto &c : q) c = u(rng), qn += c * c;
+    for (auto &c : q) c /= std::sqrt(qn);
+    if (trial == 0) q[0] = 1, q[1] = q[2] = q[3] = 0;
+    const double w = q[0], x = q[1], y = q[2], z = q[3];
+    const double R[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                            {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
+                            {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+    auto rot = [&](const std::vector<Vec3> &v) {
+      std::vector<Vec3> o;
+      for (const auto &p : v)
+        o.push_back({R[0][0] * p[0] + R[0][1] * p[1] + R[0][2] * p[2],
+                     R[1][0] * p[0] + R[1][1] * p[1] + R[1][2] * p[2],
+                     R[2][0] * p[0] + R[2][1] * p[1] + R[2][2] * p[2]});
+      return o;
+    };
+    Lammps L(MPI_COMM_SELF);
+    hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", 0.5, 100.0, 1.5);
+    add_fiber(L, rot(a), 1);
+    add_fiber(L, rot(b), 2);
+    const Eval r = evaluate(L);
+    ASSERT_GE(r.ncontact, 1.0);
+    torque_check(L, r);
+    if (trial == 0) ref = r;
+    EXPECT_NEAR(r.e, ref.e, 1e-12 * ref.e);
+    EXPECT_EQ(r.ncontact, ref.ncontact);
+    for (int i = 0; i < 6; i++) {
+      const double *f0 = &ref.f[3 * i];
+      for (int d = 0; d < 3; d++) {
+        const double fr = R[d][0] * f0[0] + R[d][1] * f0[1] + R[d][2] * f0[2];
+        EXPECT_NEAR(r.f[3 * i + d], fr, 1e-11 * 100.0) << "trial " << trial;
+      }
+    }
+  }
+  Lammps L(MPI_COMM_SELF);
+  dense_assembly(L, 13, false);
+  const Eval r = evaluate(L);
+  ASSERT_GE(r.ncontact, 100.0);
+  torque_check(L, r);
+}
+
+/* ---------------------------------------------------------------------- */
+// Virial: W_ab = -dE/d(eps_ab) under the affine strain x_a -> (1 + eps) x_a
+// (change_box ... scale ... remap), by central differences with eps = 1e-7,
+// for the three diagonal components (W = p_aa V with zero velocities). The
+// tolerance 1e-6 |W| covers the O(eps^2) truncation and 1e-16 E / eps
+// rounding. The pressure is thermo press = trace/3.
+TEST(PairFiberHertz, VirialMatchesStrainDerivative)
+{
+  Lammps L(MPI_COMM_SELF);
+  dense_assembly(L, 14);
+  const Eval r = evaluate(L);
+  ASSERT_GE(r.ncontact, 200.0);
+  const double V = L.thermo("vol");
+  const double W[3] = {L.thermo("pxx") * V, L.thermo("pyy") * V, L.thermo("pzz") * V};
+  EXPECT_NEAR(L.thermo("press") * V, (W[0] + W[1] + W[2]) / 3, 1e-12 * std::fabs(W[0]));
+  const double eps = 1e-7;
+  const char *dim[3] = {"x", "y", "z"};
+  double worst = 0.0;
+  for (int d = 0; d < 3; d++) {
+    L.cmd(fmt::format("change_box all {} scale {:.17g} remap units box", dim[d], 1 + eps));
+    const double ep = evaluate(L).e;
+    L.cmd(fmt::format("change_box all {} scale {:.17g} remap units box", dim[d],
+                      (1 - eps) / (1 + eps)));
+    const double em = evaluate(L).e;
+    L.cmd(fmt::format("change_box all {} scale {:.17g} remap units box", dim[d], 1 / (1 - eps)));
+    const double dEde = (ep - em) / (2 * eps);
+    const double err = std::fabs(W[d] + dEde) / std::fabs(W[d]);
+    worst = std::max(worst, err);
+    EXPECT_LT(err, 1e-6) << dim[d] << ": W = " << W[d] << " -dE/deps = " << -dEde;
+  }
+  std::printf("  virial vs strain derivative: max relative error %.3g (W = %.6g %.6g %.6g)\n",
+              worst, W[0], W[1], W[2]);
+}
+
+/* ---------------------------------------------------------------------- */
+// Bad input: LAMMPS errors naming the problem.
+class PairFiberHertzErrors : public ::testing::Test {
+ protected:
+  std::unique_ptr<Lammps> L;
+  void SetUp() override
+  {
+    L = std::make_unique<Lammps>(MPI_COMM_SELF);
+    fiber_box(*L, {0, 0, 0}, {10, 10, 10}, "p p p");
+    L->cmds({"bond_style fiber/stretch", "bond_coeff 1 100 1.0", "angle_style fiber/bend",
+             "angle_coeff 1 1.0", "special_bonds lj 1 1 1"});
+  }
+  void TearDown() override { L.reset(); }
+};
+
+TEST_F(PairFiberHertzErrors, Coefficients)
+{
+  L->cmd("pair_style fiber/hertz");
+  EXPECT_THAT(L->error_of("pair_coeff 1 1 0.5"),
+              HasSubstr("fiber/hertz coefficients need 4 arguments (I J D k_n), got 3"));
+  EXPECT_THAT(L->error_of("pair_coeff 1 1 0.5 10 3"), HasSubstr("need 4 arguments"));
+  EXPECT_THAT(L->error_of("pair_coeff 1 1 0 10"), HasSubstr("diameter D = 0 must be > 0"));
+  EXPECT_THAT(L->error_of("pair_coeff 1 1 -0.5 10"), HasSubstr("diameter D = -0.5 must be > 0"));
+  EXPECT_THAT(L->error_of("pair_coeff 1 1 0.5 0"), HasSubstr("k_n = 0 must be > 0"));
+  EXPECT_THAT(L->error_of("pair_coeff 1 1 0.5 -2"), HasSubstr("k_n = -2 must be > 0"));
+  EXPECT_THAT(L->error_of("pair_coeff 1 1 0.5 x"), HasSubstr("Expected floating point"));
+  EXPECT_THAT(L->error_of("pair_coeff 1 1 0.5 10"), HasSubstr("no error"));
+}
+
+TEST_F(PairFiberHertzErrors, Settings)
+{
+  EXPECT_THAT(L->error_of("pair_style fiber/hertz cutoff 3"),
+              HasSubstr("unknown keyword cutoff (allowed: segmax)"));
+  EXPECT_THAT(L->error_of("pair_style fiber/hertz segmax"), HasSubstr("segmax needs a value"));
+  EXPECT_THAT(L->error_of("pair_style fiber/hertz segmax 0"), HasSubstr("segmax = 0 must be > 0"));
+  EXPECT_THAT(L->error_of("pair_style fiber/hertz segmax 1.5"), HasSubstr("no error"));
+}
+
+TEST_F(PairFiberHertzErrors, SpecialBonds)
+{
+  add_fiber(*L, {{1, 1, 1}, {2, 1, 1}, {3, 1, 1}}, 1);
+  L->cmds({"pair_style fiber/hertz", "pair_coeff 1 1 0.5 10"});
+  L->cmd("special_bonds lj 0 1 1");
+  EXPECT_THAT(L->error_of("run 0 post no"), HasSubstr("needs special_bonds lj 1 1 1"));
+  L->cmd("special_bonds lj 1 1 0.5");
+  EXPECT_THAT(L->error_of("run 0 post no"), HasSubstr("needs special_bonds lj 1 1 1"));
+  L->cmd("special_bonds lj 1 1 1");
+  EXPECT_THAT(L->error_of("run 0 post no"), HasSubstr("no error"));
+}
+
+TEST_F(PairFiberHertzErrors, BranchedTopology)
+{
+  // atom 2 bonded to 1, 3 and 4: not a linear chain
+  add_fiber(*L, {{1, 1, 1}, {2, 1, 1}, {3, 1, 1}}, 1);
+  L->cmd("create_atoms 1 single 2 2 1 units box");
+  L->cmd("create_bonds single/bond 1 2 4");
+  L->cmds({"pair_style fiber/hertz", "pair_coeff 1 1 0.5 10"});
+  EXPECT_THAT(L->error_of("run 0 post no"), HasSubstr("more than 2 bond partners"));
+}
+
+TEST_F(PairFiberHertzErrors, BoxTooSmall)
+{
+  // default segmax = 1.2 l0 = 1.2; box 10 is fine, 2 x segmax 6 > 10 is not
+  add_fiber(*L, {{1, 1, 1}, {2, 1, 1}}, 1);
+  L->cmds({"pair_style fiber/hertz segmax 6", "pair_coeff 1 1 0.5 10"});
+  EXPECT_THAT(L->error_of("run 0 post no"), HasSubstr("must exceed twice segmax 6"));
+  L->cmd("pair_style fiber/hertz segmax 4");
+  L->cmd("pair_coeff 1 1 0.5 10");
+  EXPECT_THAT(L->error_of("run 0 post no"), HasSubstr("no error"));
+}
+
+TEST_F(PairFiberHertzErrors, SegmentLongerThanSegmax)
+{
+  add_fiber(*L, {{1, 1, 1}, {2.5, 1, 1}}, 1);    // 1.5 > default segmax 1.2
+  L->cmds({"pair_style fiber/hertz", "pair_coeff 1 1 0.5 10"});
+  EXPECT_THAT(L->error_of("run 0 post no"), HasSubstr("longer than segmax 1.2"));
+}
+
+TEST(PairFiberHertzErrorsStyle, AtomStyleAtomicAndNoBondStyle)
+{
+  {
+    Lammps L(MPI_COMM_SELF);
+    fiber_box(L, {0, 0, 0}, {10, 10, 10}, "p p p", "atomic");
+    L.cmd("create_atoms 1 single 1 1 1 units box");
+    L.cmds({"pair_style fiber/hertz segmax 1.5", "pair_coeff 1 1 0.5 10"});
+    EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("needs an atom style with bonds"));
+  }
+  {
+    Lammps L(MPI_COMM_SELF);
+    fiber_box(L, {0, 0, 0}, {10, 10, 10}, "p p p");
+    L.cmds({"special_bonds lj 1 1 1", "pair_style fiber/hertz segmax 1.5",
+            "pair_coeff 1 1 0.5 10"});
+    L.cmd("create_atoms 1 single 1 1 1 units box");
+    EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("needs a bond style"));
+  }
+}
