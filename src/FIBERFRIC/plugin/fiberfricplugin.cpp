@@ -10,6 +10,8 @@
 
 #include "angle_fiber_bend.h"
 #include "bond_fiber_stretch.h"
+#include "compute_fiber_stats.h"
+#include "fix_fiber_affine.h"
 #include "pair_fiber_hertz.h"
 #include "pair_fiber_hertz_history.h"
 
@@ -21,8 +23,14 @@ template <class Style, class Base> Base *create(LAMMPS *lmp)
   return new Style(lmp);
 }
 
-void add(const char *style, const char *name, const char *info, lammpsplugin_factory1 *creator,
-         void *lmp, void *handle, lammpsplugin_regfunc regfunc)
+template <class Style, class Base> Base *create_with_args(LAMMPS *lmp, int narg, char **arg)
+{
+  return new Style(lmp, narg, arg);
+}
+
+// styles made with (lmp) register creator.v1, those made with (lmp, narg, arg) creator.v2
+void add(const char *style, const char *name, const char *info, void *creator, void *lmp,
+         void *handle, lammpsplugin_regfunc regfunc, bool with_args = false)
 {
   lammpsplugin_t plugin;
   plugin.version = LAMMPS_VERSION;
@@ -30,7 +38,10 @@ void add(const char *style, const char *name, const char *info, lammpsplugin_fac
   plugin.name = name;
   plugin.info = info;
   plugin.author = "FIBERFRIC developers";
-  plugin.creator.v1 = creator;
+  if (with_args)
+    plugin.creator.v2 = (lammpsplugin_factory2 *) creator;
+  else
+    plugin.creator.v1 = (lammpsplugin_factory1 *) creator;
   plugin.handle = handle;
   (*regfunc)(&plugin, lmp);
 }
@@ -40,11 +51,15 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
   auto reg = (lammpsplugin_regfunc) regfunc;
   add("bond", "fiber/stretch", "FIBERFRIC fiber stretching",
-      (lammpsplugin_factory1 *) &create<BondFiberStretch, Bond>, lmp, handle, reg);
-  add("angle", "fiber/bend", "FIBERFRIC fiber bending",
-      (lammpsplugin_factory1 *) &create<AngleFiberBend, Angle>, lmp, handle, reg);
+      (void *) &create<BondFiberStretch, Bond>, lmp, handle, reg);
+  add("angle", "fiber/bend", "FIBERFRIC fiber bending", (void *) &create<AngleFiberBend, Angle>,
+      lmp, handle, reg);
   add("pair", "fiber/hertz", "FIBERFRIC segment-segment Hertz contact",
-      (lammpsplugin_factory1 *) &create<PairFiberHertz, Pair>, lmp, handle, reg);
+      (void *) &create<PairFiberHertz, Pair>, lmp, handle, reg);
   add("pair", "fiber/hertz/history", "FIBERFRIC Hertz contact with static friction",
-      (lammpsplugin_factory1 *) &create<PairFiberHertzHistory, Pair>, lmp, handle, reg);
+      (void *) &create<PairFiberHertzHistory, Pair>, lmp, handle, reg);
+  add("fix", "fiber/affine", "FIBERFRIC rigid affine moves of fibers",
+      (void *) &create_with_args<FixFiberAffine, Fix>, lmp, handle, reg, true);
+  add("compute", "fiber/stats", "FIBERFRIC fiber assembly observables",
+      (void *) &create_with_args<ComputeFiberStats, Compute>, lmp, handle, reg, true);
 }

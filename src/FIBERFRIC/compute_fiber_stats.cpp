@@ -1,0 +1,117 @@
+/* ----------------------------------------------------------------------
+   FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
+   This software is distributed under the GNU General Public License.
+------------------------------------------------------------------------- */
+
+// Observables of a fiber assembly: volume fraction, fibers, contacts per
+// fiber and the texture tensor 3 <n (x) n> of segment directions.
+
+#include "compute_fiber_stats.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "fiber_geometry.h"
+#include "force.h"
+#include "math_const.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using MathConst::MY_PI;
+
+enum { RHO, NFIBER, NCONTACT, Z, NSTICK, TXX, TYY, TZZ, TXY, TXZ, TYZ, NVALUES };
+
+/* ---------------------------------------------------------------------- */
+
+ComputeFiberStats::ComputeFiberStats(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), diameter(0.0), pair(nullptr)
+{
+  if (narg != 4) error->all(FLERR, "Compute fiber/stats needs 1 argument (fiber diameter D)");
+  diameter = utils::numeric(FLERR, arg[3], false, lmp);
+  if (diameter <= 0.0) error->all(FLERR, "Compute fiber/stats: D = {} must be > 0", diameter);
+  if (atom->molecular != Atom::MOLECULAR)
+    error->all(FLERR, "Compute fiber/stats needs an atom style with bonds (fiber segments)");
+
+  vector_flag = 1;
+  size_vector = NVALUES;
+  extvector = 0;
+  vector = new double[NVALUES];
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputeFiberStats::~ComputeFiberStats()
+{
+  delete[] vector;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeFiberStats::init()
+{
+  pair = force->pair_match("^fiber/hertz", 0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeFiberStats::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+
+  // segments are counted by the node with the smaller tag; a linear fiber
+  // has one node more than segments
+  enum { LENGTH, NODES, NSEG, SXX, SYY, SZZ, SXY, SXZ, SYZ, NSUMS };
+  double **x = atom->x;
+  const tagint *tag = atom->tag;
+  const int *mask = atom->mask;
+  int **nspecial = atom->nspecial;
+  tagint **special = atom->special;
+  double local[NSUMS] = {0.0};
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    local[NODES] += 1.0;
+    for (int k = 0; k < nspecial[i][0]; k++) {
+      if (special[i][k] <= tag[i]) continue;
+      const int j = domain->closest_image(i, atom->map(special[i][k]));
+      if (j < 0)
+        error->one(FLERR, "Compute fiber/stats: bond partner {} of atom {} missing", special[i][k],
+                   tag[i]);
+      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double l2 = FiberGeometry::dot(d, d);
+      local[NSEG] += 1.0;
+      if (l2 <= 0.0) continue;
+      local[LENGTH] += sqrt(l2);
+      local[SXX] += d[0] * d[0] / l2;
+      local[SYY] += d[1] * d[1] / l2;
+      local[SZZ] += d[2] * d[2] / l2;
+      local[SXY] += d[0] * d[1] / l2;
+      local[SXZ] += d[0] * d[2] / l2;
+      local[SYZ] += d[1] * d[2] / l2;
+    }
+  }
+  double all[NSUMS];
+  MPI_Allreduce(local, all, NSUMS, MPI_DOUBLE, MPI_SUM, world);
+
+  const double nfiber = all[NODES] - all[NSEG];
+  const double D = diameter;
+  vector[RHO] = (0.25 * MY_PI * D * D * all[LENGTH] + nfiber * MY_PI * D * D * D / 6.0) /
+      (domain->xprd * domain->yprd * domain->zprd);
+  vector[NFIBER] = nfiber;
+  for (int k = 0; k < 6; k++)
+    vector[TXX + k] = all[NSEG] > 0.0 ? 3.0 * all[SXX + k] / all[NSEG] : 0.0;
+
+  // contacts and sticking springs of the last force evaluation, per rank in
+  // the pair's extra vector
+  double counts[2] = {0.0, 0.0}, counts_all[2];
+  if (pair) {
+    counts[0] = pair->pvector[0];
+    if (pair->nextra > 1) counts[1] = pair->pvector[1];
+  }
+  MPI_Allreduce(counts, counts_all, 2, MPI_DOUBLE, MPI_SUM, world);
+  vector[NCONTACT] = counts_all[0];
+  vector[Z] = nfiber > 0.0 ? 2.0 * counts_all[0] / nfiber : 0.0;
+  vector[NSTICK] = counts_all[1];
+}
