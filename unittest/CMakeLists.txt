@@ -1,1 +1,61 @@
-# tests
+# FIBERFRIC unit and regression tests: system GoogleTest (never downloaded),
+# linked against the LAMMPS library built by the top-level project.
+find_package(GTest REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
+include(GoogleTest)
+
+# Open MPI as root in containers and CI needs these flags; 2 ranks on 2 cores
+set(FIBERFRIC_MPIRUN ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 2)
+
+add_library(fiberfric_testmain STATIC main.cpp)
+target_link_libraries(fiberfric_testmain PUBLIC GTest::gmock GTest::gtest MPI::MPI_CXX)
+
+# a GoogleTest executable; each of its tests becomes a CTest test (serial)
+function(fiberfric_gtest name)
+  add_executable(${name} ${name}.cpp)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # LAMMPS's src/ comes with the lammps target (PUBLIC include directory)
+  target_include_directories(${name} PRIVATE ${FIBERFRIC_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE fiberfric_testmain lammps GTest::gmock GTest::gtest
+                                                MPI::MPI_CXX)
+  target_compile_definitions(${name} PRIVATE
+    FIBERFRIC_PLUGIN_PATH="$<TARGET_FILE:fiberfricplugin>"
+    FIBERFRIC_TEST_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/inputs")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS unit)
+endfunction()
+
+fiberfric_gtest(test_fiber_geometry)
+fiberfric_gtest(test_fiber_elastic)
+fiberfric_gtest(test_fiber_mechanics)
+fiberfric_gtest(test_fiber_errors)
+fiberfric_gtest(test_fiber_parallel)
+fiberfric_gtest(test_fiber_plugin)
+fiberfric_gtest(test_pair_fiber_hertz_geometry)
+fiberfric_gtest(test_pair_fiber_hertz)
+add_dependencies(test_fiber_plugin fiberfricplugin)
+
+# the parallel/restart tests again on 2 MPI ranks (each rank also builds a
+# serial reference on MPI_COMM_SELF)
+add_test(NAME mpi2.test_fiber_parallel
+         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_fiber_parallel>)
+set_tests_properties(mpi2.test_fiber_parallel PROPERTIES TIMEOUT 120 PROCESSORS 2 LABELS mpi)
+
+# lmp itself on a tiny input: checks the numbers it prints, serially and on
+# 2 ranks. Expected values computed independently (closed forms of the bond
+# and bend energies for the input's 4 nodes; fx1 = K_S*0.1/l0^2: the bend
+# force on the end node is perpendicular to its segment, along y).
+set(check_script ${CMAKE_CURRENT_SOURCE_DIR}/check_lmp_output.cmake)
+set(stretch_expect -DEXPECT_ebond=2.1938698217890007 -DEXPECT_eangle=0.42473531523656854
+                   -DEXPECT_fx1=20.0)
+add_test(NAME lmp.in.stretch
+         COMMAND ${CMAKE_COMMAND} -DLMP=$<TARGET_FILE:lmp>
+                 -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/inputs/in.stretch
+                 -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/lmp_serial ${stretch_expect}
+                 -P ${check_script})
+add_test(NAME mpi2.lmp.in.stretch
+         COMMAND ${CMAKE_COMMAND} -DLMP=$<TARGET_FILE:lmp> -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DNP=2
+                 -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/inputs/in.stretch
+                 -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/lmp_mpi2 ${stretch_expect}
+                 -P ${check_script})
+set_tests_properties(lmp.in.stretch mpi2.lmp.in.stretch PROPERTIES TIMEOUT 60 LABELS lmp)
+set_tests_properties(mpi2.lmp.in.stretch PROPERTIES PROCESSORS 2)

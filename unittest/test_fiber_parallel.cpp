@@ -1,0 +1,132 @@
+/* ----------------------------------------------------------------------
+   FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
+   This software is distributed under the GNU General Public License.
+
+   Same energies, forces and virial on any number of MPI ranks, and after
+   write_restart/read_restart and write_data/read_data. Run by CTest both
+   serially and under mpirun -np 2; every rank builds a serial reference on
+   MPI_COMM_SELF in the same process and compares with the instance on
+   MPI_COMM_WORLD.
+------------------------------------------------------------------------- */
+
+#include "lammps_fixture.h"
+
+using namespace FiberTest;
+
+namespace {
+
+struct Result {
+  double pe, ebond, eangle, press;
+  std::vector<double> f;
+};
+
+// random fibers, many of them crossing the periodic boundaries, with
+// straight and strongly bent angles, spread over the whole box so that both
+// ranks own atoms and bonds/angles straddle the sub-domain boundary
+void build(Lammps &L)
+{
+  fiber_box(L, {0, 0, 0}, {8, 7, 6}, "p p p");
+  fiber_styles(L, 50.0, 1.0, 3.0);
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int m = 1; m <= 12; m++) {
+    const Vec3 start = {8 * u(rng), 7 * u(rng), 6 * u(rng)};
+    add_fiber(L, random_fiber(rng, start, 4 + m % 3, 1.0, 0.15, m % 4 == 0 ? 0.0 : 2.0), m);
+  }
+  L.cmd("thermo_style custom step pe ebond eangle press");
+  L.cmd("thermo_modify norm no");
+}
+
+Result evaluate(Lammps &L)
+{
+  L.run0();
+  return {L.thermo("pe"), L.thermo("ebond"), L.thermo("eangle"), L.thermo("press"),
+          L.gather3("f")};
+}
+
+// the same numbers up to summation order: relative 1e-12 on energies and
+// pressure, forces 1e-11 absolute (forces are O(10-100))
+void expect_same(const Result &a, const Result &b, const char *what)
+{
+  EXPECT_NEAR(a.pe, b.pe, 1e-12 * std::fabs(a.pe)) << what;
+  EXPECT_NEAR(a.ebond, b.ebond, 1e-12 * std::fabs(a.ebond)) << what;
+  EXPECT_NEAR(a.eangle, b.eangle, 1e-12 * std::fabs(a.eangle)) << what;
+  EXPECT_NEAR(a.press, b.press, 1e-12 * std::fabs(a.press) + 1e-14) << what;
+  ASSERT_EQ(a.f.size(), b.f.size()) << what;
+  const double df = max_abs_diff(a.f, b.f);
+  EXPECT_LT(df, 1e-11) << what;
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0)
+    std::printf("  %s: pe %.15g vs %.15g, max |df| = %.3g\n", what, a.pe, b.pe, df);
+}
+
+int nprocs()
+{
+  int n;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+}    // namespace
+
+TEST(FiberParallel, SameAsSerial)
+{
+  Lammps ref(MPI_COMM_SELF);
+  build(ref);
+  const Result r = evaluate(ref);
+  ASSERT_GT(r.eangle, 1.0);
+  ASSERT_GT(r.ebond, 0.1);
+
+  Lammps par(MPI_COMM_WORLD);
+  build(par);
+  EXPECT_EQ(par.lmp->comm->nprocs, nprocs());
+  // the world instance really is distributed when nprocs > 1
+  const int nlocal = par.lmp->atom->nlocal;
+  if (nprocs() > 1) EXPECT_LT(nlocal, par.natoms());
+  const Result p = evaluate(par);
+  expect_same(r, p, fmt::format("{} rank(s) vs serial", nprocs()).c_str());
+
+  // and after a short MD run from slightly perturbed positions (atoms
+  // migrate between ranks; the trajectories stay identical to ~1e-12)
+  const std::vector<std::string> md = {"velocity all create 0.05 4711 loop geom",
+                                       "fix nve all nve", "timestep 0.002", "run 200 post no"};
+  ref.cmds(md);
+  par.cmds(md);
+  const Result r2 = evaluate(ref), p2 = evaluate(par);
+  EXPECT_NEAR(r2.pe, p2.pe, 1e-9 * std::fabs(r2.pe));
+  EXPECT_LT(max_abs_diff(r2.f, p2.f), 1e-8);
+}
+
+TEST(FiberParallel, RestartAndDataFiles)
+{
+  const std::string dir = temp_dir();
+  ASSERT_FALSE(dir.empty());
+  Result r;
+  {
+    Lammps L(MPI_COMM_WORLD);
+    build(L);
+    r = evaluate(L);
+    L.cmd("write_restart " + dir + "/fibers.restart");
+    L.cmd("write_data " + dir + "/fibers.data");
+  }
+  {
+    // restart: styles and coefficients come from the file
+    Lammps L(MPI_COMM_WORLD);
+    L.cmds({"read_restart " + dir + "/fibers.restart",
+            "thermo_style custom step pe ebond eangle press", "thermo_modify norm no"});
+    EXPECT_STREQ(L.lmp->force->bond_style, "fiber/stretch");
+    EXPECT_STREQ(L.lmp->force->angle_style, "fiber/bend");
+    expect_same(r, evaluate(L), "after read_restart");
+  }
+  {
+    // data file: the coefficients written by write_data
+    Lammps L(MPI_COMM_WORLD);
+    L.cmds({"units lj", "atom_style angle", "bond_style fiber/stretch",
+            "angle_style fiber/bend", "read_data " + dir + "/fibers.data",
+            "special_bonds lj/coul 0.0 1.0 1.0",
+            "thermo_style custom step pe ebond eangle press", "thermo_modify norm no"});
+    expect_same(r, evaluate(L), "after read_data");
+  }
+  remove_dir(dir);
+}
