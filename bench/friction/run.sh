@@ -1,0 +1,88 @@
+#!/bin/bash
+# Cost of static friction: time per force evaluation of pair fiber/hertz vs
+# fiber/hertz/history (gamma_S = 0.5) on the same dense assembly, and the
+# memory the contact history takes. Writes bench/friction/RESULTS.md.
+#
+#   bench/friction/run.sh            (env: LMP, NP=1, NSTEP=2000, NF=250)
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+LMP=${LMP:-$root/build/lmp}
+NP=${NP:-1}
+NSTEP=${NSTEP:-2000}
+NF=${NF:-250}
+NSEG=4
+L0=4.75       # aspect ratio (L+D)/D = 20 with D = 1
+SIDE=32.0     # volume fraction NF*L*pi D^2/4 / SIDE^3 = 0.11 for NF = 250
+PY=/usr/bin/python3
+work=$(mktemp -d /tmp/fiberfric_bench.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+cp "$here"/in.* "$work"/
+cd "$work"
+
+# under the build lock: a concurrent build may be relinking liblammps
+lmp_locked() {
+  if [ "$NP" -gt 1 ]; then
+    flock /tmp/fiberfric-build.lock mpirun --allow-run-as-root --oversubscribe -np "$NP" "$LMP" "$@"
+  else
+    flock /tmp/fiberfric-build.lock "$LMP" "$@"
+  fi
+}
+
+$PY gen_assembly.py "$NF" "$NSEG" "$L0" "$SIDE" 1 data.raw
+lmp_locked -in in.relax -log log.relax -screen none -var DATA data.raw -var L0 $L0 \
+  -var NRELAX 2000 -var OUT data.relaxed
+for style in hertz history; do
+  lmp_locked -in in.bench -log log.$style -screen none -var DATA data.relaxed -var L0 $L0 \
+    -var STYLE $style -var NSTEP "$NSTEP"
+done
+
+# Pair time (avg over ranks) of the frozen run, contacts, neighbor pairs, memory
+pair_time() { awk '/^Pair +\|/ {t=$3} END {print t}' "$1"; }
+mem() { awk '/Per MPI rank memory allocation/ {m=$(NF-1)} END {print m}' "$1"; }
+nneigh() { awk '/^Total # of neighbors/ {n=$NF} END {print n}' "$1"; }
+ncontact() { awk '/^ *Step/ {getline; c=$3} END {print c}' "$1"; }
+th=$(pair_time log.hertz); tf=$(pair_time log.history)
+mh=$(mem log.hertz); mf=$(mem log.history)
+nn=$(nneigh log.history); nc=$(ncontact log.history)
+natoms=$(awk '/ atoms$/ {print $1; exit}' data.relaxed)
+lmpver=$("$LMP" -h | awk '/^Large-scale/ {getline; print; exit}')
+read -r per_h per_f ratio bytes_pair bytes_contact mdiff < <($PY - "$th" "$tf" "$NSTEP" "$nn" "$nc" "$mh" "$mf" <<'PY'
+import sys
+th, tf, n, nn, nc, mh, mf = map(float, sys.argv[1:])
+per_h, per_f = 1e6 * th / n, 1e6 * tf / n
+bytes_pair = 12 * 8 + 4          # fix neigh/history: 12 doubles + 1 int per neighbor pair
+print("%.1f %.1f %.2f %d %.0f %.2f" % (per_h, per_f, per_f / per_h, bytes_pair,
+      bytes_pair * nn / max(nc, 1), mf - mh))
+PY
+)
+
+cat > "$here/RESULTS.md" <<MD
+# Friction benchmark (bench/friction/run.sh)
+
+Command: \`bench/friction/run.sh\` (NP=$NP rank(s), NSTEP=$NSTEP, NF=$NF), $(date -u +%Y-%m-%d), $(nproc) cores, LAMMPS $lmpver.
+
+Assembly: $NF random straight fibers of $NSEG segments (l0 = $L0, D = 1, aspect 20),
+periodic cube of side $SIDE (volume fraction 0.11), $natoms atoms, relaxed without friction
+(fire, 2000 iterations), then frozen (\`fix setforce 0 0 0\`, zero velocity): each of the
+$NSTEP steps evaluates the same configuration, with no neighbor rebuild after setup.
+Both styles use D = 1, k_n = 1000; the history style gamma_S = 0.5, default k_t.
+
+| | fiber/hertz | fiber/hertz/history |
+|---|---|---|
+| Pair time per force evaluation (us) | $per_h | $per_f |
+| ratio | 1 | $ratio |
+| contacts (c_P[1]) | $(ncontact log.hertz) | $nc |
+| LAMMPS memory per rank (MB) | $mh | $mf |
+
+Timings from the "Pair" line of LAMMPS's timing breakdown divided by $NSTEP.
+
+Memory per contact: fix neigh/history keeps $bytes_pair bytes (12 doubles: 4 segment-pair
+slots x {sticking flag, s0, t0}, and 1 int touch flag) for every pair in the neighbor list,
+touching or not (analytic, from the style's SIZE_HISTORY = 12). The list has $nn pairs
+for $nc contacts (cutoff D + 2 segmax is much larger than D), i.e. $bytes_contact bytes
+per contact in the pages, plus the per-atom partner arrays used across rebuilds
+(per partner 1 tagint + 12 doubles). LAMMPS's memory line differs by $mdiff MB
+between the two styles (it counts pages in chunks, so it rounds up).
+MD
+cat "$here/RESULTS.md"
