@@ -47,8 +47,8 @@ class Lammps {
 
   explicit Lammps(MPI_Comm comm = MPI_COMM_WORLD)
   {
-    const char *args[] = {"fiberfric_test", "-log", "none", "-echo", "none", "-screen", "none",
-                          "-nocite"};
+    const char *args[] = {"fiberfric_test", "-log",    "none", "-echo",
+                          "none",           "-screen", "none", "-nocite"};
     int argc = sizeof(args) / sizeof(args[0]);
     lmp = new LAMMPS_NS::LAMMPS(argc, (char **) args, comm);
   }
@@ -147,7 +147,9 @@ inline int add_fiber(Lammps &L, const std::vector<Vec3> &nodes, int mol, bool ri
     L.cmd(fmt::format("create_atoms 1 single {:.17g} {:.17g} {:.17g} units box remap yes", p[0],
                       p[1], p[2]));
   L.cmd(fmt::format("set atom {}*{} mol {}", first, first + n - 1, mol));
-  auto id = [&](int k) { return first + ((k % n) + n) % n; };
+  auto id = [&](int k) {
+    return first + ((k % n) + n) % n;
+  };
   std::vector<std::string> lines;
   const int nb = ring ? n : n - 1;
   for (int k = 0; k < nb; k++)

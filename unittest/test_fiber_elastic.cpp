@@ -45,10 +45,11 @@ void build_configuration(Lammps &L, const std::string &periodicity)
 }    // namespace
 
 // F = -dE/dx, central differences with h = 1e-6 on every coordinate of every
-// atom. E is O(10); rounding in E gives eps*E/h ~ 1e-9, truncation
-// h^2 E'''/6 ~ 1e-12 for smooth terms and ~ 1e-12*K_B*pi/delta^2 ~ 1e-5 *
-// ... = 1e-6 at the folded angle (cone point of theta^2 at pi, delta = 1e-3
-// in angle, segment 0.95): tolerance 1e-5 absolute, forces are O(10-100).
+// atom. Rounding: eps*E/h ~ 1e-16*30/1e-6 = 3e-9. Truncation h^2 E'''/6:
+// ~1e-12 relative for the smooth terms; at the nearly folded angle theta^2
+// has a cone point at pi, but it is linear in the in-plane rotation and even
+// in the out-of-plane one, so along the coordinate axes E''' ~ K_B/delta
+// (delta = 1e-3): ~1e-12*2/1e-3 = 2e-9. Tolerance 1e-7 (forces are O(10)).
 TEST(FiberElastic, ForcesAreMinusEnergyGradient)
 {
   Lammps L(MPI_COMM_SELF);
@@ -75,9 +76,9 @@ TEST(FiberElastic, ForcesAreMinusEnergyGradient)
     }
     fmax = std::max(fmax, std::fabs(f[k]));
   }
-  std::printf("  %d atoms, max |F| = %.4g, max |F + dE/dx| = %.3g (coordinate %d)\n",
-              L.natoms(), fmax, worst, iworst);
-  EXPECT_LT(worst, 1e-5);
+  std::printf("  %d atoms, max |F| = %.4g, max |F + dE/dx| = %.3g (coordinate %d)\n", L.natoms(),
+              fmax, worst, iworst);
+  EXPECT_LT(worst, 1e-7);
   EXPECT_GT(fmax, 1.0);
 
   // the straight fiber (atoms 12-15): bending forces vanish, the bond forces

@@ -68,8 +68,8 @@ double fd_error(const double a[3], const double b[3], double h)
 TEST(FiberGeometry, BendAngleValue)
 {
   double a[3], b[3], ga[3], gb[3];
-  const double angles[] = {0.0, 1e-12, 1e-8, 1e-4, 0.3, 1.0, M_PI / 2, 2.5, M_PI - 1e-3,
-                           M_PI - 1e-8};
+  const double angles[] = {0.0, 1e-12,    1e-8, 1e-4,        0.3,
+                           1.0, M_PI / 2, 2.5,  M_PI - 1e-3, M_PI - 1e-8};
   for (double t : angles) {
     make_pair(t, 0.7, 1.3, 0.8, a, b);
     const double theta = bend_angle(a, b, ga, gb);
@@ -86,9 +86,7 @@ TEST(FiberGeometry, BendAngleValue)
   }
   const double fa[3] = {1, 0, 0}, fb[3] = {-1, 0, 0};
   EXPECT_DOUBLE_EQ(bend_angle(fa, fb, ga, gb), M_PI);
-  for (int d = 0; d < 3; d++) {
-    EXPECT_TRUE(std::isfinite(ga[d]) && std::isfinite(gb[d]));
-  }
+  for (int d = 0; d < 3; d++) { EXPECT_TRUE(std::isfinite(ga[d]) && std::isfinite(gb[d])); }
   // independent of segment lengths and invariant under rotation
   make_pair(0.9, 1.1, 1.0, 1.0, a, b);
   const double t1 = bend_angle(a, b, ga, gb);
@@ -131,8 +129,8 @@ TEST(FiberGeometry, GradientFiniteDifferences)
   double a[3], b[3];
   struct Case {
     double t, tol;
-  } cases[] = {{0.0, 1e-8},  {1e-8, 1e-8}, {1e-4, 1e-8}, {1e-3, 1e-8},
-               {0.5, 1e-8},  {1.5, 1e-8},  {2.8, 1e-8},  {M_PI - 1e-3, 2e-6}};
+  } cases[] = {{0.0, 1e-8}, {1e-8, 1e-8}, {1e-4, 1e-8}, {1e-3, 1e-8},
+               {0.5, 1e-8}, {1.5, 1e-8},  {2.8, 1e-8},  {M_PI - 1e-3, 2e-6}};
   for (auto c : cases) {
     make_pair(c.t, 0.3, 1.2, 0.9, a, b);
     const double err = fd_error(a, b, 1e-6);

@@ -13,7 +13,6 @@ using namespace FiberTest;
 
 namespace {
 
-
 class CantileverTest : public ::testing::TestWithParam<int> {};
 
 }    // namespace

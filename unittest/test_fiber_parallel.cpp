@@ -40,8 +40,7 @@ void build(Lammps &L)
 Result evaluate(Lammps &L)
 {
   L.run0();
-  return {L.thermo("pe"), L.thermo("ebond"), L.thermo("eangle"), L.thermo("press"),
-          L.gather3("f")};
+  return {L.thermo("pe"), L.thermo("ebond"), L.thermo("eangle"), L.thermo("press"), L.gather3("f")};
 }
 
 // the same numbers up to summation order: relative 1e-12 on energies and
@@ -57,8 +56,7 @@ void expect_same(const Result &a, const Result &b, const char *what)
   EXPECT_LT(df, 1e-11) << what;
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  if (me == 0)
-    std::printf("  %s: pe %.15g vs %.15g, max |df| = %.3g\n", what, a.pe, b.pe, df);
+  if (me == 0) std::printf("  %s: pe %.15g vs %.15g, max |df| = %.3g\n", what, a.pe, b.pe, df);
 }
 
 int nprocs()
@@ -87,10 +85,33 @@ TEST(FiberParallel, SameAsSerial)
   const Result p = evaluate(par);
   expect_same(r, p, fmt::format("{} rank(s) vs serial", nprocs()).c_str());
 
+  // single() of both styles (compute bond/local, angle/local) on bonds and
+  // angles that cross periodic boundaries and sub-domains: sums equal the
+  // energies from compute(), relative 1e-12
+  par.cmds({"compute bl all bond/local engpot", "compute al all angle/local eng",
+            "compute sb all reduce sum c_bl", "compute sa all reduce sum c_al",
+            "thermo_style custom step pe ebond eangle press c_sb c_sa",
+            "thermo_modify norm no"});    // thermo_style resets norm
+  par.run0();
+  EXPECT_NEAR(par.compute_scalar("sb"), r.ebond, 1e-12 * r.ebond);
+  EXPECT_NEAR(par.compute_scalar("sa"), r.eangle, 1e-12 * r.eangle);
+  // and the configuration does have bonds wrapped across the boundaries:
+  // consecutive atoms of one fiber (segments ~1 long) stored > 2 apart
+  const auto x = ref.gather3("x");
+  std::vector<int> mol(ref.natoms());
+  lammps_gather_atoms(ref.lmp, (char *) "molecule", 0, 1, mol.data());
+  int crossing = 0;
+  for (int i = 0; i + 1 < ref.natoms(); i++) {
+    double d2 = 0;
+    for (int d = 0; d < 3; d++) d2 += std::pow(x[3 * i + d] - x[3 * i + 3 + d], 2);
+    if (mol[i] == mol[i + 1] && d2 > 4.0) crossing++;
+  }
+  EXPECT_GT(crossing, 3);
+
   // and after a short MD run from slightly perturbed positions (atoms
   // migrate between ranks; the trajectories stay identical to ~1e-12)
-  const std::vector<std::string> md = {"velocity all create 0.05 4711 loop geom",
-                                       "fix nve all nve", "timestep 0.002", "run 200 post no"};
+  const std::vector<std::string> md = {"velocity all create 0.05 4711 loop geom", "fix nve all nve",
+                                       "timestep 0.002", "run 200 post no"};
   ref.cmds(md);
   par.cmds(md);
   const Result r2 = evaluate(ref), p2 = evaluate(par);
@@ -122,9 +143,8 @@ TEST(FiberParallel, RestartAndDataFiles)
   {
     // data file: the coefficients written by write_data
     Lammps L(MPI_COMM_WORLD);
-    L.cmds({"units lj", "atom_style angle", "bond_style fiber/stretch",
-            "angle_style fiber/bend", "read_data " + dir + "/fibers.data",
-            "special_bonds lj/coul 0.0 1.0 1.0",
+    L.cmds({"units lj", "atom_style angle", "bond_style fiber/stretch", "angle_style fiber/bend",
+            "read_data " + dir + "/fibers.data", "special_bonds lj/coul 0.0 1.0 1.0",
             "thermo_style custom step pe ebond eangle press", "thermo_modify norm no"});
     expect_same(r, evaluate(L), "after read_data");
   }
