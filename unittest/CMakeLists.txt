@@ -32,6 +32,7 @@ fiberfric_gtest(test_fiber_parallel)
 fiberfric_gtest(test_fiber_plugin)
 fiberfric_gtest(test_pair_fiber_hertz_geometry)
 fiberfric_gtest(test_pair_fiber_hertz)
+fiberfric_gtest(test_pair_fiber_hertz_mpi)
 add_dependencies(test_fiber_plugin fiberfricplugin)
 
 # the parallel/restart tests again on 2 MPI ranks (each rank also builds a
@@ -39,6 +40,15 @@ add_dependencies(test_fiber_plugin fiberfricplugin)
 add_test(NAME mpi2.test_fiber_parallel
          COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_fiber_parallel>)
 set_tests_properties(mpi2.test_fiber_parallel PROPERTIES TIMEOUT 120 PROCESSORS 2 LABELS mpi)
+
+# pair fiber/hertz: same results on 2 and 4 ranks (4 oversubscribed on 2 cores)
+add_test(NAME mpi2.test_pair_fiber_hertz_mpi
+         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_pair_fiber_hertz_mpi>)
+add_test(NAME mpi4.test_pair_fiber_hertz_mpi
+         COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 4
+                 $<TARGET_FILE:test_pair_fiber_hertz_mpi>)
+set_tests_properties(mpi2.test_pair_fiber_hertz_mpi mpi4.test_pair_fiber_hertz_mpi PROPERTIES
+                     TIMEOUT 120 PROCESSORS 2 LABELS mpi)
 
 # lmp itself on a tiny input: checks the numbers it prints, serially and on
 # 2 ranks. Expected values computed independently (closed forms of the bond
