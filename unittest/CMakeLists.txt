@@ -33,6 +33,9 @@ fiberfric_gtest(test_fiber_plugin)
 fiberfric_gtest(test_pair_fiber_hertz_geometry)
 fiberfric_gtest(test_pair_fiber_hertz)
 fiberfric_gtest(test_pair_fiber_hertz_mpi)
+fiberfric_gtest(test_fix_fiber_affine)
+fiberfric_gtest(test_fix_fiber_affine_mpi)
+fiberfric_gtest(test_compute_fiber_stats)
 add_dependencies(test_fiber_plugin fiberfricplugin)
 
 # the parallel/restart tests again on 2 MPI ranks (each rank also builds a
@@ -49,6 +52,12 @@ add_test(NAME mpi4.test_pair_fiber_hertz_mpi
                  $<TARGET_FILE:test_pair_fiber_hertz_mpi>)
 set_tests_properties(mpi2.test_pair_fiber_hertz_mpi mpi4.test_pair_fiber_hertz_mpi PROPERTIES
                      TIMEOUT 120 PROCESSORS 2 LABELS mpi)
+
+# fix fiber/affine: same final coordinates on 2 ranks as serially
+add_test(NAME mpi2.test_fix_fiber_affine_mpi
+         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_fix_fiber_affine_mpi>)
+set_tests_properties(mpi2.test_fix_fiber_affine_mpi PROPERTIES TIMEOUT 120 PROCESSORS 2
+                     LABELS mpi)
 
 # lmp itself on a tiny input: checks the numbers it prints, serially and on
 # 2 ranks. Expected values computed independently (closed forms of the bond

@@ -1,0 +1,415 @@
+/* ----------------------------------------------------------------------
+   FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
+   This software is distributed under the GNU General Public License.
+
+   fix fiber/affine: the cell kernels of fiber_geometry.h; rigid affine moves
+   of whole fibers under isotropic compression, simple shear (also with a
+   tilt flip of fix deform), mode fixed, change_box between minimizations
+   versus fix deform during a run; bad input.
+
+   Tolerances: positions are O(10) (box 8 x 7 x 6), so roundoff of one move
+   is ~1e-15 * 10; 1e-12 leaves a factor ~100 for the sums over a fiber's
+   nodes and the unwrapping. Runs with fix deform move the fibers every
+   step (40-100 moves), hence 1e-10 there.
+------------------------------------------------------------------------- */
+
+#include "test_fix_fiber_affine_common.h"
+
+#include "fiber_geometry.h"
+
+using namespace FiberTest;
+using namespace AffineTest;
+using ::testing::HasSubstr;
+namespace FG = FiberGeometry;
+
+namespace {
+
+double max_abs(const double a[3][3], const double b[3][3])
+{
+  double m = 0.0;
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) m = std::max(m, std::fabs(a[i][j] - b[i][j]));
+  return m;
+}
+
+const double I3[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+
+// R orthogonal with det 1 and R a-hat = b-hat; returns the largest error
+double rotation_error(const double a[3], const double b[3])
+{
+  double R[3][3], RtR[3][3], Rt[3][3];
+  FG::rotation_between(a, b, R);
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) Rt[i][j] = R[j][i];
+  FG::matmul(Rt, R, RtR);
+  double err = max_abs(RtR, I3);
+  const double det = R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1]) -
+      R[0][1] * (R[1][0] * R[2][2] - R[1][2] * R[2][0]) +
+      R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0]);
+  err = std::max(err, std::fabs(det - 1.0));
+  double ra[3];
+  FG::matvec(R, a, ra);
+  const double na = std::sqrt(FG::dot(a, a)), nb = std::sqrt(FG::dot(b, b));
+  for (int d = 0; d < 3; d++) err = std::max(err, std::fabs(ra[d] / na - b[d] / nb));
+  return err;
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+// 1. kernels, against a general 3x3 inverse; 1e-14 = a few ulps of O(1-10)
+// matrix entries
+
+TEST(FiberAffineKernels, CellInverse)
+{
+  const double h[6] = {8.0, 7.0, 6.0, 0.6, -0.5, 0.8};
+  double H[3][3], Hi[3][3], P[3][3];
+  FG::cell_matrix(h, H);
+  EXPECT_EQ(H[0][1], 0.8);    // xy above the diagonal: edge b = (xy, yprd, 0)
+  EXPECT_EQ(H[0][2], -0.5);
+  EXPECT_EQ(H[1][2], 0.6);
+  FG::cell_inverse(H, Hi);
+  FG::matmul(Hi, H, P);
+  EXPECT_LT(max_abs(P, I3), 1e-14);
+  FG::matmul(H, Hi, P);
+  EXPECT_LT(max_abs(P, I3), 1e-14);
+}
+
+TEST(FiberAffineKernels, InverseCellStrainWithAndWithoutFlip)
+{
+  const double hold[6] = {8.0, 7.0, 6.0, 0.6, -0.5, 3.9};
+  // physical strain: x by 0.99, y by 1.01, xy +0.2 (crosses 0.5 xprd), yz, xz small
+  const double hnew[6] = {7.92, 7.07, 6.0, 0.65, -0.45, 4.1};
+  const Mat3 Aphys = strain(Box{{hold[0], hold[1], hold[2], hold[3], hold[4], hold[5]}, {}},
+                            Box{{hnew[0], hnew[1], hnew[2], hnew[3], hnew[4], hnew[5]}, {}});
+  const Mat3 Aiphys = inverse(Aphys);
+  auto err = [&](const double hn[6]) {
+    double Ai[3][3];
+    FG::inverse_cell_strain(hold, hn, Ai);
+    double m = 0.0;
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) m = std::max(m, std::fabs(Ai[i][j] - Aiphys[i][j]));
+    return m;
+  };
+  EXPECT_LT(err(hnew), 1e-14);
+  // the same cell with the tilt flipped, as fix deform leaves it: xy - xprd
+  const double flip_minus[6] = {hnew[0], hnew[1], hnew[2], hnew[3], hnew[4], hnew[5] - hnew[0]};
+  EXPECT_LT(err(flip_minus), 1e-14);
+  const double flip_plus[6] = {hnew[0], hnew[1], hnew[2], hnew[3], hnew[4], hnew[5] + hnew[0]};
+  EXPECT_LT(err(flip_plus), 1e-14);
+  // xz by xprd, and yz by yprd (which drags xz by xy)
+  const double flip_xz[6] = {hnew[0], hnew[1], hnew[2], hnew[3], hnew[4] + hnew[0], hnew[5]};
+  EXPECT_LT(err(flip_xz), 1e-14);
+  const double flip_yz[6] = {hnew[0],           hnew[1],           hnew[2],
+                             hnew[3] - hnew[1], hnew[4] - hnew[5], hnew[5]};
+  EXPECT_LT(err(flip_yz), 1e-14);
+  // negative control: without unflipping, the flipped cell is a different map
+  double Hn[3][3], Hni[3][3], Ho[3][3], Ai[3][3];
+  FG::cell_matrix(flip_minus, Hn);
+  FG::cell_matrix(hold, Ho);
+  FG::cell_inverse(Hn, Hni);
+  FG::matmul(Ho, Hni, Ai);
+  EXPECT_GT(std::fabs(Ai[0][1] - Aiphys[0][1]), 0.5);
+}
+
+TEST(FiberAffineKernels, RotationBetween)
+{
+  std::mt19937 rng(5);
+  std::normal_distribution<double> g(0.0, 1.0);
+  // the Rodrigues form divides by 1 + cos(a, b): its roundoff grows as
+  // eps / (1 + c) towards antiparallel, so the bound is 1e-14 + 4 eps/(1+c)
+  // (measured: ~1e-13 for the nearest-antiparallel of 1000 random pairs)
+  double worst = 0.0, worst_scaled = 0.0;
+  for (int k = 0; k < 1000; k++) {
+    const double a[3] = {g(rng), g(rng), g(rng)}, b[3] = {g(rng), g(rng), 3.0 * g(rng)};
+    const double c = FG::dot(a, b) / std::sqrt(FG::dot(a, a) * FG::dot(b, b));
+    const double e = rotation_error(a, b);
+    worst = std::max(worst, e);
+    worst_scaled = std::max(worst_scaled, e / (1e-14 + 4 * 2.2e-16 / (1 + c)));
+  }
+  std::printf("  rotation_between, 1000 random pairs: worst error %.3g (%.2f of bound)\n", worst,
+              worst_scaled);
+  EXPECT_LT(worst_scaled, 1.0);
+  // parallel (different lengths): identity
+  const double a[3] = {0.3, -1.2, 0.7}, a2[3] = {0.6, -2.4, 1.4};
+  double R[3][3];
+  FG::rotation_between(a, a2, R);
+  EXPECT_LT(max_abs(R, I3), 1e-15);
+  // antiparallel: a proper half turn taking a to -a
+  const double am[3] = {-0.3, 1.2, -0.7};
+  EXPECT_LT(rotation_error(a, am), 1e-14);
+  const double ex[3] = {1, 0, 0}, mex[3] = {-1, 0, 0};
+  EXPECT_LT(rotation_error(ex, mex), 1e-15);
+  // nearly antiparallel, on both sides of the kernel's 1e-12 switch: the
+  // Rodrigues form loses accuracy as 1/(1+c); 1e-6 is what is left of
+  // double precision at 1 + c ~ 1e-10 (relative error ~ eps/sqrt(1+c))
+  for (double eps : {1e-3, 1e-5, 1e-7, 1e-9}) {
+    const double b[3] = {-1.0, eps, 0.0};
+    const double e = rotation_error(ex, b);
+    std::printf("  nearly antiparallel, eps %g: error %.3g\n", eps, e);
+    EXPECT_LT(e, 1e-6) << "eps " << eps;
+  }
+  // a zero vector: identity
+  const double z[3] = {0, 0, 0};
+  FG::rotation_between(z, a, R);
+  EXPECT_LT(max_abs(R, I3), 0.0 + 1e-300);
+}
+
+/* ---------------------------------------------------------------------- */
+// 2. isotropic compression by 3% in volume
+
+TEST(FiberAffine, IsotropicCompression)
+{
+  Lammps L(MPI_COMM_SELF);
+  make_box(L, {8, 7, 6}, {0, 0, 0});
+  std::vector<double> intended;
+  const auto fibers = add_fibers(L, 30, 11, &intended);
+  const auto u0 = unwrapped(L);
+  ASSERT_LT(max_abs_diff(u0, intended), 1e-12);    // image flags set right
+  // fibers crossing the boundary: their nodes do not all have image 0
+  const auto x = L.gather3("x");
+  int straddle = 0;
+  for (const auto &f : fibers) {
+    double m = 0.0;
+    for (int k = 0; k < f.n; k++)
+      m = std::max(m, norm(sub(node(u0, f.first + k), node(x, f.first + k))));
+    if (m > 1.0) straddle++;
+  }
+  EXPECT_GE(straddle, 5);
+
+  L.cmd("fix aff all fiber/affine");
+  L.run0();
+  EXPECT_EQ(fix_scalar(L, "aff"), 0.0);    // first setup only records the cell
+  ASSERT_LT(max_abs_diff(unwrapped(L), u0), 1e-14);
+
+  const Box b0 = box_of(L);
+  const double s = std::cbrt(0.97);
+  L.cmd(fmt::format("change_box all x scale {0:.17g} y scale {0:.17g} z scale {0:.17g} remap", s));
+  L.run0();
+  EXPECT_EQ(fix_scalar(L, "aff"), 1.0);
+  const Box b1 = box_of(L);
+  EXPECT_NEAR(b1.h[0] * b1.h[1] * b1.h[2], 0.97 * 8 * 7 * 6, 1e-12);
+  const Mat3 A{{{s, 0, 0}, {0, s, 0}, {0, 0, s}}};
+  const auto u1 = unwrapped(L);
+  const AffineErrors e = affine_errors(fibers, u0, u1, A, b0.lo, b1.lo);
+  report("compression 3%", e);
+  EXPECT_LT(e.centre, 1e-12);
+  EXPECT_LT(e.direction, 1e-12);
+  EXPECT_LT(e.shape, 1e-12);
+  EXPECT_LT(e.angle, 1e-12);
+  EXPECT_LT(e.rotation, 1e-12);    // pure dilation: no rotation, a translation only
+
+  // another run 0 without a box change moves nothing
+  L.run0();
+  EXPECT_EQ(fix_scalar(L, "aff"), 1.0);
+  EXPECT_EQ(max_abs_diff(unwrapped(L), u1), 0.0);
+}
+
+// control: without the fix, change_box ... remap strains the fibers, so the
+// shape checks above can fail
+TEST(FiberAffine, WithoutFixFibersAreStrained)
+{
+  Lammps L(MPI_COMM_SELF);
+  make_box(L, {8, 7, 6}, {0, 0, 0});
+  const auto fibers = add_fibers(L, 30, 11);
+  const auto u0 = unwrapped(L);
+  const Box b0 = box_of(L);
+  const double s = std::cbrt(0.97);
+  L.cmd(fmt::format("change_box all x scale {0:.17g} y scale {0:.17g} z scale {0:.17g} remap", s));
+  L.run0();
+  const Mat3 A{{{s, 0, 0}, {0, s, 0}, {0, 0, s}}};
+  const AffineErrors e = affine_errors(fibers, u0, unwrapped(L), A, b0.lo, box_of(L).lo);
+  EXPECT_LT(e.centre, 1e-12);    // centres are affine anyway
+  EXPECT_GT(e.shape, 1e-2);      // but the fibers shrank by 1%
+}
+
+/* ---------------------------------------------------------------------- */
+// 3. simple shear by 1% tilt on a triclinic cell, with change_box
+
+TEST(FiberAffine, SimpleShearChangeBox)
+{
+  Lammps L(MPI_COMM_SELF);
+  make_box(L, {8, 7, 6}, {0.6, -0.5, 0.8});
+  std::vector<double> intended;
+  const auto fibers = add_fibers(L, 30, 12, &intended);
+  const auto u0 = unwrapped(L);
+  ASSERT_LT(max_abs_diff(u0, intended), 1e-12);
+  L.cmd("fix aff all fiber/affine");
+  L.run0();
+  const Box b0 = box_of(L);
+  L.cmd(fmt::format("change_box all xy delta {:.17g} remap", 0.01 * b0.h[1]));
+  L.run0();
+  const Box b1 = box_of(L);
+  const Mat3 A = strain(b0, b1);
+  EXPECT_NEAR(A[0][1], 0.01, 1e-15);    // A = I + 0.01 e_x e_y^T
+  const AffineErrors e = affine_errors(fibers, u0, unwrapped(L), A, b0.lo, b1.lo);
+  report("shear 1% (change_box)", e);
+  EXPECT_LT(e.centre, 1e-12);
+  EXPECT_LT(e.direction, 1e-12);
+  EXPECT_LT(e.shape, 1e-12);
+  EXPECT_LT(e.angle, 1e-12);
+  EXPECT_LT(e.rotation, 1e-12);
+  // the test sees a rotation: directions did change by O(1e-3)
+  double turned = 0.0;
+  for (const auto &f : fibers) {
+    const Vec3 a = endvec(u0, f), b = endvec(unwrapped(L), f);
+    turned = std::max(turned, norm({a[0] / norm(a) - b[0] / norm(b), a[1] / norm(a) - b[1] / norm(b),
+                                    a[2] / norm(a) - b[2] / norm(b)}));
+  }
+  EXPECT_GT(turned, 1e-3);
+}
+
+// fix deform xy from 0.45 to 0.55 xprd with flip yes: the tilt flips to
+// about -0.45 xprd mid-run; the physical strain is still xy + 0.1 xprd
+TEST(FiberAffine, SimpleShearFixDeformWithFlip)
+{
+  Lammps L(MPI_COMM_SELF);
+  make_box(L, {8, 7, 6}, {0.0, 0.0, 0.45 * 8});
+  const auto fibers = add_fibers(L, 30, 13);
+  const auto u0 = unwrapped(L);
+  L.cmds({"fix aff all fiber/affine", "fix nve all nve", "velocity all set 0 0 0"});
+  L.run0();
+  const Box b0 = box_of(L);
+  L.cmds({fmt::format("fix def all deform 1 xy final {:.17g} remap x flip yes", 0.55 * 8),
+          "run 100 post no", "unfix def", "run 0 post no"});
+  Box b1 = box_of(L);
+  EXPECT_LT(b1.h[5], 0.0) << "the tilt did not flip";
+  EXPECT_NEAR(b1.h[5], 0.55 * 8 - 8, 1e-12);
+  EXPECT_GE(fix_scalar(L, "aff"), 100.0);
+  Box phys = b1;
+  phys.h[5] += phys.h[0];    // undo the flip: same lattice, physical tilt
+  const Mat3 A = strain(b0, phys);
+  EXPECT_NEAR(A[0][1], 0.1 * 8 / 7, 1e-14);
+  const AffineErrors e = affine_errors(fibers, u0, unwrapped(L), A, b0.lo, b1.lo);
+  report("shear with flip (fix deform, 100 steps)", e);
+  EXPECT_LT(e.centre, 1e-10);
+  EXPECT_LT(e.direction, 1e-10);
+  EXPECT_LT(e.shape, 1e-10);
+  EXPECT_LT(e.angle, 1e-10);
+  EXPECT_LT(e.rotation, 1e-10);
+}
+
+/* ---------------------------------------------------------------------- */
+// 4. mode fixed: the fibers stay exactly where they were; fix_modify switches
+
+TEST(FiberAffine, ModeFixedAndFixModify)
+{
+  Lammps L(MPI_COMM_SELF);
+  make_box(L, {8, 7, 6}, {0.6, -0.5, 0.8});
+  const auto fibers = add_fibers(L, 30, 14);
+  const auto u0 = unwrapped(L);
+  L.cmd("fix aff all fiber/affine mode fixed");
+  L.run0();
+  L.cmd("change_box all x scale 1.03 y scale 1.03 z scale 1.03 remap");
+  L.run0();
+  EXPECT_EQ(fix_scalar(L, "aff"), 1.0);
+  const auto u1 = unwrapped(L);
+  const double d1 = max_abs_diff(u1, u0);
+  // and with a tilt change too
+  L.cmd("change_box all xy delta 0.3 yz delta -0.2 remap");
+  L.cmd("minimize 0 0 0 0");
+  const auto u2 = unwrapped(L);
+  const double d2 = max_abs_diff(u2, u0);
+  if (me() == 0) std::printf("  mode fixed: max |u - u0| = %.3g (scale), %.3g (tilt)\n", d1, d2);
+  EXPECT_LT(d1, 1e-12);
+  EXPECT_LT(d2, 1e-12);
+
+  // back to affine: the next change moves the centres again
+  L.cmd("fix_modify aff mode affine");
+  const Box b0 = box_of(L);
+  L.cmd("change_box all x scale 0.98 remap");
+  L.run0();
+  const Box b1 = box_of(L);
+  const AffineErrors e = affine_errors(fibers, u2, unwrapped(L), strain(b0, b1), b0.lo, b1.lo);
+  EXPECT_LT(e.centre, 1e-12);
+  EXPECT_LT(e.rotation, 1e-12);
+  EXPECT_GT(max_abs_diff(unwrapped(L), u2), 1e-3);
+  EXPECT_EQ(fix_scalar(L, "aff"), 3.0);
+}
+
+/* ---------------------------------------------------------------------- */
+// 6. change_box in steps between run 0 / minimize 0 versus fix deform during
+// a run, same total strain (compression + shear, linear in time: both paths
+// go along the same straight line of cells, so the rotations agree)
+
+namespace {
+
+struct Final {
+  std::vector<double> u;
+  Box box;
+};
+
+Final strain_path(bool deform)
+{
+  Lammps L(MPI_COMM_SELF);
+  make_box(L, {8, 7, 6}, {0.6, -0.5, 0.8});
+  add_fibers(L, 30, 15);
+  L.cmds({"fix aff all fiber/affine", "fix nve all nve", "velocity all set 0 0 0",
+          "min_style fire"});
+  L.run0();
+  // final cell: x 8 -> 7.8, y 7 -> 7.1, z 6 -> 5.9 (about the centre),
+  // xy 0.8 -> 0.87, yz 0.6 -> 0.55
+  const double lx = 7.8, ly = 7.1, lz = 5.9, xy = 0.87, yz = 0.55;
+  auto range = [](double l, double l0) { return fmt::format("{:.17g} {:.17g}", 0.5 * (l0 - l), 0.5 * (l0 + l)); };
+  if (deform) {
+    L.cmds({fmt::format("fix def all deform 1 x final {} y final {} z final {} xy final {:.17g} "
+                        "yz final {:.17g} remap x",
+                        range(lx, 8), range(ly, 7), range(lz, 6), xy, yz),
+            "run 40 post no", "unfix def", "run 0 post no"});
+  } else {
+    const int nstep = 5;
+    for (int k = 1; k <= nstep; k++) {
+      const double t = (double) k / nstep;
+      L.cmd(fmt::format("change_box all x final {} y final {} z final {} xy final {:.17g} "
+                        "yz final {:.17g} remap",
+                        range(8 + t * (lx - 8), 8), range(7 + t * (ly - 7), 7),
+                        range(6 + t * (lz - 6), 6), 0.8 + t * (xy - 0.8), 0.6 + t * (yz - 0.6)));
+      L.cmd(k % 2 ? "run 0 post no" : "minimize 0 0 0 0");
+    }
+  }
+  return {unwrapped(L), box_of(L)};
+}
+
+}    // namespace
+
+TEST(FiberAffine, ChangeBoxStepsSameAsFixDeform)
+{
+  const Final a = strain_path(false), b = strain_path(true);
+  for (int k = 0; k < 6; k++) EXPECT_NEAR(a.box.h[k], b.box.h[k], 1e-12);
+  const double d = max_abs_diff(a.u, b.u);
+  if (me() == 0) std::printf("  change_box (5 steps) vs fix deform (40 steps): max |du| = %.3g\n", d);
+  EXPECT_LT(d, 1e-10);
+}
+
+/* ---------------------------------------------------------------------- */
+// 8. bad input
+
+TEST(FiberAffineErrors, BadInput)
+{
+  {
+    Lammps L(MPI_COMM_SELF);
+    fiber_box(L, {0, 0, 0}, {5, 5, 5}, "p p p", "atomic");
+    EXPECT_THAT(L.error_of("fix aff all fiber/affine"), HasSubstr("molecule IDs"));
+  }
+  Lammps L(MPI_COMM_SELF);
+  make_box(L, {8, 7, 6}, {0, 0, 0});
+  add_fibers(L, 3, 16);    // fiber 1: atoms 1-4
+  EXPECT_THAT(L.error_of("fix aff all fiber/affine bogus 1"),
+              HasSubstr("unknown keyword bogus"));
+  EXPECT_THAT(L.error_of("fix aff all fiber/affine mode sideways"),
+              HasSubstr("mode sideways is not affine or fixed"));
+  EXPECT_THAT(L.error_of("fix aff all fiber/affine mode"), HasSubstr("mode needs a value"));
+  L.cmd("fix aff all fiber/affine");
+  EXPECT_THAT(L.error_of("fix_modify aff mode frozen"),
+              HasSubstr("mode frozen is not affine or fixed"));
+  L.cmd("unfix aff");
+  // a group with only part of fiber 1
+  L.cmd("group part id 1:3");
+  L.cmd("fix aff part fiber/affine");
+  EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("fiber (molecule) 1 is only partly in group part"));
+  L.cmd("unfix aff");
+  // an atom without a molecule ID in the group
+  L.cmd("create_atoms 1 single 1.0 1.0 1.0 units box");
+  L.cmd("fix aff all fiber/affine");
+  EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("atoms without a molecule ID"));
+}
