@@ -589,3 +589,34 @@ TEST(PairFiberHertzErrorsStyle, AtomStyleAtomicAndNoBondStyle)
     EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("needs a bond style"));
   }
 }
+
+/* ---------------------------------------------------------------------- */
+// Mixing: types 1 (D = 0.4, k_n = 100) and 2 (D = 0.8, k_n = 400) with only
+// the II coefficients given. D_12 follows pair_modify mix (arithmetic 0.6,
+// geometric sqrt(0.32)), k_12 = sqrt(100 * 400) = 200 always. Crossed
+// single-segment fibers of type 1 and 2 at distance 0.5; 1e-12 relative.
+TEST(PairFiberHertz, MixingRules)
+{
+  for (const char *rule : {"arithmetic", "geometric"}) {
+    Lammps L(MPI_COMM_SELF);
+    L.cmds({"units lj", "atom_style angle", "atom_modify map array", "boundary f f f",
+            "region box block -5 5 -5 5 -5 5",
+            "create_box 2 box bond/types 1 angle/types 1 extra/bond/per/atom 2 "
+            "extra/angle/per/atom 3 extra/special/per/atom 6",
+            "mass * 1.0", "bond_style zero", "bond_coeff 1 1.0", "angle_style zero",
+            "angle_coeff 1", "special_bonds lj 1 1 1", "pair_style fiber/hertz segmax 2.5",
+            std::string("pair_modify mix ") + rule, "pair_coeff 1 1 0.4 100",
+            "pair_coeff 2 2 0.8 400", "compute p all pair fiber/hertz",
+            "thermo_style custom step pe evdwl c_p[1]", "thermo_modify norm no"});
+    add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
+    add_fiber(L, {{0, -1, 0.5}, {0, 1, 0.5}}, 2);
+    L.cmd("set atom 3*4 type 2");
+    const Eval r = evaluate(L);
+    const double D = std::string(rule) == "arithmetic" ? 0.6 : std::sqrt(0.32);
+    const double delta = D - 0.5, F = 200.0 * std::pow(delta, 1.5);
+    EXPECT_EQ(r.ncontact, 1.0) << rule;
+    EXPECT_NEAR(r.e, 0.4 * F * delta, 1e-12 * F * delta) << rule;
+    EXPECT_NEAR(r.f[3 * 2 + 2], 0.5 * F, 1e-12 * F) << rule;
+    EXPECT_NEAR(r.f[3 * 0 + 2], -0.5 * F, 1e-12 * F) << rule;
+  }
+}
