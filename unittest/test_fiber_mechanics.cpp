@@ -19,9 +19,9 @@ class CantileverTest : public ::testing::TestWithParam<int> {};
 
 // Clamp the first segment (nodes 0 and 1: fix setforce 0 0 0), push the tip
 // sideways with F (fix addforce, its energy -F.x included for the
-// minimizer), relax with FIRE to a force norm of 1e-14 (CG's line search
-// stalls on these energies of ~1e-10, which change by less than their
-// rounding near the minimum). Exact discrete result in the linear regime:
+// minimizer), relax with FIRE to a force norm of 1e-14 (CG's line searches
+// treat energy changes below LAMMPS's absolute EMACH = 1e-8 as zero, and the
+// energies here are ~1e-10: CG stops after a few iterations). Exact discrete result in the linear regime:
 // deflection = F L^3/(3 kappa), kappa = K_B l0/((1-1/N)(1-1/(2N))).
 // Stiffnesses from a solid cylinder: K_S = E_F pi D^2 l0/4 and
 // K_S/K_B = 16 (l0/D)^2, so kappa -> E_F I (I = pi D^4/64) as N grows.

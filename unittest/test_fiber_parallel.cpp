@@ -23,8 +23,9 @@ struct Result {
 // random fibers, many of them crossing the periodic boundaries, with
 // straight and strongly bent angles, spread over the whole box so that both
 // ranks own atoms and bonds/angles straddle the sub-domain boundary
-void build(Lammps &L)
+void build(Lammps &L, bool newton_bond = true)
 {
+  if (!newton_bond) L.cmd("newton on off");
   fiber_box(L, {0, 0, 0}, {8, 7, 6}, "p p p");
   fiber_styles(L, 50.0, 1.0, 3.0);
   std::mt19937 rng(99);
@@ -117,6 +118,19 @@ TEST(FiberParallel, SameAsSerial)
   const Result r2 = evaluate(ref), p2 = evaluate(par);
   EXPECT_NEAR(r2.pe, p2.pe, 1e-9 * std::fabs(r2.pe));
   EXPECT_LT(max_abs_diff(r2.f, p2.f), 1e-8);
+}
+
+// newton_bond off: every rank computes the bonds and angles of its atoms
+// itself (the "newton_bond || i < nlocal" branches of compute())
+TEST(FiberParallel, NewtonBondOff)
+{
+  Lammps ref(MPI_COMM_SELF);
+  build(ref);
+  Lammps par(MPI_COMM_WORLD);
+  build(par, false);
+  EXPECT_EQ(par.lmp->force->newton_bond, 0);
+  expect_same(evaluate(ref), evaluate(par),
+              fmt::format("newton_bond off, {} rank(s) vs serial", nprocs()).c_str());
 }
 
 TEST(FiberParallel, RestartAndDataFiles)
