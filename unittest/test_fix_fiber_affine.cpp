@@ -413,3 +413,81 @@ TEST(FiberAffineErrors, BadInput)
   L.cmd("fix aff all fiber/affine");
   EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("atoms without a molecule ID"));
 }
+
+/* ---------------------------------------------------------------------- */
+// 3b. tilt flips of xy and of yz (which drags xz by xy), with fix deform
+// defined before or after fix fiber/affine (the order in which the two
+// fixes see the flip at pre_exchange)
+
+TEST(FiberAffine, FlipsInAnyOrder)
+{
+  struct Case {
+    int tilt;           // index into h: 3 = yz, 5 = xy
+    bool deform_first;
+  };
+  for (const Case c : {Case{5, false}, Case{5, true}, Case{3, false}, Case{3, true}}) {
+    Lammps L(MPI_COMM_SELF);
+    const char *name = c.tilt == 5 ? "xy" : "yz";
+    const double len = c.tilt == 5 ? 8.0 : 7.0;
+    if (c.tilt == 5)
+      make_box(L, {8, 7, 6}, {0.3, -0.5, 0.45 * len});
+    else
+      make_box(L, {8, 7, 6}, {0.45 * len, -0.5, 0.8});
+    const auto fibers = add_fibers(L, 25, 17);
+    const auto u0 = unwrapped(L);
+    const std::string def =
+        fmt::format("fix def all deform 1 {} delta {:.17g} remap x flip yes", name, 0.1 * len);
+    if (c.deform_first) L.cmd(def);
+    L.cmds({"fix aff all fiber/affine", "fix nve all nve", "velocity all set 0 0 0"});
+    if (!c.deform_first) L.cmd(def);
+    const Box b0 = box_of(L);
+    L.cmds({"run 60 post no", "unfix def", "run 0 post no"});
+    const Box b1 = box_of(L);
+    Box phys = b0;
+    phys.h[c.tilt] += 0.1 * len;
+    EXPECT_GT(std::fabs(b1.h[c.tilt] - phys.h[c.tilt]), 0.5 * len)
+        << name << ": the tilt did not flip";
+    const AffineErrors e = affine_errors(fibers, u0, unwrapped(L), strain(b0, phys), b0.lo, b1.lo);
+    const std::string what = fmt::format("{} flip, fix deform {} fiber/affine", name,
+                                         c.deform_first ? "before" : "after");
+    report(what.c_str(), e);
+    EXPECT_LT(e.centre, 1e-10) << what;
+    EXPECT_LT(e.direction, 1e-10) << what;
+    EXPECT_LT(e.shape, 1e-10) << what;
+    EXPECT_LT(e.angle, 1e-10) << what;
+    EXPECT_LT(e.rotation, 1e-10) << what;
+  }
+}
+
+// the fix takes the cell of its first setup as the reference (as after
+// read_restart): a box change before that is not corrected
+TEST(FiberAffine, FirstSetupIsReference)
+{
+  Lammps L(MPI_COMM_SELF);
+  make_box(L, {8, 7, 6}, {0, 0, 0});
+  add_fibers(L, 5, 18);
+  L.cmd("fix aff all fiber/affine");
+  L.cmd("change_box all x scale 0.9 remap");
+  L.run0();
+  EXPECT_EQ(fix_scalar(L, "aff"), 0.0);
+}
+
+/* KNOWN LIMITATION (reported, not fixed here: src/FIBERFRIC is not ours to
+   edit). rotation_between uses the Rodrigues form R = I + K + K^2/(1 + c),
+   and 1 + c is computed as 1 + dot(a-hat, b-hat): for nearly antiparallel
+   directions (1 + c > 1e-12, below which the half-turn branch is used) the
+   cancellation costs ~eps_mach/(1 + c): at an angle pi - 1e-5 the result is
+   off orthogonality / the target by 3e-7 (measured); below the switch the
+   half turn misses b-hat by the remaining angle, up to sqrt(2e-12) = 1.4e-6
+   (1e-6 measured at pi - 1e-6). The fix only rotates
+   by the small angle of one strain step, so fiber/affine is not affected.
+   A remedy: 1 + c = |a-hat + b-hat|^2 / 2, or the quaternion of the
+   half-way vector (a-hat + b-hat). Enable when the kernel is fixed. */
+TEST(FiberAffineKernels, DISABLED_RotationBetweenNearlyAntiparallelAccurate)
+{
+  const double ex[3] = {1, 0, 0};
+  for (double eps : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7}) {
+    const double b[3] = {-1.0, eps, 0.0};
+    EXPECT_LT(rotation_error(ex, b), 1e-13) << "eps " << eps;
+  }
+}
