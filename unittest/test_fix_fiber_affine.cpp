@@ -460,7 +460,8 @@ TEST(FiberAffine, FlipsInAnyOrder)
 }
 
 // the fix takes the cell of its first setup as the reference (as after
-// read_restart): a box change before that is not corrected
+// read_restart): a box change before that is not corrected (current
+// behaviour, documented; see the DISABLED test below)
 TEST(FiberAffine, FirstSetupIsReference)
 {
   Lammps L(MPI_COMM_SELF);
@@ -490,4 +491,29 @@ TEST(FiberAffineKernels, DISABLED_RotationBetweenNearlyAntiparallelAccurate)
     const double b[3] = {-1.0, eps, 0.0};
     EXPECT_LT(rotation_error(ex, b), 1e-13) << "eps " << eps;
   }
+}
+
+/* PITFALL (reported, not fixed here: src/FIBERFRIC is not ours to edit).
+   The reference cell is taken at the first setup, not when the fix is
+   defined, so "fix ... fiber/affine" followed directly by "change_box ...
+   remap" and "minimize" (the natural first step of the compression loop)
+   strains the fibers by the remap without any correction and without a
+   warning (f_ID stays 0). Recording domain->h and boxlo in the constructor
+   (the box exists when a fix is defined; after read_restart it is the
+   restart's cell) would correct that first step. Enable when changed. */
+TEST(FiberAffine, DISABLED_BoxChangeBeforeFirstRunIsCorrected)
+{
+  Lammps L(MPI_COMM_SELF);
+  make_box(L, {8, 7, 6}, {0, 0, 0});
+  const auto fibers = add_fibers(L, 10, 19);
+  const auto u0 = unwrapped(L);
+  L.cmd("fix aff all fiber/affine");
+  const Box b0 = box_of(L);
+  L.cmd("change_box all x scale 0.9 remap");
+  L.cmd("minimize 0 0 0 0");
+  const Box b1 = box_of(L);
+  EXPECT_EQ(fix_scalar(L, "aff"), 1.0);
+  const AffineErrors e = affine_errors(fibers, u0, unwrapped(L), strain(b0, b1), b0.lo, b1.lo);
+  EXPECT_LT(e.shape, 1e-12);
+  EXPECT_LT(e.rotation, 1e-12);
 }
