@@ -33,6 +33,8 @@ fiberfric_gtest(test_fiber_plugin)
 fiberfric_gtest(test_pair_fiber_hertz_geometry)
 fiberfric_gtest(test_pair_fiber_hertz)
 fiberfric_gtest(test_pair_fiber_hertz_mpi)
+fiberfric_gtest(test_pair_fiber_friction)
+fiberfric_gtest(test_pair_fiber_friction_parallel)
 fiberfric_gtest(test_fix_fiber_affine)
 fiberfric_gtest(test_fix_fiber_affine_mpi)
 fiberfric_gtest(test_compute_fiber_stats)
@@ -52,6 +54,10 @@ add_test(NAME mpi4.test_pair_fiber_hertz_mpi
                  $<TARGET_FILE:test_pair_fiber_hertz_mpi>)
 set_tests_properties(mpi2.test_pair_fiber_hertz_mpi mpi4.test_pair_fiber_hertz_mpi PROPERTIES
                      TIMEOUT 120 PROCESSORS 2 LABELS mpi)
+add_test(NAME mpi2.test_pair_fiber_friction_parallel
+         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_pair_fiber_friction_parallel>)
+set_tests_properties(mpi2.test_pair_fiber_friction_parallel PROPERTIES TIMEOUT 120 PROCESSORS 2
+                     LABELS mpi)
 
 # fix fiber/affine: same final coordinates on 2 ranks as serially
 add_test(NAME mpi2.test_fix_fiber_affine_mpi

@@ -1,0 +1,547 @@
+/* ----------------------------------------------------------------------
+   FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
+   This software is distributed under the GNU General Public License.
+
+   pair_style fiber/hertz/history (static Coulomb friction springs kept in
+   fix neigh/history), serial LAMMPS instance:
+     - threshold: a short fiber loaded with F_n onto a fixed fiber sticks
+       for T = 0.9 gamma_S F_n (displacement T/k_t) and slides for
+       T = 1.1 gamma_S F_n, gamma_S in {0.1, 0.5, 0.8}, 90 and 45 degrees
+     - stick-slip: quasi-static pull, saw-tooth peaks = gamma_S F_n (1%)
+     - objectivity: rigid rotations up to 90 degrees and translations give
+       no tangential force (frictionless forces), a loaded spring keeps
+       its energy
+     - history survives neighbor rebuilds (every step vs never)
+     - Coulomb bound |F_t| <= gamma_S F_n for every spring after every force
+       evaluation of a dense sheared assembly (recomputed independently from
+       the history in fix neigh/history)
+     - gamma_S = 0 reproduces fiber/hertz bit for bit
+     - bad input errors
+   The minimizer is always min_style fire (no line search: every force
+   evaluation is at an accepted point, so the history is well defined).
+------------------------------------------------------------------------- */
+
+#include "lammps_fixture.h"
+
+#include "domain.h"
+#include "min.h"
+#include "update.h"
+#include "fiber_geometry.h"
+#include "fix_external.h"
+#include "fix_neigh_history.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair_fiber_hertz_history.h"
+
+using namespace FiberTest;
+using ::testing::HasSubstr;
+
+namespace {
+
+/* test-only view of the pair style's protected state (same layout) */
+struct PairPeek : public LAMMPS_NS::PairFiberHertzHistory {
+  using PairFiberHertzHistory::diam;
+  using PairFiberHertzHistory::fix_history;
+  using PairFiberHertzHistory::kn;
+  using PairFiberHertzHistory::kt;
+  using PairFiberHertzHistory::mu;
+  using PairFiberHertzHistory::partner;
+  using PairFiberHertzHistory::partner_tag;
+  using PairFiberHertzHistory::slot_index;
+};
+
+/* box, zero bond/angle styles (bond equilibrium 1), special_bonds lj 1 1 1,
+   pair style and coefficients, compute P = pair diagnostics */
+void friction_setup(Lammps &L, const Vec3 &lo, const Vec3 &hi, const std::string &periodicity,
+                    const std::string &pair_style, const std::string &coeff, bool elastic = false)
+{
+  fiber_box(L, lo, hi, periodicity);
+  if (elastic)
+    fiber_styles(L, 200.0, 1.0, 1.0);
+  else
+    L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1"});
+  L.cmds({"special_bonds lj 1 1 1", "pair_style " + pair_style, "pair_coeff 1 1 " + coeff});
+  const std::string style = pair_style.substr(0, pair_style.find(' '));
+  if (style == "fiber/hertz/history") {
+    L.cmd("compute P all pair fiber/hertz/history");
+    L.cmd("thermo_style custom step pe evdwl press pxx pyy pzz pxy pxz pyz c_P[1] c_P[2] c_P[3] "
+          "c_P[4] c_P[5]");
+  } else {
+    L.cmd("compute P all pair fiber/hertz");
+    L.cmd("thermo_style custom step pe evdwl press pxx pyy pzz pxy pxz pyz c_P[1]");
+  }
+  L.cmds({"thermo_modify norm no", "min_style fire"});
+}
+
+/* element k (1-based) of the global vector of compute P */
+double cP(Lammps &L, int k)
+{
+  auto *v = (double *) lammps_extract_compute(L.lmp, (char *) "P", LMP_STYLE_GLOBAL,
+                                              LMP_TYPE_VECTOR);
+  return v ? v[k - 1] : -1.0;
+}
+
+Vec3 com(const std::vector<double> &x, int first, int n)
+{
+  Vec3 s = {0, 0, 0};
+  for (int i = first - 1; i < first - 1 + n; i++)
+    for (int d = 0; d < 3; d++) s[d] += x[3 * i + d] / n;
+  return s;
+}
+
+/* Threshold scene: fixed fiber A along x (3 segments of length 2, atoms
+   1-4, contact in the middle of its middle segment), fiber B of one segment
+   of length 1 (atoms 5-6) crossing it at angle theta in the xy plane, with
+   its centre above the origin at the Hertz equilibrium height for F_n.
+   fix addforce puts half of the load (T along x, -F_n along z) on each of
+   B's two atoms. Returns the displacement of B's centre along x. */
+struct Scene {
+  double D = 1.0, kn = 100.0;
+  double kt() const { return kn * std::sqrt(0.01 * D); }    // documented default
+  double height(double fn) const { return D - std::pow(fn / kn, 2.0 / 3.0); }
+};
+
+void threshold_scene(Lammps &L, const Scene &S, double gamma, double theta_deg, double fn)
+{
+  friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f", "fiber/hertz/history segmax 2.5",
+                 fmt::format("{} {} {}", S.D, S.kn, gamma));
+  add_fiber(L, {{-3, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {3, 0, 0}}, 1);
+  const double th = theta_deg * M_PI / 180.0, h = S.height(fn);
+  const Vec3 e = {0.5 * std::cos(th), 0.5 * std::sin(th), 0.0};
+  add_fiber(L, {{-e[0], -e[1], h}, {e[0], e[1], h}}, 2);
+  L.cmds({"group A molecule 1", "group B molecule 2", "fix fixA A setforce 0.0 0.0 0.0"});
+}
+
+/* pull with T along x under F_n; minimizes in chunks of chunk iterations
+   until the displacement of B exceeds umax or maxchunk chunks are done */
+double pull(Lammps &L, double T, double fn, int chunk, int maxchunk, double umax)
+{
+  const std::vector<double> x0 = L.gather3("x");
+  L.cmd(fmt::format("fix load B addforce {:.17g} 0.0 {:.17g}", 0.5 * T, -0.5 * fn));
+  double u = 0.0;
+  for (int k = 0; k < maxchunk && u <= umax; k++) {
+    L.cmd(fmt::format("minimize 0.0 1.0e-10 {} {}", chunk, 2 * chunk));
+    u = com(L.gather3("x"), 5, 2)[0] - com(x0, 5, 2)[0];
+  }
+  return u;
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+// Threshold. F_n = 1, k_n = 100, D = 1: k_t = k_n sqrt(0.01 D) = 10.
+// Sticking (T = 0.9 gamma F_n): at rest the spring carries T, so the
+// displacement is T/k_t; the minimizer stops at |F| < 1e-10, i.e. the
+// displacement is T/k_t to 1e-10/k_t, and we allow 1e-6 T/k_t (the anchor
+// is a material point, so no other geometric effect enters). The spring
+// must still hold (c_P[2] = 1) and never have broken (c_P[4] = 0).
+// Sliding (T = 1.1 gamma F_n): there is no kinetic friction, so B slides on
+// until the iteration limit: displacement > 20 T/k_t, with breaks counted.
+TEST(PairFiberFriction, Threshold)
+{
+  const Scene S;
+  const double fn = 1.0;
+  for (double gamma : {0.1, 0.5, 0.8})
+    for (double theta : {90.0, 45.0}) {
+      for (double ratio : {0.9, 1.1}) {
+        Lammps L(MPI_COMM_SELF);
+        threshold_scene(L, S, gamma, theta, fn);
+        const double T = ratio * gamma * fn;
+        const double u = ratio < 1.0 ? pull(L, T, fn, 20000, 1, 1e30)
+                                     : pull(L, T, fn, 200, 50, 10.0 * T / S.kt());
+        const std::string what =
+            fmt::format("gamma {} theta {} T/(gamma F_n) {}: u = {:.10g}, T/k_t = {:.10g}", gamma,
+                        theta, ratio, u, T / S.kt());
+        std::printf("[ threshold ] %s, breaks %g\n", what.c_str(), cP(L, 4));
+        if (ratio < 1.0) {
+          EXPECT_NEAR(u, T / S.kt(), 1e-6 * T / S.kt()) << what;
+          EXPECT_EQ(cP(L, 2), 1.0) << what;
+          EXPECT_EQ(cP(L, 4), 0.0) << what;
+        } else {
+          EXPECT_GT(u, 10.0 * T / S.kt()) << what;
+          EXPECT_GT(cP(L, 4), 0.0) << what;
+        }
+      }
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+// An explicit k_t replaces the default: the sticking displacement is
+// T/k_t with k_t = 25 (tolerance as in Threshold).
+TEST(PairFiberFriction, ExplicitKt)
+{
+  Lammps L(MPI_COMM_SELF);
+  Scene S;
+  friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f", "fiber/hertz/history segmax 2.5",
+                 fmt::format("{} {} 0.5 25.0", S.D, S.kn));
+  add_fiber(L, {{-3, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {3, 0, 0}}, 1);
+  add_fiber(L, {{0, -0.5, S.height(1.0)}, {0, 0.5, S.height(1.0)}}, 2);
+  L.cmds({"group A molecule 1", "group B molecule 2", "fix fixA A setforce 0.0 0.0 0.0"});
+  const double T = 0.4, u = pull(L, T, 1.0, 20000, 1, 1e30);
+  EXPECT_NEAR(u, T / 25.0, 1e-6 * T / 25.0);
+  EXPECT_EQ(cP(L, 4), 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+// Stick-slip. B's x and y are prescribed (fix setforce 0 0 NULL, moved by
+// displace_atoms in increments du = 2e-4), its z is free under F_n = 1
+// (fix addforce) and relaxed by fire after every increment. The tangential
+// force on B is the x-force fix setforce removed (its global vector). A
+// spring's force grows by k_t du = 2e-3 = 0.4% of gamma_S F_n per
+// increment and breaks at the first increment where it would exceed
+// gamma_S F_n, so each peak is in [gamma_S F_n - k_t du, gamma_S F_n]:
+// we require [0.99, 1.0 + 1e-9] gamma_S F_n, at least 3 teeth, the force
+// back to < k_t du after each break, and c_P[4] counting the teeth.
+TEST(PairFiberFriction, StickSlipSawTooth)
+{
+  for (double gamma : {0.5, 0.8}) {
+    Lammps L(MPI_COMM_SELF);
+    Scene S;
+    const double fn = 1.0, du = 2e-4, ktdu = S.kt() * du;
+    threshold_scene(L, S, gamma, 90.0, fn);
+    L.cmds({fmt::format("fix load B addforce 0.0 0.0 {:.17g}", -0.5 * fn),
+            "fix hold B setforce 0.0 0.0 NULL"});
+    L.cmd("minimize 0.0 1.0e-10 1000 2000");
+    const int nstep = (int) std::ceil(3.5 * gamma * fn / ktdu);
+    std::vector<double> ft, breaks;
+    for (int k = 0; k < nstep; k++) {
+      L.cmd(fmt::format("displace_atoms B move {:.17g} 0.0 0.0 units box", du));
+      L.cmd("minimize 0.0 1.0e-10 1000 2000");
+      auto *v = (double *) lammps_extract_fix(L.lmp, (char *) "hold", LMP_STYLE_GLOBAL,
+                                              LMP_TYPE_VECTOR, 0, 0);
+      ASSERT_NE(v, nullptr);
+      ft.push_back(-*v);
+      lammps_free(v);
+      breaks.push_back(cP(L, 4));
+    }
+    std::vector<double> peaks;
+    for (int k = 1; k < nstep; k++)
+      if (breaks[k] > breaks[k - 1]) {
+        peaks.push_back(ft[k - 1]);
+        EXPECT_LT(std::fabs(ft[k]), ktdu) << "force after break " << k;
+      }
+    std::printf("[ stick-slip ] gamma %g: %zu teeth, peaks/(gamma F_n):", gamma, peaks.size());
+    for (double p : peaks) std::printf(" %.6f", p / (gamma * fn));
+    std::printf("\n");
+    EXPECT_GE(peaks.size(), 3u);
+    EXPECT_EQ(breaks.back(), (double) peaks.size());
+    for (double p : peaks) {
+      EXPECT_GE(p, 0.99 * gamma * fn);
+      EXPECT_LE(p, (1.0 + 1e-9) * gamma * fn);
+    }
+    for (double f : ft) EXPECT_LE(f, (1.0 + 1e-9) * gamma * fn);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+// Objectivity. Three touching fibers (two crossings, at 90 and about 60
+// degrees) with gamma_S = 0.8, the same commands on fiber/hertz. Springs
+// form at run 0; rigid rotations (10 steps of 9 degrees about a tilted axis,
+// one of 90 degrees about another) and translations then keep every spring
+// (c_P[2] = c_P[1] = 2, no break), store no energy (c_P[5] < 1e-24: the
+// anchors' separation stays along the normal up to roundoff, |F_t| ~
+// k_t 1e-16) and give the frictionless forces to 1e-12 of the largest.
+// Then a spring loaded by a tangential shift keeps its energy to 1e-10
+// relative through rotations totalling 90 degrees.
+namespace {
+void objectivity_scene(Lammps &L, const std::string &style, const std::string &coeff)
+{
+  friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f", style + " segmax 1.5", coeff);
+  add_fiber(L, {{-1.3, 0, 0}, {-0.3, 0, 0}, {0.7, 0, 0}}, 1);
+  add_fiber(L, {{0.2, -0.6, 0.9}, {0.2, 0.4, 0.9}, {0.25, 1.3, 0.9}}, 2);
+  add_fiber(L, {{-1.1, -0.3, -0.92}, {-0.6, 0.56, -0.92}}, 3);
+}
+}    // namespace
+
+TEST(PairFiberFriction, Objectivity)
+{
+  Lammps F(MPI_COMM_SELF), H(MPI_COMM_SELF);
+  objectivity_scene(F, "fiber/hertz/history", "1.0 100.0 0.8");
+  objectivity_scene(H, "fiber/hertz", "1.0 100.0");
+  std::vector<std::string> moves;
+  for (int k = 0; k < 10; k++) {
+    moves.push_back("displace_atoms all rotate 0.3 -0.2 0.1 1 2 3 9 units box");
+    moves.push_back("displace_atoms all move 0.05 -0.03 0.02 units box");
+  }
+  moves.push_back("displace_atoms all rotate 0 0 0 0 1 0 90 units box");
+  moves.push_back("displace_atoms all rotate 0.5 0.5 0 1 0 0 90 units box");
+  F.run0();
+  H.run0();
+  double worst_e = 0.0, worst_f = 0.0;
+  for (const auto &m : moves) {
+    F.cmd(m);
+    H.cmd(m);
+    F.run0();
+    H.run0();
+    ASSERT_EQ(cP(F, 1), 2.0) << m;
+    EXPECT_EQ(cP(F, 2), 2.0) << m;
+    EXPECT_EQ(cP(F, 4), 0.0) << m;
+    EXPECT_LT(cP(F, 5), 1e-24) << m;
+    const auto ff = F.gather3("f"), fh = H.gather3("f");
+    double fmax = 0.0;
+    for (double v : fh) fmax = std::max(fmax, std::fabs(v));
+    EXPECT_LT(max_abs_diff(ff, fh), 1e-12 * fmax) << m;
+    worst_e = std::max(worst_e, cP(F, 5));
+    worst_f = std::max(worst_f, max_abs_diff(ff, fh) / fmax);
+  }
+  std::printf("[ objectivity ] max spring energy %.3g, max |f - f_frictionless|/max|f| %.3g\n",
+              worst_e, worst_f);
+
+  // a loaded spring: shift fiber 2 tangentially (not enough to break)
+  F.cmd("group two molecule 2");
+  F.cmd("displace_atoms two move 0.01 0.0 0.0 units box");
+  F.run0();
+  const double e0 = cP(F, 5);
+  ASSERT_GT(e0, 1e-5);
+  ASSERT_EQ(cP(F, 4), 0.0);
+  for (const char *m : {"displace_atoms all rotate 0.1 0.2 0.3 1 1 0 30 units box",
+                        "displace_atoms all rotate 0.1 0.2 0.3 0 0 1 30 units box",
+                        "displace_atoms all rotate -1 0 0 1 -2 1 30 units box"}) {
+    F.cmd(m);
+    F.run0();
+    EXPECT_EQ(cP(F, 2), 2.0) << m;
+    EXPECT_NEAR(cP(F, 5), e0, 1e-10 * e0) << m;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+// Dense random periodic assembly of elastic fibers (fiber/stretch,
+// fiber/bend), sheared in small steps (change_box xy with remap) and
+// relaxed by fire after each step.
+namespace {
+constexpr double BOX = 6.0;
+void dense_scene(Lammps &L, const std::string &style, const std::string &coeff,
+                 int nfiber = 40)
+{
+  friction_setup(L, {0, 0, 0}, {BOX, BOX, BOX}, "p p p", style, coeff, true);
+  L.cmd("change_box all triclinic");
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int m = 1; m <= nfiber; m++) {
+    const Vec3 start = {BOX * u(rng), BOX * u(rng), BOX * u(rng)};
+    add_fiber(L, random_fiber(rng, start, 4, 1.0, 0.05, 0.3), m);
+  }
+}
+void shear_cycle(Lammps &L, int iter)
+{
+  L.cmd(fmt::format("change_box all xy delta {:.17g} remap units box", 0.02 * BOX));
+  L.cmd(fmt::format("minimize 0.0 1.0e-8 {} {}", iter, 2 * iter));
+}
+
+/* largest distance between the positions in a and b, minimum image */
+double max_image_diff(Lammps &L, const std::vector<double> &a, const std::vector<double> &b)
+{
+  double m = 0.0;
+  for (size_t i = 0; i + 2 < a.size(); i += 3) {
+    double d[3] = {a[i] - b[i], a[i + 1] - b[i + 1], a[i + 2] - b[i + 2]};
+    L.lmp->domain->minimum_image(d[0], d[1], d[2]);
+    m = std::max(m, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+  }
+  return m;
+}
+
+/* independent check of the Coulomb bound on every spring after every force
+   evaluation (fix external pf/callback runs after the pair's compute):
+   recomputes F_n and F_t of each sticking slot from the anchors in fix
+   neigh/history and the current positions */
+struct CoulombCheck {
+  LAMMPS_NS::LAMMPS *lmp;
+  long nevals = 0, nsprings = 0, nviolations = 0, nnocontact = 0;
+  double max_ratio = 0.0;    // max |F_t| / (gamma_S F_n)
+};
+
+void coulomb_callback(void *ptr, LAMMPS_NS::bigint, int nlocal, LAMMPS_NS::tagint *, double **,
+                      double **fext)
+{
+  auto *chk = (CoulombCheck *) ptr;
+  LAMMPS_NS::LAMMPS *lmp = chk->lmp;
+  for (int i = 0; i < nlocal; i++) fext[i][0] = fext[i][1] = fext[i][2] = 0.0;
+  auto *pair = (PairPeek *) lmp->force->pair;
+  LAMMPS_NS::FixNeighHistory *fh = pair->fix_history;
+  LAMMPS_NS::NeighList *list = pair->list;
+  double **x = lmp->atom->x;
+  const LAMMPS_NS::tagint *tag = lmp->atom->tag;
+  const int *type = lmp->atom->type;
+  chk->nevals++;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double *hist = &fh->firstvalue[i][12 * jj];
+      for (int ki = 0; ki < 2; ki++) {
+        if (pair->partner_tag[i][ki] <= tag[i]) continue;
+        for (int kj = 0; kj < 2; kj++) {
+          if (pair->partner_tag[j][kj] <= tag[j]) continue;
+          const double *slot = &hist[3 * pair->slot_index(i, ki, j, kj)];
+          if (slot[0] == 0.0) continue;
+          const int a0 = i, a1 = pair->partner[i][ki], b0 = j, b1 = pair->partner[j][kj];
+          const auto c = FiberGeometry::segment_closest(x[a0], x[a1], x[b0], x[b1]);
+          const int it = type[i], jt = type[j];
+          const double delta = pair->diam[it][jt] - c.dist;
+          if (delta <= 0.0) {
+            chk->nnocontact++;
+            continue;
+          }
+          const double fn = pair->kn[it][jt] * std::pow(delta, 1.5);
+          double sep[3], sn = 0.0, ft2 = 0.0;
+          for (int d = 0; d < 3; d++) {
+            sep[d] = (x[a0][d] + slot[1] * (x[a1][d] - x[a0][d])) -
+                (x[b0][d] + slot[2] * (x[b1][d] - x[b0][d]));
+            sn += sep[d] * c.n[d];
+          }
+          for (int d = 0; d < 3; d++) ft2 += std::pow(pair->kt[it][jt] * (sep[d] - sn * c.n[d]), 2);
+          const double ratio = std::sqrt(ft2) / (pair->mu[it][jt] * fn);
+          chk->nsprings++;
+          chk->max_ratio = std::max(chk->max_ratio, ratio);
+          if (ratio > 1.0 + 1e-12) chk->nviolations++;
+        }
+      }
+    }
+  }
+}
+}    // namespace
+
+// Coulomb bound: 8 shear cycles of 2% strain, 300 fire iterations each,
+// gamma_S = 0.3. Every spring of every evaluation has |F_t| <= gamma_S F_n
+// up to 1e-12 relative (the pair's own test uses the same formula, so only
+// roundoff from the different operation order may differ); no spring is
+// held by a non-touching pair; the check is not vacuous: springs were
+// checked, some carry > 50% of their bound, and springs broke.
+TEST(PairFiberFriction, CoulombBoundDenseShear)
+{
+  Lammps L(MPI_COMM_SELF);
+  dense_scene(L, "fiber/hertz/history", "0.5 100.0 0.3");
+  L.cmd("fix ext all external pf/callback 1 1");
+  CoulombCheck chk{L.lmp};
+  lammps_set_fix_external_callback(L.lmp, (char *) "ext", &coulomb_callback, &chk);
+  for (int c = 0; c < 8; c++) shear_cycle(L, 300);
+  std::printf("[ coulomb ] %ld evaluations, %ld spring checks, max |F_t|/(gamma F_n) = %.15g, "
+              "violations %ld, breaks %g, contacts now %g, springs now %g\n",
+              chk.nevals, chk.nsprings, chk.max_ratio, chk.nviolations, cP(L, 4), cP(L, 1),
+              cP(L, 2));
+  EXPECT_GT(chk.nevals, 100);
+  EXPECT_GT(chk.nsprings, 1000);
+  EXPECT_EQ(chk.nviolations, 0);
+  EXPECT_EQ(chk.nnocontact, 0);
+  EXPECT_LE(chk.max_ratio, 1.0 + 1e-12);
+  EXPECT_GT(chk.max_ratio, 0.5);
+  EXPECT_GT(cP(L, 4), 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+// gamma_S = 0: the history style must do exactly what fiber/hertz does.
+// Same dense assembly, 4 shear cycles with 200 fire iterations: positions,
+// forces, pe and all virial components identical bit for bit (EXPECT_EQ),
+// and no spring ever held.
+TEST(PairFiberFriction, ZeroFrictionBitForBit)
+{
+  Lammps F(MPI_COMM_SELF), H(MPI_COMM_SELF);
+  dense_scene(F, "fiber/hertz/history", "0.5 100.0 0.0");
+  dense_scene(H, "fiber/hertz", "0.5 100.0");
+  for (int c = 0; c < 4; c++) {
+    shear_cycle(F, 200);
+    shear_cycle(H, 200);
+    F.run0();
+    H.run0();
+    EXPECT_EQ(cP(F, 2), 0.0);
+    EXPECT_EQ(cP(F, 1), cP(H, 1));
+    EXPECT_GT(cP(F, 1), 20.0);
+    EXPECT_EQ(F.gather3("x"), H.gather3("x")) << "cycle " << c;
+    EXPECT_EQ(F.gather3("f"), H.gather3("f")) << "cycle " << c;
+    for (const char *k : {"pe", "evdwl", "pxx", "pyy", "pzz", "pxy", "pxz", "pyz"})
+      EXPECT_EQ(F.thermo(k), H.thermo(k)) << k << " cycle " << c;
+  }
+  std::printf("[ gamma0 ] contacts %g, pe %.17g\n", cP(F, 1), F.thermo("pe"));
+}
+
+/* ---------------------------------------------------------------------- */
+// History survives neighbor-list rebuilds: the same shear/minimize sequence
+// (gamma_S = 0.3) with frequent rebuilds (skin 0.02: a rebuild whenever an
+// atom moved 0.01) and with no rebuild inside a minimization (skin 1.5: the
+// lists built at setup stay valid, the atoms move less than half the skin
+// per cycle). minimize always uses "every 1 delay 0 check yes" (LAMMPS
+// overrides neigh_modify), so the skin is what decides; the builds are
+// counted (Neighbor::ncalls). Each cycle is compared right after
+// the shear step (run 0: large unbalanced forces, scale fscale = max |f|)
+// and after the minimization. The neighbor lists list atoms in different
+// orders, so sums differ in the last bits: forces equal to 1e-10 fscale,
+// positions to 1e-10 (box 6), identical spring and break counts.
+TEST(PairFiberFriction, HistorySurvivesRebuilds)
+{
+  Lammps A(MPI_COMM_SELF), B(MPI_COMM_SELF);
+  dense_scene(A, "fiber/hertz/history", "0.5 100.0 0.3");
+  dense_scene(B, "fiber/hertz/history", "0.5 100.0 0.3");
+  A.cmd("neighbor 0.02 bin");
+  B.cmd("neighbor 1.5 bin");
+  long na = 0, nb = 0;
+  double worst = 0.0;
+  for (int c = 0; c < 5; c++) {
+    for (Lammps *L : {&A, &B})
+      L->cmd(fmt::format("change_box all xy delta {:.17g} remap units box", 0.02 * BOX));
+    A.run0();
+    B.run0();
+    auto fa = A.gather3("f"), fb = B.gather3("f");
+    double fscale = 0.0;
+    for (double v : fa) fscale = std::max(fscale, std::fabs(v));
+    EXPECT_LT(max_abs_diff(fa, fb), 1e-10 * fscale) << "cycle " << c << " sheared";
+    worst = std::max(worst, max_abs_diff(fa, fb) / fscale);
+    A.cmd("minimize 0.0 1.0e-8 200 400");
+    na += A.lmp->neighbor->ncalls;
+    B.cmd("minimize 0.0 1.0e-8 200 400");
+    nb += B.lmp->neighbor->ncalls;
+    fa = A.gather3("f");
+    fb = B.gather3("f");
+    EXPECT_LT(max_abs_diff(fa, fb), 1e-10 * fscale) << "cycle " << c << " relaxed";
+    worst = std::max(worst, max_abs_diff(fa, fb) / fscale);
+    EXPECT_LT(max_image_diff(A, A.gather3("x"), B.gather3("x")), 1e-10) << "cycle " << c;
+    EXPECT_EQ(cP(A, 4), cP(B, 4)) << "cycle " << c;
+    EXPECT_EQ(cP(A, 2), cP(B, 2)) << "cycle " << c;
+  }
+  std::printf("[ rebuilds ] neighbor builds in the minimizations %ld vs %ld, breaks %g, springs "
+              "%g, max force diff / fscale %.3g\n",
+              na, nb, cP(A, 4), cP(A, 2), worst);
+  EXPECT_GT(na, 50);
+  EXPECT_LE(nb, 5);
+  EXPECT_GT(cP(A, 4), 0.0);
+  EXPECT_GT(cP(A, 2), 10.0);
+}
+
+/* ---------------------------------------------------------------------- */
+// Bad input: each error names the problem.
+TEST(PairFiberFriction, BadInput)
+{
+  auto fresh = [](Lammps &L) {
+    fiber_box(L, {-5, -5, -5}, {5, 5, 5}, "f f f");
+    L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
+            "special_bonds lj 1 1 1", "pair_style fiber/hertz/history"});
+  };
+  {
+    Lammps L(MPI_COMM_SELF);
+    fresh(L);
+    EXPECT_THAT(L.error_of("pair_coeff 1 1 1.0 100.0 -0.1"), HasSubstr("gamma_S = -0.1 must be >= 0"));
+    EXPECT_THAT(L.error_of("pair_coeff 1 1 1.0 100.0 0.5 0"), HasSubstr("k_t = 0 must be > 0"));
+    EXPECT_THAT(L.error_of("pair_coeff 1 1 1.0 100.0 0.5 -2"), HasSubstr("k_t = -2 must be > 0"));
+    EXPECT_THAT(L.error_of("pair_coeff 1 1 1.0 100.0"), HasSubstr("need 5 or 6 arguments"));
+    EXPECT_THAT(L.error_of("pair_coeff 1 1 1.0 100.0 0.5 10 3"),
+                HasSubstr("need 5 or 6 arguments"));
+    EXPECT_THAT(L.error_of("pair_coeff 1 1 -1.0 100.0 0.5"), HasSubstr("diameter D = -1 must be > 0"));
+    EXPECT_THAT(L.error_of("pair_style fiber/hertz/history segmax"), HasSubstr("segmax needs a value"));
+  }
+  {
+    Lammps L(MPI_COMM_SELF);
+    fresh(L);
+    L.cmd("pair_coeff 1 1 1.0 100.0 0.5");
+    add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
+    L.cmd("newton off on");
+    EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("needs newton_pair on"));
+  }
+  {
+    Lammps L(MPI_COMM_SELF);
+    fresh(L);
+    L.cmd("pair_coeff 1 1 1.0 100.0 0.5");
+    add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
+    L.cmd("special_bonds lj 0 1 1");
+    EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("needs special_bonds lj 1 1 1"));
+  }
+}
