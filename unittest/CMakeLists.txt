@@ -38,6 +38,7 @@ fiberfric_gtest(test_pair_fiber_friction_parallel)
 fiberfric_gtest(test_fix_fiber_affine)
 fiberfric_gtest(test_fix_fiber_affine_mpi)
 fiberfric_gtest(test_compute_fiber_stats)
+fiberfric_gtest(test_compute_fiber_stats_mpi)
 add_dependencies(test_fiber_plugin fiberfricplugin)
 
 # the parallel/restart tests again on 2 MPI ranks (each rank also builds a
@@ -62,8 +63,10 @@ set_tests_properties(mpi2.test_pair_fiber_friction_parallel PROPERTIES TIMEOUT 1
 # fix fiber/affine: same final coordinates on 2 ranks as serially
 add_test(NAME mpi2.test_fix_fiber_affine_mpi
          COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_fix_fiber_affine_mpi>)
-set_tests_properties(mpi2.test_fix_fiber_affine_mpi PROPERTIES TIMEOUT 120 PROCESSORS 2
-                     LABELS mpi)
+add_test(NAME mpi2.test_compute_fiber_stats_mpi
+         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_compute_fiber_stats_mpi>)
+set_tests_properties(mpi2.test_fix_fiber_affine_mpi mpi2.test_compute_fiber_stats_mpi PROPERTIES
+                     TIMEOUT 120 PROCESSORS 2 LABELS mpi)
 
 # lmp itself on a tiny input: checks the numbers it prints, serially and on
 # 2 ranks. Expected values computed independently (closed forms of the bond
