@@ -517,3 +517,33 @@ TEST(FiberAffine, DISABLED_BoxChangeBeforeFirstRunIsCorrected)
   EXPECT_LT(e.shape, 1e-12);
   EXPECT_LT(e.rotation, 1e-12);
 }
+
+// after read_restart (the fix stores nothing): define the fix again, its
+// first setup takes the restart's cell, and the next change is affine
+TEST(FiberAffine, AfterReadRestart)
+{
+  const std::string dir = temp_dir(MPI_COMM_SELF);
+  std::vector<Fiber> fibers;
+  std::vector<double> u0;
+  {
+    Lammps L(MPI_COMM_SELF);
+    make_box(L, {8, 7, 6}, {0.6, -0.5, 0.8});
+    fibers = add_fibers(L, 20, 20);
+    L.cmds({"fix aff all fiber/affine", "run 0 post no", "change_box all xy delta 0.1 remap",
+            "run 0 post no", "write_restart " + dir + "/restart.aff"});
+    u0 = unwrapped(L);
+  }
+  Lammps L(MPI_COMM_SELF);
+  L.cmds({"read_restart " + dir + "/restart.aff", "fix aff all fiber/affine", "run 0 post no"});
+  remove_dir(dir, MPI_COMM_SELF);
+  EXPECT_EQ(fix_scalar(L, "aff"), 0.0);
+  EXPECT_LT(max_abs_diff(unwrapped(L), u0), 1e-12);
+  const Box b0 = box_of(L);
+  L.cmds({"change_box all x scale 0.98 xy delta 0.05 remap", "run 0 post no"});
+  const Box b1 = box_of(L);
+  const AffineErrors e = affine_errors(fibers, u0, unwrapped(L), strain(b0, b1), b0.lo, b1.lo);
+  report("after read_restart", e);
+  EXPECT_LT(e.centre, 1e-12);
+  EXPECT_LT(e.direction, 1e-12);
+  EXPECT_LT(e.rotation, 1e-12);
+}
