@@ -545,3 +545,34 @@ TEST(PairFiberFriction, BadInput)
     EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("needs special_bonds lj 1 1 1"));
   }
 }
+
+/* ---------------------------------------------------------------------- */
+// A sticking contact close to a joint of the fixed fiber. B (90 degrees)
+// starts 0.02 before the joint at x = 1 of A; T = 0.9 gamma_S F_n with
+// gamma_S = 0.5 stretches the spring by T/k_t = 0.045, which carries the
+// closest point across the joint onto A's next segment.
+// BUG (src/FIBERFRIC/pair_fiber_hertz.cpp compute(), slot handling): the
+// spring belongs to one pair of segments; when the contact passes the
+// joint, the old segment pair is no longer a contact (joint rule), its slot
+// is cleared (as for a lost contact: no break is counted), and the new
+// segment pair starts an unloaded spring. Measured: u = 0.06555 = 0.02 (to
+// the joint) + T/k_t instead of T/k_t = 0.045, c_P[4] = 0, although
+// T < gamma_S F_n; a contact loaded repeatedly near a joint can thus creep
+// without ever reaching the Coulomb threshold, against MODEL.md "Static
+// friction" (the spring joins two material points until |F_t| > gamma_S
+// F_n). A fix must carry the anchor over to the neighbouring
+// segment pair of the same two fibers. Enable when fixed.
+TEST(PairFiberFriction, DISABLED_StickAcrossJoint)
+{
+  Lammps L(MPI_COMM_SELF);
+  Scene S;
+  const double gamma = 0.5, fn = 1.0, T = 0.9 * gamma * fn, x0 = 1.0 - 0.02;
+  friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f", "fiber/hertz/history segmax 2.5",
+                 fmt::format("{} {} {}", S.D, S.kn, gamma));
+  add_fiber(L, {{-3, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {3, 0, 0}}, 1);
+  add_fiber(L, {{x0, -0.5, S.height(fn)}, {x0, 0.5, S.height(fn)}}, 2);
+  L.cmds({"group A molecule 1", "group B molecule 2", "fix fixA A setforce 0.0 0.0 0.0"});
+  const double u = pull(L, T, fn, 20000, 1, 1e30);
+  std::printf("[ joint ] u = %.10g, T/k_t = %.10g, breaks %g\n", u, T / S.kt(), cP(L, 4));
+  EXPECT_NEAR(u, T / S.kt(), 1e-6 * T / S.kt());
+}
