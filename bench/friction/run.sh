@@ -13,10 +13,10 @@ NSTEP=${NSTEP:-2000}
 NF=${NF:-250}
 NSEG=4
 L0=4.75       # aspect ratio (L+D)/D = 20 with D = 1
-SIDE=32.0     # volume fraction NF*L*pi D^2/4 / SIDE^3 = 0.11 for NF = 250
+SIDE=24.0     # volume fraction NF*L*pi D^2/4 / SIDE^3 = 0.27 for NF = 250
 PY=/usr/bin/python3
 work=$(mktemp -d /tmp/fiberfric_bench.XXXXXX)
-trap 'rm -rf "$work"' EXIT
+[ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
 cp "$here"/in.* "$work"/
 cd "$work"
 
@@ -29,7 +29,7 @@ lmp_locked() {
   fi
 }
 
-$PY gen_assembly.py "$NF" "$NSEG" "$L0" "$SIDE" 1 data.raw
+$PY "$here/gen_assembly.py" "$NF" "$NSEG" "$L0" "$SIDE" 1 data.raw
 lmp_locked -in in.relax -log log.relax -screen none -var DATA data.raw -var L0 $L0 \
   -var NRELAX 2000 -var OUT data.relaxed
 for style in hertz history; do
@@ -46,7 +46,7 @@ th=$(pair_time log.hertz); tf=$(pair_time log.history)
 mh=$(mem log.hertz); mf=$(mem log.history)
 nn=$(nneigh log.history); nc=$(ncontact log.history)
 natoms=$(awk '/ atoms$/ {print $1; exit}' data.relaxed)
-lmpver=$("$LMP" -h | awk '/^Large-scale/ {getline; print; exit}')
+lmpver=$(head -1 log.hertz)
 read -r per_h per_f ratio bytes_pair bytes_contact mdiff < <($PY - "$th" "$tf" "$NSTEP" "$nn" "$nc" "$mh" "$mf" <<'PY'
 import sys
 th, tf, n, nn, nc, mh, mf = map(float, sys.argv[1:])
@@ -60,10 +60,10 @@ PY
 cat > "$here/RESULTS.md" <<MD
 # Friction benchmark (bench/friction/run.sh)
 
-Command: \`bench/friction/run.sh\` (NP=$NP rank(s), NSTEP=$NSTEP, NF=$NF), $(date -u +%Y-%m-%d), $(nproc) cores, LAMMPS $lmpver.
+Command: \`bench/friction/run.sh\` (NP=$NP rank(s), NSTEP=$NSTEP, NF=$NF), $(date -u +%Y-%m-%d), $(nproc) cores, $lmpver.
 
 Assembly: $NF random straight fibers of $NSEG segments (l0 = $L0, D = 1, aspect 20),
-periodic cube of side $SIDE (volume fraction 0.11), $natoms atoms, relaxed without friction
+periodic cube of side $SIDE (volume fraction $(awk -v n=$NF -v s=$SIDE -v l=$L0 'BEGIN {printf "%.2f", n*4*l*3.14159265/4/(s*s*s)}')), $natoms atoms, relaxed without friction
 (fire, 2000 iterations), then frozen (\`fix setforce 0 0 0\`, zero velocity): each of the
 $NSTEP steps evaluates the same configuration, with no neighbor rebuild after setup.
 Both styles use D = 1, k_n = 1000; the history style gamma_S = 0.5, default k_t.
@@ -84,5 +84,10 @@ for $nc contacts (cutoff D + 2 segmax is much larger than D), i.e. $bytes_contac
 per contact in the pages, plus the per-atom partner arrays used across rebuilds
 (per partner 1 tagint + 12 doubles). LAMMPS's memory line differs by $mdiff MB
 between the two styles (it counts pages in chunks, so it rounds up).
+
+The extra Pair time does not scale with the contacts: the style writes the
+touch flag of every neighbor pair and clears the history slots of every segment
+pair in reach that does not touch, i.e. it streams through all history pages in
+every force evaluation.
 MD
 cat "$here/RESULTS.md"
