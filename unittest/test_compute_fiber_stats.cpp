@@ -164,15 +164,10 @@ TEST(ComputeFiberStats, BadInput)
   EXPECT_THAT(L.error_of("compute s all fiber/stats -1"), HasSubstr("must be > 0"));
 }
 
-/* BUG (reported, not fixed here: src/FIBERFRIC is not ours to edit).
-   compute fiber/stats counts a bond as a segment whenever its atom with the
-   smaller ID is in the group, without looking at the partner: for a group
-   holding part of a fiber (nodes 1-3 of the 5-node fiber 1) it counts 3
-   segments for 3 nodes, so Nf = 0 (z then 0) and the segment 3-4, half
-   outside the group, enters rho and the texture. Expected: only segments
-   with both nodes in the group (2 here, Nf = 1), or an error like fix
-   fiber/affine's "only partly in group". Enable when fixed. */
-TEST(ComputeFiberStats, DISABLED_PartialGroupCountsOnlyInnerSegments)
+// a group holding part of a fiber (nodes 1-3 of a 5-node fiber): only the
+// segments with both nodes in the group count, so Nf = 1 and the segment
+// 3-4, half outside, enters neither rho nor the texture
+TEST(ComputeFiberStats, PartialGroupCountsOnlyInnerSegments)
 {
   Lammps L(MPI_COMM_SELF);
   fiber_box(L, {0, 0, 0}, {10, 10, 10}, "p p p");
@@ -184,15 +179,3 @@ TEST(ComputeFiberStats, DISABLED_PartialGroupCountsOnlyInnerSegments)
   EXPECT_NEAR(v[0], (PI * 0.01 / 4 * 2.0 + PI * 0.001 / 6) / 1000.0, 1e-15);
 }
 
-// what the compute does today with that partial group (documents the bug)
-TEST(ComputeFiberStats, PartialGroupCurrentBehaviour)
-{
-  Lammps L(MPI_COMM_SELF);
-  fiber_box(L, {0, 0, 0}, {10, 10, 10}, "p p p");
-  L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1"});
-  add_fiber(L, {{1, 1, 1}, {2, 1, 1}, {3, 1, 1}, {4, 1, 1}, {5, 1, 1}}, 1);
-  L.cmds({"group part id 1:3", "compute s part fiber/stats 0.1", "thermo_modify norm no"});
-  const auto v = stats(L);
-  std::printf("  partial group: Nf %g (3 nodes, 2 inner segments)\n", v[1]);
-  EXPECT_EQ(v[1], 0.0);
-}

@@ -459,32 +459,10 @@ TEST(FiberAffine, FlipsInAnyOrder)
   }
 }
 
-// the fix takes the cell of its first setup as the reference (as after
-// read_restart): a box change before that is not corrected (current
-// behaviour, documented; see the DISABLED test below)
-TEST(FiberAffine, FirstSetupIsReference)
-{
-  Lammps L(MPI_COMM_SELF);
-  make_box(L, {8, 7, 6}, {0, 0, 0});
-  add_fibers(L, 5, 18);
-  L.cmd("fix aff all fiber/affine");
-  L.cmd("change_box all x scale 0.9 remap");
-  L.run0();
-  EXPECT_EQ(fix_scalar(L, "aff"), 0.0);
-}
-
-/* KNOWN LIMITATION (reported, not fixed here: src/FIBERFRIC is not ours to
-   edit). rotation_between uses the Rodrigues form R = I + K + K^2/(1 + c),
-   and 1 + c is computed as 1 + dot(a-hat, b-hat): for nearly antiparallel
-   directions (1 + c > 1e-12, below which the half-turn branch is used) the
-   cancellation costs ~eps_mach/(1 + c): at an angle pi - 1e-5 the result is
-   off orthogonality / the target by 3e-7 (measured); below the switch the
-   half turn misses b-hat by the remaining angle, up to sqrt(2e-12) = 1.4e-6
-   (1e-6 measured at pi - 1e-6). The fix only rotates
-   by the small angle of one strain step, so fiber/affine is not affected.
-   A remedy: 1 + c = |a-hat + b-hat|^2 / 2, or the quaternion of the
-   half-way vector (a-hat + b-hat). Enable when the kernel is fixed. */
-TEST(FiberAffineKernels, DISABLED_RotationBetweenNearlyAntiparallelAccurate)
+// accurate near antiparallel too: 1 + cos is taken as |a-hat + b-hat|^2 / 2,
+// free of the cancellation of 1 + a-hat.b-hat (an error of eps/(1 + cos),
+// 3e-7 at pi - 1e-5, before that change)
+TEST(FiberAffineKernels, RotationBetweenNearlyAntiparallelAccurate)
 {
   const double ex[3] = {1, 0, 0};
   for (double eps : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7}) {
@@ -493,15 +471,10 @@ TEST(FiberAffineKernels, DISABLED_RotationBetweenNearlyAntiparallelAccurate)
   }
 }
 
-/* PITFALL (reported, not fixed here: src/FIBERFRIC is not ours to edit).
-   The reference cell is taken at the first setup, not when the fix is
-   defined, so "fix ... fiber/affine" followed directly by "change_box ...
-   remap" and "minimize" (the natural first step of the compression loop)
-   strains the fibers by the remap without any correction and without a
-   warning (f_ID stays 0). Recording domain->h and boxlo in the constructor
-   (the box exists when a fix is defined; after read_restart it is the
-   restart's cell) would correct that first step. Enable when changed. */
-TEST(FiberAffine, DISABLED_BoxChangeBeforeFirstRunIsCorrected)
+// the fix takes its reference cell when it is defined, so a box change right
+// after "fix ... fiber/affine" (the first step of a compression loop) is
+// corrected at the next setup
+TEST(FiberAffine, BoxChangeBeforeFirstRunIsCorrected)
 {
   Lammps L(MPI_COMM_SELF);
   make_box(L, {8, 7, 6}, {0, 0, 0});

@@ -271,15 +271,9 @@ TEST(FiberGeometrySegments, IntersectingAxesNormal)
 // Intersecting axes at generic (rounded) positions: dist is at rounding level
 // and the normal must still be perpendicular to both axes (the consistent
 // choice of MODEL.md). Checked on random crossings through a random point.
-// DISABLED: FAILS on the current kernel (984 of 1000 normals are rounding
-// noise, |n.a| up to 1): segment_closest uses the common perpendicular only
-// when p - q is exactly zero; when the axes intersect at rounded positions
-// p - q is ~1e-17 and n = (p - q)/dist points anywhere, also along the axes,
-// so a fully interpenetrated contact pushes in an arbitrary direction.
-// Reported to the source owner; enable once the kernel treats dist below
-// rounding (e.g. dist <= 1e-14 |p - q| scale) or interior-interior minima
-// with n = sign(r.(a x b)) (a x b)/|a x b|.
-TEST(FiberGeometrySegments, DISABLED_IntersectingAxesGenericNormal)
+// (Before the kernel took a x b there, 984 of 1000 normals were rounding
+// noise, some along the axes.)
+TEST(FiberGeometrySegments, IntersectingAxesGenericNormal)
 {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

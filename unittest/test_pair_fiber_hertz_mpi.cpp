@@ -190,12 +190,9 @@ TEST(PairFiberHertzMPI, SameOnAnyRanksAndNewton)
 // (used with newton on); with newton off LAMMPS sizes the communication
 // buffers from Pair::comm_reverse_off (Comm::init: "if (force->newton == 0)
 // maxreverse = 0; maxreverse = MAX(maxreverse, pair->comm_reverse_off)"),
-// which stays 0, so the packed data overrun buf_send/buf_recv: heap
-// corruption on 2 and 4 ranks ("corrupted size vs. prev_size", "free():
-// invalid pointer" in NTopo's destructor; valgrind: invalid read 0 bytes
-// after CommBrick's recv buffer in reverse_comm_pair). DISABLED until
-// PairFiberHertz sets comm_reverse_off = comm_reverse (= 10).
-TEST(PairFiberHertzMPI, DISABLED_CommReverseOffCoversGhostData)
+// which must therefore be 10 too (regression: left at 0, the packed data
+// overran CommBrick's buffers and corrupted the heap on 2 and 4 ranks).
+TEST(PairFiberHertzMPI, CommReverseOffCoversGhostData)
 {
   Lammps L(MPI_COMM_WORLD);
   build(L, "off", "", true);
@@ -204,9 +201,8 @@ TEST(PairFiberHertzMPI, DISABLED_CommReverseOffCoversGhostData)
       << "pack_reverse_comm writes up to 10 doubles per ghost with newton off";
 }
 
-// the same comparison as above with per-atom tallies and newton off (crashes
-// or corrupts the heap on 2 and 4 ranks until the bug above is fixed)
-TEST(PairFiberHertzMPI, DISABLED_PerAtomNewtonOff)
+// the same comparison as above with per-atom tallies and newton off
+TEST(PairFiberHertzMPI, PerAtomNewtonOff)
 {
   Lammps ref(MPI_COMM_SELF);
   build(ref, "on", "", true);

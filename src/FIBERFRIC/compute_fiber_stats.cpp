@@ -76,6 +76,7 @@ void ComputeFiberStats::compute_vector()
     for (int k = 0; k < nspecial[i][0]; k++) {
       if (special[i][k] <= tag[i]) continue;
       const int j = domain->closest_image(i, atom->map(special[i][k]));
+      if (j >= 0 && !(mask[j] & groupbit)) continue;
       if (j < 0)
         error->one(FLERR, "Compute fiber/stats: bond partner {} of atom {} missing", special[i][k],
                    tag[i]);

@@ -108,6 +108,10 @@ constexpr double PARALLEL_SIN2 = 1.0e-12;
    point on a joint is seen at the joint by both segments that share it. */
 constexpr double END_SNAP = 1.0e-12;
 
+/* Below this distance, relative to the segment lengths, the axes count as
+   meeting and the normal of an interior contact is taken along a x b. */
+constexpr double MEET_DIST = 1.0e-8;
+
 inline double snap_end(double x)
 {
   return x < END_SNAP ? 0.0 : (x > 1.0 - END_SNAP ? 1.0 : x);
@@ -115,8 +119,9 @@ inline double snap_end(double x)
 
 /* Closest points of segments [p0,p1] and [q0,q1]. Robust for parallel,
    intersecting and zero-length segments; parameters at an end are exactly 0
-   or 1. Parallel segments get the point of p nearest the middle of q. Where the axes meet (dist = 0) the normal is the common perpendicular
-   a x b, or for collinear axes any direction perpendicular to them. */
+   or 1. Parallel segments get the point of p nearest the middle of q. Where
+   the axes meet inside both segments the normal is along a x b; where an end
+   touches the other axis exactly, any direction perpendicular to the axes. */
 inline SegmentPair segment_closest(const double p0[3], const double p1[3], const double q0[3],
                                    const double q1[3])
 {
@@ -164,7 +169,17 @@ inline SegmentPair segment_closest(const double p0[3], const double p1[3], const
     d2 += c.n[k] * c.n[k];
   }
   c.dist = std::sqrt(d2);
-  if (c.dist > 0.0) {
+  const double tiny = MEET_DIST * (std::sqrt(aa) + std::sqrt(bb));
+  if (c.dist < tiny && s > 0.0 && s < 1.0 && t > 0.0 && t < 1.0 &&
+      aa * bb - ab * ab > PARALLEL_SIN2 * aa * bb) {
+    // inside both segments p - q lies along a x b: where the axes (nearly)
+    // meet, p - q is rounding noise but that direction is exact
+    double axb[3];
+    cross(a, b, axb);
+    const double sign = dot(c.n, axb) < 0.0 ? -1.0 : 1.0;
+    const double inv = sign / std::sqrt(dot(axb, axb));
+    for (int k = 0; k < 3; k++) c.n[k] = axb[k] * inv;
+  } else if (c.dist > 0.0) {
     for (int k = 0; k < 3; k++) c.n[k] /= c.dist;
   } else {
     perpendicular(a, b, c.n);
@@ -257,8 +272,11 @@ inline void rotation_between(const double a[3], const double b[3], double R[3][3
     bh[k] = b[k] / nb;
   }
   cross(ah, bh, v);
-  const double c = dot(ah, bh);
-  if (c <= -1.0 + 1.0e-12) {
+  // 1 + cos = |ah + bh|^2 / 2, without the cancellation of 1 + ah.bh
+  double h2 = 0.0;
+  for (int k = 0; k < 3; k++) h2 += (ah[k] + bh[k]) * (ah[k] + bh[k]);
+  const double opc = 0.5 * h2;
+  if (opc <= 1.0e-24) {
     double n[3];
     perpendicular(ah, ah, n);
     for (int i = 0; i < 3; i++)
@@ -268,7 +286,7 @@ inline void rotation_between(const double a[3], const double b[3], double R[3][3
   const double K[3][3] = {{0.0, -v[2], v[1]}, {v[2], 0.0, -v[0]}, {-v[1], v[0], 0.0}};
   double K2[3][3];
   matmul(K, K, K2);
-  const double f = 1.0 / (1.0 + c);
+  const double f = 1.0 / opc;
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++) R[i][j] += K[i][j] + f * K2[i][j];
 }

@@ -31,8 +31,8 @@ static constexpr int NMOVE = 15;    // per fiber: target centre (3), M (9), cent
 /* ---------------------------------------------------------------------- */
 
 FixFiberAffine::FixFiberAffine(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), mode(AFFINE), have_box(0), nmoves(0), maxmol(0), end_lo(nullptr),
-    end_hi(nullptr), sums(nullptr), sums_all(nullptr), moves(nullptr)
+    Fix(lmp, narg, arg), mode(AFFINE), nmoves(0), maxmol(0), end_lo(nullptr), end_hi(nullptr),
+    sums(nullptr), sums_all(nullptr), moves(nullptr)
 {
   if (!atom->molecule_flag)
     error->all(FLERR,
@@ -50,6 +50,10 @@ FixFiberAffine::FixFiberAffine(LAMMPS *lmp, int narg, char **arg) :
   scalar_flag = 1;
   extscalar = 0;
   global_freq = 1;
+
+  // the cell the fibers are in now: a box change before the first run counts
+  memcpy(h0, domain->h, sizeof(h0));
+  memcpy(lo0, domain->boxlo, sizeof(lo0));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -202,13 +206,11 @@ void FixFiberAffine::post_integrate()
 
 void FixFiberAffine::check_box()
 {
-  if (have_box && memcmp(h0, domain->h, sizeof(h0)) == 0 &&
-      memcmp(lo0, domain->boxlo, sizeof(lo0)) == 0)
+  if (memcmp(h0, domain->h, sizeof(h0)) == 0 && memcmp(lo0, domain->boxlo, sizeof(lo0)) == 0)
     return;
-  if (have_box) move_fibers();
+  move_fibers();
   memcpy(h0, domain->h, sizeof(h0));
   memcpy(lo0, domain->boxlo, sizeof(lo0));
-  have_box = 1;
 }
 
 /* ----------------------------------------------------------------------

@@ -33,7 +33,6 @@ class FixFiberAffine : public Fix {
  protected:
   enum { AFFINE, FIXED };
   int mode;                // AFFINE: centres and directions follow the cell; FIXED: fibers stay
-  int have_box;            // 1 once the reference cell below is set
   double h0[6], lo0[3];    // cell at the last move
   int nmoves;              // moves done (compute_scalar)
 

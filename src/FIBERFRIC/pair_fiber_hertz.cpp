@@ -48,6 +48,8 @@ PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
   no_virial_fdotr_compute = 1;
   comm_forward = 2;
   comm_reverse = 10;
+  // the style sums its own ghost forces when newton is off
+  comm_reverse_off = comm_reverse;
   nextra = 1;
   pvector = new double[nextra];
   pvector[0] = 0.0;
@@ -86,6 +88,7 @@ void PairFiberHertz::compute(int eflag, int vflag)
     if (vflag_atom) memset(&vatom[nlocal][0], 0, sizeof(double) * 6 * (nall - nlocal));
   }
   if (neighbor->ago == 0) {
+    check_box();
     build_partners();
     check_segment_lengths();
   }
@@ -148,14 +151,23 @@ void PairFiberHertz::compute(int eflag, int vflag)
 bool PairFiberHertz::contact(int a0, int a1, int b0, int b1, int itype, int jtype, SegmentPair &c,
                              double &delta) const
 {
+  // a segment of a ghost owner without its far node is out of reach
+  if (b1 < 0) return false;
   const tagint *tag = atom->tag;
-  if (b1 < 0)
-    error->one(FLERR, "Pair fiber/hertz: bond partner {} of atom {} is beyond the ghost cutoff",
-               partner_tag[b0][0] > tag[b0] ? partner_tag[b0][0] : partner_tag[b0][1], tag[b0]);
   if (tag[a0] == tag[b0] || tag[a0] == tag[b1] || tag[a1] == tag[b0] || tag[a1] == tag[b1])
     return false;
 
+  // cheap rejection first: segments within reach have midpoints closer than
+  // D + (la + lb)/2 <= D + segmax
   double **x = atom->x;
+  double dm2 = 0.0;
+  for (int d = 0; d < 3; d++) {
+    const double dm = 0.5 * (x[a0][d] + x[a1][d] - x[b0][d] - x[b1][d]);
+    dm2 += dm * dm;
+  }
+  const double reach = diam[itype][jtype] + segmax;
+  if (dm2 > reach * reach) return false;
+
   c = FiberGeometry::segment_closest(x[a0], x[a1], x[b0], x[b1]);
   delta = diam[itype][jtype] - c.dist;
   if (delta <= 0.0) return false;
@@ -184,8 +196,8 @@ bool PairFiberHertz::polyline_minimum(int n0, int n1, double s, const double *q0
   const int m = partner[joint][k];
   if (m < 0)
     error->one(FLERR,
-               "Pair fiber/hertz: fiber node {} is beyond the ghost cutoff; "
-               "increase it with comm_modify cutoff",
+               "Pair fiber/hertz: fiber node {} next to a contact is not a ghost atom; "
+               "segments may be longer than segmax",
                next);
   double **x = atom->x;
   return FiberGeometry::segment_closest(x[m], x[joint], q0, q1).s == 1.0;
@@ -300,10 +312,34 @@ void PairFiberHertz::build_partners()
   comm->forward_comm_pair(this);
 #endif
 
+  // every node a contact needs is within the neighbor cutoff D + 2 segmax
+  // (+ skin) of an owned atom, so the default ghost cutoff holds them; a
+  // ghost whose bond partner is beyond it (only a far image is found) gets -1
+  double **x = atom->x;
+  const double lmax2 = segmax * segmax;
   for (int i = 0; i < nall; i++)
-    for (int k = 0; k < 2; k++)
-      partner[i][k] = partner_tag[i][k] ? domain->closest_image(i, atom->map(partner_tag[i][k]))
-                                        : -1;
+    for (int k = 0; k < 2; k++) {
+      int j = partner_tag[i][k] ? domain->closest_image(i, atom->map(partner_tag[i][k])) : -1;
+      if (j >= 0 && i >= nlocal) {
+        const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+        if (FiberGeometry::dot(d, d) > lmax2) j = -1;
+      }
+      partner[i][k] = j;
+    }
+}
+
+/* ----------------------------------------------------------------------
+   periodic images of one segment must be told apart by closest image
+------------------------------------------------------------------------- */
+
+void PairFiberHertz::check_box()
+{
+  for (int d = 0; d < 3; d++)
+    if (domain->periodicity[d] && 2.0 * segmax >= domain->prd[d])
+      error->all(FLERR,
+                 "Pair style fiber/hertz: box length {:.6g} in dimension {} must exceed twice "
+                 "segmax {:.6g}",
+                 domain->prd[d], d, segmax);
 }
 
 /* ----------------------------------------------------------------------
@@ -428,25 +464,7 @@ void PairFiberHertz::init_style()
     segmax = SEGMAX_MARGIN * lmax;
   }
 
-  // periodic images of one segment must be told apart by closest image
-  for (int d = 0; d < 3; d++)
-    if (domain->periodicity[d] && 2.0 * segmax >= domain->prd[d])
-      error->all(FLERR,
-                 "Pair style fiber/hertz: box length {:.6g} in dimension {} must exceed twice "
-                 "segmax {:.6g}",
-                 domain->prd[d], d, segmax);
-
-  // ghosts must include both nodes of every segment in reach, and the next
-  // node along the fiber for the joint test
-  double dmax = 0.0;
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j]) dmax = std::fmax(dmax, diam[i][j]);
-  const double need = dmax + 4.0 * segmax + neighbor->skin;
-  if (comm->cutghostuser < need) {
-    comm->cutghostuser = need;
-    if (comm->me == 0) utils::logmesg(lmp, "Pair fiber/hertz: ghost cutoff set to {:.6g}\n", need);
-  }
+  check_box();
 
 #if LAMMPS_VERSION_NUMBER >= 20220324
   neighbor->add_request(this,

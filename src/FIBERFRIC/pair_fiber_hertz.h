@@ -55,6 +55,7 @@ class PairFiberHertz : public Pair {
 
   virtual void allocate();
   void build_partners();
+  void check_box();
   void check_segment_lengths();
   bool contact(int, int, int, int, int, int, FiberGeometry::SegmentPair &, double &) const;
   bool polyline_minimum(int, int, double, const double *, const double *) const;
