@@ -233,17 +233,12 @@ TEST(PairFiberFrictionParallel, RestartMidSequence)
   restart_case(false);
 }
 
-// BUG (src/FIBERFRIC/pair_fiber_hertz_history.cpp): the history fix ID is
-// "NEIGH_HISTORY_FIBER" + instance_me. A script that defines any pair style
-// before fiber/hertz/history (here a frictionless relaxation with
-// fiber/hertz, the usual protocol) writes its history under
-// NEIGH_HISTORY_FIBER1; a fresh process reading the restart creates the
-// pair style as instance 0, looks for NEIGH_HISTORY_FIBER0, and the
-// per-atom history in the file is silently dropped: all springs re-form
-// unloaded. pair granular avoids this with a fixed ID
-// ("NEIGH_HISTORY_GRANULAR"). Enable when the ID no longer depends on
-// instance_me.
-TEST(PairFiberFrictionParallel, DISABLED_RestartAfterEarlierPairStyle)
+// A script that defines another pair style before fiber/hertz/history (here a
+// frictionless relaxation with fiber/hertz, the usual protocol) must still
+// get its springs back from the restart in a fresh process: the history fix
+// has one fixed ID (regression: it was suffixed with instance_me, so the
+// per-atom history was silently dropped and all springs re-formed unloaded).
+TEST(PairFiberFrictionParallel, RestartAfterEarlierPairStyle)
 {
   restart_case(true);
 }

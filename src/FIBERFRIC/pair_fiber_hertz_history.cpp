@@ -23,6 +23,10 @@
 using namespace LAMMPS_NS;
 using FiberGeometry::SegmentPair;
 
+// one fixed ID, as pair granular has, so that read_restart finds the springs
+// whatever pair styles the writing run made before
+static constexpr char HISTORY_ID[] = "NEIGH_HISTORY_FIBER";
+
 // default k_t: secant normal stiffness F_n/delta of the Hertz law at 1% overlap
 static constexpr double KT_OVERLAP = 0.01;
 
@@ -43,8 +47,7 @@ PairFiberHertzHistory::PairFiberHertzHistory(LAMMPS *lmp) :
   for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
 
   // placeholder for fix neigh/history so that fixes keep the input's order
-  fix_dummy =
-      modify->add_fix("NEIGH_HISTORY_FIBER_DUMMY" + std::to_string(instance_me) + " all DUMMY");
+  fix_dummy = modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -52,10 +55,7 @@ PairFiberHertzHistory::PairFiberHertzHistory(LAMMPS *lmp) :
 PairFiberHertzHistory::~PairFiberHertzHistory()
 {
   if (copymode) return;
-  if (!fix_history)
-    modify->delete_fix("NEIGH_HISTORY_FIBER_DUMMY" + std::to_string(instance_me));
-  else
-    modify->delete_fix("NEIGH_HISTORY_FIBER" + std::to_string(instance_me));
+  modify->delete_fix(fix_history ? HISTORY_ID : std::string(HISTORY_ID) + "_DUMMY");
   if (allocated) {
     memory->destroy(mu);
     memory->destroy(kt_set);
@@ -185,11 +185,10 @@ void PairFiberHertzHistory::init_style()
   PairFiberHertz::init_style();
 
   // on first init, fix neigh/history replaces the placeholder
-  const std::string id = "NEIGH_HISTORY_FIBER" + std::to_string(instance_me);
+  const std::string id = HISTORY_ID;
   if (!fix_history) {
     fix_history = (FixNeighHistory *) modify->replace_fix(
-        "NEIGH_HISTORY_FIBER_DUMMY" + std::to_string(instance_me),
-        id + " all NEIGH_HISTORY " + std::to_string(SIZE_HISTORY), 1);
+        id + "_DUMMY", id + " all NEIGH_HISTORY " + std::to_string(SIZE_HISTORY), 1);
     fix_history->pair = this;
   }
   const int ifix = modify->find_fix(id);
