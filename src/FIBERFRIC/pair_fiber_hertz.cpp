@@ -39,8 +39,8 @@ static constexpr double SEGMAX_MARGIN = 1.2;
 
 PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
     Pair(lmp), diam(nullptr), kn(nullptr), segmax(0.0), segmax_user(0), cut_global(0.0),
-    partner_tag(nullptr), partner(nullptr), nmax_partner(0), ncontact(0), use_history(0),
-    fix_history(nullptr)
+    partner_tag(nullptr), partner(nullptr), bound(nullptr), nmax_partner(0), ncontact(0),
+    use_history(0), fix_history(nullptr)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -63,6 +63,7 @@ PairFiberHertz::~PairFiberHertz()
   delete[] pvector;
   memory->sfree(partner_tag);
   memory->sfree(partner);
+  memory->sfree(bound);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -106,16 +107,30 @@ void PairFiberHertz::compute(int eflag, int vflag)
   int **firsttouch = fix_history ? fix_history->firstflag : nullptr;
   double **firsthistory = fix_history ? fix_history->firstvalue : nullptr;
 
+  bound_segments();
+
   ncontact = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
+    const double *bi = bound[i];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
       double *history = firsthistory ? &firsthistory[i][SIZE_HISTORY * jj] : nullptr;
+      // most owner pairs are out of reach: one test on their bounding spheres
+      const double *bj = bound[j];
+      const double reach = diam[itype][jtype] + bi[3] + bj[3];
+      const double dx = bi[0] - bj[0], dy = bi[1] - bj[1], dz = bi[2] - bj[2];
+      if (bi[3] < 0.0 || bj[3] < 0.0 || dx * dx + dy * dy + dz * dz > reach * reach) {
+        if (history && firsttouch[i][jj]) {
+          for (int k = 0; k < SIZE_HISTORY; k++) history[k] = 0.0;
+          firsttouch[i][jj] = 0;
+        }
+        continue;
+      }
       int touching = 0;
       for (int ki = 0; ki < 2; ki++) {
         if (partner_tag[i][ki] <= tag[i]) continue;
@@ -275,6 +290,39 @@ int PairFiberHertz::owned_rank(int i, int k) const
 }
 
 /* ----------------------------------------------------------------------
+   per atom, a sphere (centre, radius) holding the segments it owns: the
+   segment itself for one, the ball about the atom for two; radius -1 for
+   none (or none with both nodes here)
+------------------------------------------------------------------------- */
+
+void PairFiberHertz::bound_segments()
+{
+  double **x = atom->x;
+  const tagint *tag = atom->tag;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) {
+    double *b = bound[i];
+    int nown = 0, last = -1;
+    double r = -1.0;
+    for (int k = 0; k < 2; k++) {
+      const int p = partner[i][k];
+      if (partner_tag[i][k] <= tag[i] || p < 0) continue;
+      const double d[3] = {x[p][0] - x[i][0], x[p][1] - x[i][1], x[p][2] - x[i][2]};
+      r = std::fmax(r, std::sqrt(FiberGeometry::dot(d, d)));
+      nown++;
+      last = p;
+    }
+    if (nown == 1) {
+      for (int d = 0; d < 3; d++) b[d] = 0.5 * (x[i][d] + x[last][d]);
+      b[3] = 0.5 * r;
+    } else {
+      for (int d = 0; d < 3; d++) b[d] = x[i][d];
+      b[3] = r;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
    bond partners of every owned and ghost atom, from the 1-2 special list;
    ghosts get their partners' tags by forward communication
 ------------------------------------------------------------------------- */
@@ -286,6 +334,7 @@ void PairFiberHertz::build_partners()
     partner_tag = (tagint(*)[2]) memory->srealloc(partner_tag, sizeof(tagint[2]) * nmax_partner,
                                                   "pair:partner_tag");
     partner = (int(*)[2]) memory->srealloc(partner, sizeof(int[2]) * nmax_partner, "pair:partner");
+    bound = (double(*)[4]) memory->srealloc(bound, sizeof(double[4]) * nmax_partner, "pair:bound");
   }
 
   const int nlocal = atom->nlocal;
@@ -648,5 +697,6 @@ void PairFiberHertz::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairFiberHertz::memory_usage()
 {
-  return Pair::memory_usage() + (double) nmax_partner * (sizeof(tagint[2]) + sizeof(int[2]));
+  return Pair::memory_usage() +
+      (double) nmax_partner * (sizeof(tagint[2]) + sizeof(int[2]) + sizeof(double[4]));
 }

@@ -49,12 +49,14 @@ class PairFiberHertz : public Pair {
   // image) of the up to two bond partners; 0 / -1 where there is none
   tagint (*partner_tag)[2];
   int (*partner)[2];
+  double (*bound)[4];    // sphere holding an atom's owned segments
   int nmax_partner;
 
   int ncontact;    // contacts found in the last force evaluation (this rank)
 
   virtual void allocate();
   void build_partners();
+  void bound_segments();
   void check_box();
   void check_segment_lengths();
   bool contact(int, int, int, int, int, int, FiberGeometry::SegmentPair &, double &) const;
