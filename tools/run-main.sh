@@ -3,14 +3,14 @@
 # default example with build/lmp in a fresh run folder and say where the
 # output went.
 # Usage: tools/run-main.sh [example [input]]        e.g. tools/run-main.sh cantilever
-# Environment: FIBERFRIC_NP (MPI ranks, default 1), FIBERFRIC_RUN_DIR
+# Environment: FIBERFRIC_NP (MPI ranks, default 2), FIBERFRIC_RUN_DIR
 # (default <build>/run/<example>), FIBERFRIC_LMP_ARGS (extra lmp arguments).
 set -eu
 . "$(dirname "$0")/common.sh"
 
 # --- the default example: change these two lines to point elsewhere --------
-MAIN_EXAMPLE=cantilever
-MAIN_INPUT=in.cantilever
+MAIN_EXAMPLE=cycle
+MAIN_INPUT=in.cycle
 # ----------------------------------------------------------------------------
 example=${1:-$MAIN_EXAMPLE}
 if [ $# -ge 2 ]; then input=$2
@@ -29,12 +29,12 @@ mkdir -p "$run"
 # the example's own files (data, molecule templates...) next to the input
 find "$src" -maxdepth 1 -type f ! -name 'log.*' -exec cp {} "$run/" \;
 
-np=${FIBERFRIC_NP:-1}
+np=${FIBERFRIC_NP:-2}
 if [ "$np" -gt 1 ]; then launch="mpirun -np $np"; else launch=""; fi
 say "running examples/$example/$input in $run ($np rank(s))"
 start=$(date +%s)
 rc=0
-(cd "$run" && $launch "$lmp" -in "$input" -var potentials "$repo/potentials" \
+(cd "$run" && $launch "$lmp" -in "$input" -var potentials "$repo/potentials" -var tools "$repo/tools" \
    -log log.lammps ${FIBERFRIC_LMP_ARGS:-} > screen.txt 2>&1) || rc=$?
 secs=$(( $(date +%s) - start ))
 grep -h '^RESULT' "$run/log.lammps" 2>/dev/null || true
