@@ -1,0 +1,298 @@
+#!/usr/bin/env python3
+"""Analyse compression-release cycles written by examples/cycle/in.cycle
+(one cycle.dat per gamma_S and seed, e.g. from tools/sweep.sh) and, if
+present, moduli written by examples/moduli/in.moduli.
+
+  py=$(tools/find-python.sh)
+  $py tools/analyze_cycle.py sweep [--cycle N] [--pth 1.0] [--figures doc/figures]
+                                   [--md results_table.md]
+
+Arguments are cycle.dat files or folders searched recursively for cycle.dat
+(and moduli*.dat: the gamma_S of a moduli file is read from its folder name
+<gamma>_<seed>, as tools/sweep.sh names them).
+
+Per run, on the measured cycle (the last one unless --cycle):
+  rho_C  jamming density: where P first exceeds --pth on compression
+         (linear interpolation between the two bracketing states)
+  N_C    z at rho_C (same interpolation)
+  alpha  slope of log P against log(rho - rho_C) over the compression
+         states with P > pth (least squares, with its standard error)
+  A_P, A_z  hysteresis: area enclosed by the P-rho and z-rho loops
+         (compression up, release down, closed by a straight line), shoelace
+Per gamma_S: mean and the standard deviation over seeds (n = number of seeds).
+Prints a table and writes it as markdown (--md).
+"""
+import argparse
+import glob
+import math
+import os
+import sys
+
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+
+def read_cycle(path):
+    meta = {}
+    with open(path) as f:
+        for line in f:
+            if line.startswith("# gamma_S"):
+                t = line[1:].split()
+                for k in range(0, len(t) - 1, 2):
+                    meta[t[k]] = t[k + 1]
+                break
+    data = np.loadtxt(path, comments="#", ndmin=2)
+    return meta, data
+
+
+def interp_cross(x, y, yth):
+    """first x where y goes above yth (linear interpolation), index of it"""
+    for i in range(len(y)):
+        if y[i] > yth:
+            if i == 0:
+                return x[0], 0
+            f = (yth - y[i - 1]) / (y[i] - y[i - 1])
+            return x[i - 1] + f * (x[i] - x[i - 1]), i
+    return float("nan"), None
+
+
+def loglog_fit(dx, y):
+    m = (dx > 0) & (y > 0)
+    if m.sum() < 3:
+        return float("nan"), float("nan"), float("nan")
+    lx, ly = np.log(dx[m]), np.log(y[m])
+    A = np.vstack([lx, np.ones_like(lx)]).T
+    coef, res, _, _ = np.linalg.lstsq(A, ly, rcond=None)
+    n = len(lx)
+    r = ly - A @ coef
+    s2 = (r @ r) / max(n - 2, 1)
+    cov = s2 * np.linalg.inv(A.T @ A)
+    return coef[0], math.sqrt(cov[0, 0]), math.exp(coef[1])
+
+
+def loop_area(x, y):
+    x, y = np.asarray(x), np.asarray(y)
+    return 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+
+
+def analyse_run(path, cyc, pth):
+    meta, d = read_cycle(path)
+    gamma = float(meta.get("gamma_S", "nan"))
+    seed = int(meta.get("seed", "0"))
+    c = int(d[:, 0].max()) if cyc is None else cyc
+    dc = d[d[:, 0] == c]
+    comp, rel = dc[dc[:, 1] == 1], dc[dc[:, 1] == -1]
+    rho, z, P = comp[:, 2], comp[:, 3], comp[:, 4]
+    rhoC, i = interp_cross(rho, P, pth)
+    NC = float("nan")
+    if i is not None:
+        NC = z[0] if i == 0 else z[i - 1] + (rhoC - rho[i - 1]) / (rho[i] - rho[i - 1]) * (z[i] - z[i - 1])
+    m = P > pth
+    alpha, dalpha, pref = loglog_fit(rho[m] - rhoC, P[m])
+    lx = np.concatenate([rho, rel[:, 2]])
+    AP = loop_area(lx, np.concatenate([P, rel[:, 4]]))
+    Az = loop_area(lx, np.concatenate([z, rel[:, 3]]))
+    # monotonicity above jamming: largest relative drop of P between successive states
+    Pj = P[m]
+    drop = 0.0
+    for k in range(1, len(Pj)):
+        drop = max(drop, (Pj[k - 1] - Pj[k]) / Pj[k - 1])
+    return dict(path=path, gamma=gamma, seed=seed, cycle=c, comp=comp, rel=rel, rhoC=rhoC, NC=NC,
+                alpha=alpha, dalpha=dalpha, pref=pref, AP=AP, Az=Az, P0=P[0], z0=z[0],
+                maxdrop=drop, Pmax=P.max(), Nf=int(meta.get("Nf", "0")),
+                Es=comp[-1, 5], Eb=comp[-1, 6], T=comp[:, 7:10])
+
+
+def read_moduli(path):
+    B = G = rho = None
+    with open(path) as f:
+        for line in f:
+            if line.startswith("# B "):
+                t = line[1:].split()
+                kv = {t[k]: float(t[k + 1]) for k in range(0, len(t) - 1, 2)}
+                B, G, rho = kv["B"], kv["G"], kv["rho"]
+    name = os.path.basename(os.path.dirname(os.path.abspath(path)))
+    try:
+        gamma = float(name.split("_")[0])
+    except ValueError:
+        gamma = float("nan")
+    if B is None:
+        return None
+    steps = np.loadtxt(path, comments="#", ndmin=2)
+    return dict(path=path, gamma=gamma, seed=name.split("_")[-1], B=B, G=G, rho=rho, steps=steps)
+
+
+def ms(v):
+    v = np.asarray([x for x in v if np.isfinite(x)])
+    if len(v) == 0:
+        return float("nan"), float("nan"), 0
+    return v.mean(), (v.std(ddof=1) if len(v) > 1 else float("nan")), len(v)
+
+
+def fmt(m, s, p=3):
+    if not np.isfinite(m):
+        return "n/a"
+    if not np.isfinite(s):
+        return "%.*g" % (p, m)
+    return "%.*g ± %.2g" % (p, m, s)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("inputs", nargs="+")
+    ap.add_argument("--cycle", type=int, default=None, help="cycle to measure (default: the last)")
+    ap.add_argument("--pth", type=float, default=1.0,
+                    help="pressure threshold for rho_C, K_B l0/L^4 (default 1: above the residual "
+                         "pressure of unconverged minimizations below jamming)")
+    ap.add_argument("--figures", default=None, help="folder for PNG figures")
+    ap.add_argument("--md", default=None, help="write the table as markdown here")
+    a = ap.parse_args()
+
+    files, mfiles = [], []
+    for x in a.inputs:
+        if os.path.isdir(x):
+            files += sorted(glob.glob(os.path.join(x, "**", "cycle.dat"), recursive=True))
+            mfiles += sorted(glob.glob(os.path.join(x, "**", "moduli*.dat"), recursive=True))
+        else:
+            files.append(x)
+    if not files:
+        sys.exit("no cycle.dat found")
+    runs = [analyse_run(f, a.cycle, a.pth) for f in files]
+    mods = [m for m in (read_moduli(f) for f in mfiles) if m is not None]
+    gammas = sorted(set(r["gamma"] for r in runs))
+
+    rows = []
+    for g in gammas:
+        rr = [r for r in runs if r["gamma"] == g]
+        row = dict(gamma=g, n=len(rr), seeds=",".join(str(r["seed"]) for r in rr),
+                   Nf=rr[0]["Nf"], cycle=",".join(sorted(set(str(r["cycle"]) for r in rr))))
+        for k in ("rhoC", "NC", "alpha", "AP", "Az", "P0", "z0", "maxdrop", "Es", "Eb"):
+            row[k] = ms([r[k] for r in rr])
+        row["dalpha_fit"] = max([r["dalpha"] for r in rr if np.isfinite(r["dalpha"])] or [float("nan")])
+        row["Tdev"] = ms([np.abs(r["T"] - 1).max() for r in rr])
+        mm = [m for m in mods if m["gamma"] == g]
+        row["mod"] = mm
+        rows.append(row)
+
+    hdr = ("| gamma_S | runs (seeds) | cycle | rho_C | N_C | alpha | P-rho loop area | z-rho loop area "
+           "| P at start | z at start | E_s/E_b at Pmax | max \\|T-1\\| |")
+    lines = [hdr, "|" + "---|" * 12]
+    for r in rows:
+        es = r["Es"][0] / r["Eb"][0] if r["Eb"][0] > 0 else float("nan")
+        lines.append("| %g | %d (%s) | %s | %s | %s | %s | %s | %s | %s | %s | %.2g | %s |" % (
+            r["gamma"], r["n"], r["seeds"], r["cycle"], fmt(*r["rhoC"][:2]), fmt(*r["NC"][:2]),
+            fmt(*r["alpha"][:2]), fmt(*r["AP"][:2]), fmt(*r["Az"][:2]), fmt(*r["P0"][:2]),
+            fmt(*r["z0"][:2]), es, fmt(*r["Tdev"][:2], p=2)))
+    lines.append("")
+    lines.append("Nf = %d; mean ± standard deviation over seeds; rho_C where P first exceeds "
+                 "%g K_B l0/L^4 on compression; alpha from log P vs log(rho - rho_C) over P > %g "
+                 "(largest fit standard error of one run: %s); loop areas in rho x (K_B l0/L^4) and "
+                 "rho x contacts per fiber." % (rows[0]["Nf"], a.pth, a.pth,
+                 ", ".join("%g: %.2g" % (r["gamma"], r["dalpha_fit"]) for r in rows)))
+    if mods:
+        lines += ["", "| gamma_S | state (seed) | rho | rho - rho_C | B | G | G/B |", "|---|---|---|---|---|---|---|"]
+        for r in rows:
+            for m in sorted(r["mod"], key=lambda m: m["rho"]):
+                rc = r["rhoC"][0]
+                lines.append("| %g | %s (%s) | %.4f | %.4f | %.4g | %.4g | %.3g |" % (
+                    r["gamma"], os.path.basename(m["path"]), m["seed"], m["rho"], m["rho"] - rc,
+                    m["B"], m["G"], m["G"] / m["B"] if m["B"] else float("nan")))
+        lines.append("")
+        lines.append("B = -(P(+1%) - P(-1%))/0.02, G = (s_xy(+1%) - s_xy(-1%))/0.02, in K_B l0/L^4.")
+    text = "\n".join(lines)
+    print(text)
+    for r in runs:
+        print("# %s: gamma %g seed %d cycle %d rho_C %.4f N_C %.2f alpha %.2f ± %.2f A_P %.3g A_z %.3g "
+              "largest P drop above jamming %.1f%%" % (r["path"], r["gamma"], r["seed"], r["cycle"],
+              r["rhoC"], r["NC"], r["alpha"], r["dalpha"], r["AP"], r["Az"], 100 * r["maxdrop"]))
+    if a.md:
+        with open(a.md, "w") as f:
+            f.write(text + "\n")
+
+    if a.figures:
+        os.makedirs(a.figures, exist_ok=True)
+        cmap = plt.get_cmap("viridis")
+        col = {g: cmap(i / max(len(gammas) - 1, 1)) for i, g in enumerate(gammas)}
+        fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+        done = set()
+        for r in runs:
+            lab = None if r["gamma"] in done else "γS = %g" % r["gamma"]
+            done.add(r["gamma"])
+            for k, (j, name) in enumerate(((3, "z"), (4, "P"))):
+                ax[k].plot(r["comp"][:, 2], r["comp"][:, j], "-o", ms=2.5, color=col[r["gamma"]], label=lab)
+                ax[k].plot(r["rel"][:, 2], r["rel"][:, j], "--", color=col[r["gamma"]])
+        ax[0].set_ylabel("z (contacts per fiber)")
+        ax[1].set_ylabel("P  (K_B l0 / L^4)")
+        ax[1].set_yscale("symlog", linthresh=1.0)
+        for x in ax:
+            x.set_xlabel("ρ")
+        ax[0].legend(fontsize=8)
+        ax[0].set_title("cycle %s: compression (solid), release (dashed)" % rows[0]["cycle"], fontsize=9)
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.figures, "cycle_z_P.png"), dpi=110)
+        plt.close(fig)
+
+        fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+        done = set()
+        for r in runs:
+            lab = None if r["gamma"] in done else "γS = %g" % r["gamma"]
+            done.add(r["gamma"])
+            dx = r["comp"][:, 2] - r["rhoC"]
+            P = r["comp"][:, 4]
+            ax[0].plot(dx, P, "-o", ms=2.5, color=col[r["gamma"]], label=lab)
+            m = dx > 0
+            ax[1].loglog(dx[m], P[m], "o", ms=3, color=col[r["gamma"]], label=lab)
+        xs = np.logspace(-2.3, -0.7, 20)
+        ax[1].loglog(xs, 140 * (xs / xs[-1]) ** 3, "k:", label="slope 3 (paper)")
+        for x in ax:
+            x.set_xlabel("ρ - ρ_C")
+            x.set_ylabel("P  (K_B l0 / L^4)")
+        ax[0].axhline(a.pth, color="gray", lw=0.5)
+        ax[0].legend(fontsize=8)
+        ax[1].legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.figures, "P_vs_rho_minus_rhoC.png"), dpi=110)
+        plt.close(fig)
+
+        if mods:
+            fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+            done = set()
+            for r in rows:
+                for m in r["mod"]:
+                    lab = None if r["gamma"] in done else "γS = %g" % r["gamma"]
+                    done.add(r["gamma"])
+                    dx = m["rho"] - r["rhoC"][0]
+                    ax[0].plot(dx, m["B"], "o", color=col[r["gamma"]], label=lab)
+                    ax[1].plot(dx, m["G"], "s", color=col[r["gamma"]], label=lab)
+            for x, n in zip(ax, ("B", "G")):
+                x.set_xlabel("ρ - ρ_C")
+                x.set_ylabel("%s  (K_B l0 / L^4)" % n)
+                x.set_xscale("symlog", linthresh=1e-2)
+                x.set_yscale("symlog", linthresh=1.0)
+                x.legend(fontsize=8)
+            fig.tight_layout()
+            fig.savefig(os.path.join(a.figures, "moduli.png"), dpi=110)
+            plt.close(fig)
+
+            # stress-strain curves of the moduli runs
+            fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+            for m in mods:
+                s = m["steps"]
+                c = col.get(m["gamma"], "k")
+                for br in (1, 2):
+                    t = s[(s[:, 0] == br) | (s[:, 0] == 0)]
+                    ax[0].plot(t[:, 1], t[:, 4], "-o", ms=2, color=c)
+                for br in (3, 4):
+                    t = s[(s[:, 0] == br) | (s[:, 0] == 0)]
+                    ax[1].plot(t[:, 1], t[:, 5], "-o", ms=2, color=c)
+            ax[0].set_xlabel("ε_v"); ax[0].set_ylabel("P")
+            ax[1].set_xlabel("γ_xy"); ax[1].set_ylabel("σ_xy = -p_xy")
+            fig.tight_layout()
+            fig.savefig(os.path.join(a.figures, "moduli_strain.png"), dpi=110)
+            plt.close(fig)
+
+
+if __name__ == "__main__":
+    main()
