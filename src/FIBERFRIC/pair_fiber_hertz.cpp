@@ -38,9 +38,9 @@ static constexpr double SEGMAX_MARGIN = 1.2;
 /* ---------------------------------------------------------------------- */
 
 PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
-    Pair(lmp), diam(nullptr), kn(nullptr), segmax(0.0), segmax_user(0), cut_global(0.0),
-    partner_tag(nullptr), partner(nullptr), bound(nullptr), nmax_partner(0), ncontact(0),
-    use_history(0), fix_history(nullptr)
+    Pair(lmp), diam(nullptr), kn(nullptr), segmax(0.0), segmax_user(0), partner_tag(nullptr),
+    partner(nullptr), bound(nullptr), nmax_partner(0), ncontact(0), use_history(0),
+    fix_history(nullptr), keep_contacts(0), nrecord(0), records(nullptr), maxrecord(0)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -64,6 +64,7 @@ PairFiberHertz::~PairFiberHertz()
   memory->sfree(partner_tag);
   memory->sfree(partner);
   memory->sfree(bound);
+  memory->sfree(records);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -110,6 +111,7 @@ void PairFiberHertz::compute(int eflag, int vflag)
   bound_segments();
 
   ncontact = 0;
+  nrecord = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -146,7 +148,13 @@ void PairFiberHertz::compute(int eflag, int vflag)
             continue;
           }
           const double fn = apply_contact(i, ia, j, jb, c, delta, kn[itype][jtype], eflag);
-          if (slot) touching |= tangential(slot, i, ia, j, jb, c, fn, itype, jtype);
+          double ft = 0.0;
+          int stick = 0;
+          if (slot) {
+            stick = tangential(slot, i, ia, j, jb, c, fn, itype, jtype, ft);
+            touching |= stick;
+          }
+          if (keep_contacts) record(i, ia, j, jb, c, delta, fn, ft, stick);
         }
       }
       if (history) firsttouch[i][jj] = touching;
@@ -242,6 +250,30 @@ double PairFiberHertz::apply_contact(int a0, int a1, int b0, int b1, const Segme
     tally(node, w, eflag ? law.energy(delta, fn) : 0.0, F, sep);
   }
   return fn;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertz::record(int a0, int a1, int b0, int b1, const SegmentPair &c, double delta,
+                            double fn, double ft, int stick)
+{
+  if (nrecord == maxrecord) {
+    maxrecord += 1024;
+    records = (double(*)[C_NVALUES]) memory->srealloc(
+        records, sizeof(double[C_NVALUES]) * maxrecord, "pair:records");
+  }
+  const tagint *tag = atom->tag;
+  double *r = records[nrecord++];
+  r[C_ID0] = tag[a0];
+  r[C_ID1] = tag[a1];
+  r[C_ID2] = tag[b0];
+  r[C_ID3] = tag[b1];
+  r[C_S] = c.s;
+  r[C_T] = c.t;
+  r[C_OVERLAP] = delta;
+  r[C_FN] = fn;
+  r[C_FT] = ft;
+  r[C_STICK] = stick;
 }
 
 /* ----------------------------------------------------------------------

@@ -43,7 +43,6 @@ class PairFiberHertz : public Pair {
   double **diam, **kn;    // per type pair: fiber diameter D, Hertz stiffness k_n
   double segmax;          // longest segment the cutoffs allow for
   int segmax_user;        // 1 if segmax was set in pair_style
-  double cut_global;      // largest D, for the cutoff
 
   // chain topology per owned and ghost atom: tags and local indices (closest
   // image) of the up to two bond partners; 0 / -1 where there is none
@@ -72,12 +71,25 @@ class PairFiberHertz : public Pair {
   static constexpr int SIZE_HISTORY = 4 * SLOT_SIZE;
   int use_history;    // 1 if the style keeps contact history
   class FixNeighHistory *fix_history;
-  // tangential force of one touching segment pair; returns 1 if it holds history
+  // tangential force of one touching segment pair (its size in the last
+  // argument); returns 1 if it holds history
   virtual int tangential(double *, int, int, int, int, const FiberGeometry::SegmentPair &, double,
-                         int, int)
+                         int, int, double &ft)
   {
+    ft = 0.0;
     return 0;
   }
+
+ public:
+  // per-contact record for compute fiber/contacts, kept only when asked for
+  enum { C_ID0, C_ID1, C_ID2, C_ID3, C_S, C_T, C_OVERLAP, C_FN, C_FT, C_STICK, C_NVALUES };
+  int keep_contacts;
+  int nrecord;
+  double (*records)[C_NVALUES];
+
+ protected:
+  int maxrecord;
+  void record(int, int, int, int, const FiberGeometry::SegmentPair &, double, double, double, int);
   void comm_ghost_forces();
 };
 

@@ -82,8 +82,10 @@ void PairFiberHertzHistory::compute(int eflag, int vflag)
 ------------------------------------------------------------------------- */
 
 int PairFiberHertzHistory::tangential(double *slot, int a0, int a1, int b0, int b1,
-                                      const SegmentPair &c, double fn, int itype, int jtype)
+                                      const SegmentPair &c, double fn, int itype, int jtype,
+                                      double &ftmag)
 {
+  ftmag = 0.0;
   const FiberContact::CoulombSpring law{kt[itype][jtype], mu[itype][jtype]};
   if (law.mu == 0.0) return 0;
   if (slot[0] == 0.0) {
@@ -114,6 +116,7 @@ int PairFiberHertzHistory::tangential(double *slot, int a0, int a1, int b0, int 
     for (int d = 0; d < 3; d++) f[node[k]][d] += w[k] * ft[d];
   nstick++;
   espring += law.energy(ft);
+  ftmag = sqrt(FiberGeometry::dot(ft, ft));
   if (evflag) tally(node, w, 0.0, ft, sep);
   return 1;
 }

@@ -41,8 +41,8 @@ class PairFiberHertzHistory : public PairFiberHertz {
   double espring;         // energy stored in the springs
 
   void allocate() override;
-  int tangential(double *, int, int, int, int, const FiberGeometry::SegmentPair &, double, int,
-                 int) override;
+  int tangential(double *, int, int, int, int, const FiberGeometry::SegmentPair &, double, int, int,
+                 double &) override;
 };
 
 }    // namespace LAMMPS_NS

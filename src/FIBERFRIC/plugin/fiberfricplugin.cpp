@@ -10,6 +10,7 @@
 
 #include "angle_fiber_bend.h"
 #include "bond_fiber_stretch.h"
+#include "compute_fiber_contacts.h"
 #include "compute_fiber_stats.h"
 #include "fix_fiber_affine.h"
 #include "pair_fiber_hertz.h"
@@ -62,4 +63,6 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (void *) &create_with_args<FixFiberAffine, Fix>, lmp, handle, reg, true);
   add("compute", "fiber/stats", "FIBERFRIC fiber assembly observables",
       (void *) &create_with_args<ComputeFiberStats, Compute>, lmp, handle, reg, true);
+  add("compute", "fiber/contacts", "FIBERFRIC per-contact output",
+      (void *) &create_with_args<ComputeFiberContacts, Compute>, lmp, handle, reg, true);
 }

@@ -1,0 +1,104 @@
+/* ----------------------------------------------------------------------
+   FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
+   This software is distributed under the GNU General Public License.
+
+   compute fiber/contacts lists each contact of the pair style once, with
+   the values of the Hertz and friction laws.
+------------------------------------------------------------------------- */
+
+#include "lammps_fixture.h"
+
+#include "compute.h"
+#include "modify.h"
+
+using namespace FiberTest;
+using ::testing::HasSubstr;
+
+namespace {
+
+// fiber 1 (atoms 1-3) along x at z = 0, fiber 2 (atoms 4-5) along y at
+// x = 0.6, z = 0.9: one contact at s = 0.3 of segment 2-3, t = 0.5 of 4-5,
+// overlap D - d = 1 - 0.9
+void crossed(Lammps &L, const std::string &pair)
+{
+  fiber_box(L, {-6, -6, -6}, {6, 6, 6}, "p p p");
+  L.cmds({"bond_style fiber/stretch", "bond_coeff 1 100 2.0", "angle_style zero",
+          "angle_coeff 1", "special_bonds lj 1 1 1", pair});
+  add_fiber(L, {{-2, 0, 0}, {0, 0, 0}, {2, 0, 0}}, 1);
+  add_fiber(L, {{0.6, -1, 0.9}, {0.6, 1, 0.9}}, 2);
+  L.cmd("compute net all fiber/contacts");
+}
+
+std::vector<std::vector<double>> rows(Lammps &L)
+{
+  auto *c = L.lmp->modify->compute[L.lmp->modify->find_compute("net")];
+  c->compute_local();
+  std::vector<std::vector<double>> r;
+  for (int i = 0; i < c->size_local_rows; i++)
+    r.emplace_back(c->array_local[i], c->array_local[i] + c->size_local_cols);
+  return r;
+}
+
+}    // namespace
+
+// the row of the single contact against the hand values (exact geometry:
+// 1e-12 relative covers the rounding of the closest-point parameters)
+TEST(ComputeFiberContacts, HandValues)
+{
+  Lammps L(MPI_COMM_SELF);
+  crossed(L, "pair_style fiber/hertz");
+  L.cmd("pair_coeff 1 1 1.0 100.0");
+  L.run0();
+  const auto r = rows(L);
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_EQ(r[0].size(), 10u);
+  EXPECT_EQ(r[0][0], 2.0);
+  EXPECT_EQ(r[0][1], 3.0);
+  EXPECT_EQ(r[0][2], 4.0);
+  EXPECT_EQ(r[0][3], 5.0);
+  EXPECT_NEAR(r[0][4], 0.3, 1e-12);
+  EXPECT_NEAR(r[0][5], 0.5, 1e-12);
+  EXPECT_NEAR(r[0][6], 0.1, 1e-12);
+  EXPECT_NEAR(r[0][7], 100.0 * std::pow(0.1, 1.5), 1e-12);
+  EXPECT_EQ(r[0][8], 0.0);
+  EXPECT_EQ(r[0][9], 0.0);
+
+  // apart: no rows
+  L.cmd("displace_atoms all move 0 0 0 units box");
+  L.cmd("set atom 4*5 z 1.5");
+  L.run0();
+  EXPECT_TRUE(rows(L).empty());
+}
+
+// with friction: the spring forms (sticking, no force yet), then a rigid
+// tangential shift u of fiber 2 gives |F_t| = k_t u below the Coulomb bound
+TEST(ComputeFiberContacts, Friction)
+{
+  Lammps L(MPI_COMM_SELF);
+  crossed(L, "pair_style fiber/hertz/history");
+  L.cmd("pair_coeff 1 1 1.0 100.0 0.5 20.0");
+  L.run0();
+  auto r = rows(L);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0][9], 1.0);
+  EXPECT_EQ(r[0][8], 0.0);
+  const double u = 0.001;    // k_t u = 0.02 < 0.5 F_n = 0.158
+  L.cmd(fmt::format("displace_atoms all move 0 0 0 units box"));
+  L.cmd(fmt::format("group f2 id 4 5"));
+  L.cmd(fmt::format("displace_atoms f2 move {} 0 0 units box", u));
+  L.run0();
+  r = rows(L);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0][9], 1.0);
+  EXPECT_NEAR(r[0][8], 20.0 * u, 1e-10);
+}
+
+TEST(ComputeFiberContacts, BadInput)
+{
+  Lammps L(MPI_COMM_SELF);
+  fiber_box(L, {-6, -6, -6}, {6, 6, 6}, "p p p");
+  L.cmds({"bond_style zero", "bond_coeff 1 1.0", "pair_style zero 1.0", "pair_coeff * *",
+          "compute net all fiber/contacts"});
+  EXPECT_THAT(L.error_of("run 0"), HasSubstr("needs pair style fiber/hertz"));
+  EXPECT_THAT(L.error_of("compute bad all fiber/contacts 1"), HasSubstr("takes no arguments"));
+}
