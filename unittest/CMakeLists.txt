@@ -40,7 +40,6 @@ fiberfric_gtest(test_fix_fiber_affine_mpi)
 fiberfric_gtest(test_compute_fiber_stats)
 fiberfric_gtest(test_compute_fiber_stats_mpi)
 fiberfric_gtest(test_compute_fiber_contacts)
-fiberfric_gtest(test_compute_fiber_contacts)
 fiberfric_gtest(test_fiber_extremes)
 add_dependencies(test_fiber_plugin fiberfricplugin)
 
