@@ -29,7 +29,10 @@ lmp_locked() {
   fi
 }
 
-$PY "$here/gen_assembly.py" "$NF" "$NSEG" "$L0" "$SIDE" 1 data.raw
+# the package's generator; side = box-factor (L + D), L = NSEG L0, D = 1
+$PY "$root/tools/make_assembly.py" --fibers "$NF" --segments "$NSEG" \
+  --aspect "$(awk -v n=$NSEG -v l=$L0 'BEGIN{print n*l+1}')" \
+  --box-factor "$(awk -v n=$NSEG -v l=$L0 -v s=$SIDE 'BEGIN{print s/(n*l+1)}')" --seed 1 -o data.raw
 lmp_locked -in in.relax -log log.relax -screen none -var DATA data.raw -var L0 $L0 \
   -var NRELAX 2000 -var OUT data.relaxed
 for style in hertz history; do
