@@ -1,0 +1,95 @@
+#!/bin/bash
+# Scaling: time per force evaluation and memory of pair fiber/hertz/history
+# (gamma_S = 0.5) on frozen random assemblies of NF fibers (volume fraction
+# 0.27 as bench/friction), 1 and 2 MPI ranks, and LAMMPS's lj/cut (melt,
+# same build) at similar atom counts. Writes bench/scaling/results.tsv.
+#
+#   bench/scaling/run.sh        (env: SIZES="250 1000 4000", NPS="1 2", STYLES="history")
+#
+# The frozen run is bench/friction/in.bench: run 0, zero velocities,
+# fix setforce 0 0 0, then NSTEP steps, each one force evaluation of the same
+# configuration with no neighbor rebuild (setup excluded from the timings).
+# The assemblies are NOT relaxed (random straight fibers with overlaps): the
+# cost per evaluation is dominated by the neighbor pairs in reach
+# (cutoff D + 2 segmax), not by the number of contacts.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+SIZES=${SIZES:-"250 1000 4000"}
+NPS=${NPS:-"1 2"}
+STYLES=${STYLES:-"history"}
+L0=4.75
+work=$(mktemp -d /tmp/fiberfric_scaling.XXXXXX)
+[ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
+mkdir -p "$work/bin"
+flock /tmp/fiberfric-build.lock cp "${LMP:-$root/build/lmp}" "$root/build/liblammps.so.0" "$work/bin/"
+export LD_LIBRARY_PATH="$work/bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+cp "$root"/bench/friction/in.bench "$root"/bench/friction/in.pair.* "$work/"
+cd "$work"
+run() {    # np, log, args...
+  local np=$1; shift
+  if [ "$np" -gt 1 ]; then
+    mpirun --allow-run-as-root --oversubscribe -np "$np" "$work/bin/lmp" "$@"
+  else
+    "$work/bin/lmp" "$@"
+  fi
+}
+# the timing-breakdown columns (avg time over ranks) and the other numbers
+parse() {    # log nstep -> pair neigh comm modify loop mem_MB neighbors
+  awk -v n="$2" '
+    /^Loop time of/ {loop=$4}
+    /^Pair +\|/ {pair=$5} /^Neigh +\|/ {neigh=$5} /^Comm +\|/ {comm=$5} /^Modify +\|/ {mod=$5}
+    /^Bond +\|/ {bond=$5} /^Other +\|/ {other=$3}
+    /Per MPI rank memory allocation/ {mem=$(NF-1)}
+    /^Total # of neighbors/ {nn=$NF}
+    END {printf "%.4g\t%.4g\t%.4g\t%.4g\t%.4g\t%.4g\t%.4g\t%s\t%s\n", 1e3*pair/n, 1e3*bond/n,
+         1e3*neigh/n, 1e3*comm/n, 1e3*mod/n, 1e3*other/n, 1e3*loop/n, mem, nn}' "$1"
+}
+out=$here/results.tsv
+echo -e "style\tfibers\tatoms\tranks\tnstep\tpair_ms\tbond_ms\tneigh_ms\tcomm_ms\tmodify_ms\tother_ms\tloop_ms_per_eval\tmem_MB_per_rank(max)\tneighbor_pairs\tload_avg" > "$out"
+for nf in $SIZES; do
+  side=$(python3 -c "print('%.6f' % (24.0 * ($nf / 250.0) ** (1.0 / 3.0)))")
+  nstep=$(python3 -c "print(max(3, int(25000 // $nf)))")
+  python3 "$root/tools/make_assembly.py" --fibers "$nf" --segments 4 --aspect 20 \
+    --box-factor "$(python3 -c "print($side / 20.0)")" --seed 1 -o data.$nf
+  for style in $STYLES; do
+    for np in $NPS; do
+      run "$np" -in in.bench -log log.$style.$nf.$np -screen none -var DATA data.$nf -var L0 $L0 \
+        -var STYLE $style -var NSTEP $nstep
+      echo -e "$style\t$nf\t$((5 * nf))\t$np\t$nstep\t$(parse log.$style.$nf.$np $nstep)\t$(cut -d' ' -f1 /proc/loadavg)" >> "$out"
+      tail -1 "$out"
+    done
+  done
+done
+# lj/cut reference: LAMMPS melt (fcc 0.8442, cutoff 2.5, skin 0.3) with
+# 4 n^3 atoms close to the fiber atom counts; the same frozen protocol
+cat > in.lj <<'LJ'
+units lj
+atom_style atomic
+lattice fcc 0.8442
+region box block 0 ${n} 0 ${n} 0 ${n}
+create_box 1 box
+create_atoms 1 box
+mass 1 1.0
+velocity all create 3.0 87287 loop geom
+pair_style lj/cut 2.5
+pair_coeff 1 1 1.0 1.0 2.5
+neighbor 0.3 bin
+neigh_modify every 1 delay 0 check yes
+run 0 post no
+velocity all set 0.0 0.0 0.0
+fix freeze all setforce 0.0 0.0 0.0
+fix nve all nve
+thermo ${NSTEP}
+run ${NSTEP}
+LJ
+for nf in $SIZES; do
+  n=$(python3 -c "print(max(1, round((5 * $nf / 4.0) ** (1.0 / 3.0))))")
+  nstep=$(python3 -c "print(max(3, int(25000 // $nf)))")
+  for np in $NPS; do
+    run "$np" -in in.lj -log log.lj.$nf.$np -screen none -var n $n -var NSTEP $nstep
+    echo -e "lj/cut\t-\t$((4 * n * n * n))\t$np\t$nstep\t$(parse log.lj.$nf.$np $nstep)\t$(cut -d' ' -f1 /proc/loadavg)" >> "$out"
+    tail -1 "$out"
+  done
+done
+mkdir -p "$here/logs" && cp log.* "$here/logs/"
