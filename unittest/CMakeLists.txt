@@ -89,3 +89,10 @@ add_test(NAME mpi2.lmp.in.stretch
                  -P ${check_script})
 set_tests_properties(lmp.in.stretch mpi2.lmp.in.stretch PROPERTIES TIMEOUT 60 LABELS lmp)
 set_tests_properties(mpi2.lmp.in.stretch PROPERTIES PROCESSORS 2)
+
+# physics sanity of the paper's protocol on 40 fibers (examples/cycle and
+# examples/moduli): jamming, monotonic P, hysteresis with friction, B > 0
+add_test(NAME physics.cycle_moduli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/physics/check_cycle_physics.sh
+                 $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/physics_cycle)
+set_tests_properties(physics.cycle_moduli PROPERTIES TIMEOUT 400 PROCESSORS 2 LABELS physics)

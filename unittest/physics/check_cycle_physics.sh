@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Physics sanity of the paper's protocol on a small system (CTest "physics"):
+# one compression-release cycle of examples/cycle/in.cycle for gamma_S = 0 and
+# 0.5 (run side by side), then examples/moduli/in.moduli on the friction run's
+# last compression state below Pmax. No python needed (awk).
+#   check_cycle_physics.sh LMP REPO WORKDIR
+# Checks and tolerances (pressures in K_B l0/L^4, Pmax = 140):
+#   start below jamming: P(first state) < PSTART (3, about 2% of Pmax) and
+#       z(first state) < ZSTART (5; the relaxed random placement keeps a few
+#       contacts with tiny residual overlaps at ftol 1e-4)
+#   jamming transition: P goes from < PSTART to > Pmax within the compression
+#   monotonic above jamming: for successive compression states with
+#       P > PJAM (5), P_{k+1} >= (1 - DROP) P_k with DROP = 0.15 (minimizer
+#       noise of unconverged states at maxiter)
+#   hysteresis: the dissipated fraction of the compression work, (area of the
+#       P-rho loop) / (integral of P drho over the compression), is larger for
+#       gamma_S 0.5 than for gamma_S 0. (The raw loop area is printed but not
+#       compared: friction jams earlier, so its loop spans a smaller rho range
+#       and its raw area can be the smaller one; frictionless loops are not
+#       closed either, since release keeps the fibers fixed.)
+#   moduli: B > 0
+set -u
+LMP=$1; REPO=$2; WORK=$3
+NF=${NF:-40}; MAXITER=${MAXITER:-500}
+PSTART=3; ZSTART=5; PJAM=5; DROP=0.15; PMAX=140
+fail=0
+bad() { echo "FAIL: $*"; fail=1; }
+rm -rf "$WORK"; mkdir -p "$WORK"
+box=$(awk -v n="$NF" 'BEGIN{printf "%.6f", 1.6*(n/250)^(1/3)}')
+run_cycle() {  # gamma dir save
+  mkdir -p "$WORK/$2" && cd "$WORK/$2" &&
+  "$LMP" -in "$REPO/examples/cycle/in.cycle" -nocite -screen none -log log.lammps \
+    -var gamma "$1" -var Nf "$NF" -var box "$box" -var ncycle 1 -var maxiter "$MAXITER" \
+    -var Pmax "$PMAX" -var save "$3" -var out cycle.dat \
+    -var tools "$REPO/tools" -var potentials "$REPO/potentials"
+}
+( run_cycle 0 g0 0 ) & p0=$!
+( run_cycle 0.5 g05 1 ) & p1=$!
+wait $p0 || bad "in.cycle gamma_S 0 failed (see $WORK/g0/log.lammps)"
+wait $p1 || bad "in.cycle gamma_S 0.5 failed (see $WORK/g05/log.lammps)"
+[ $fail = 0 ] || exit 1
+
+area() {  # "loop-area compression-work fraction" of the P-rho loop of cycle.dat
+  awk '!/^#/{n++; x[n]=$3; y[n]=$5; ph[n]=$2} END{a=0; w=0; for(i=1;i<=n;i++){j=i%n+1; a+=x[i]*y[j]-x[j]*y[i]
+       if(ph[i]==1 && ph[j]==1) w+=(x[j]-x[i])*(y[i]+y[j])/2}
+       if(a<0)a=-a; printf "%.6g %.6g %.6g", a/2, w, a/2/w}' "$1"
+}
+for g in g0 g05; do
+  f="$WORK/$g/cycle.dat"
+  read P0 z0 < <(awk '!/^#/ && $2==1 {print $5, $4; exit}' "$f")
+  Pm=$(awk '!/^#/ && $2==1 {if($5>m)m=$5} END{print m+0}' "$f")
+  echo "$g: first state rho $(awk '!/^#/{print $3; exit}' "$f") P $P0 z $z0; largest compression P $Pm"
+  awk -v p="$P0" -v t=$PSTART 'BEGIN{exit !(p < t)}' || bad "$g: P at start $P0 >= $PSTART"
+  awk -v z="$z0" -v t=$ZSTART 'BEGIN{exit !(z < t)}' || bad "$g: z at start $z0 >= $ZSTART"
+  awk -v p="$Pm" -v t=$PMAX 'BEGIN{exit !(p > t)}' || bad "$g: no jamming transition: P never exceeds $PMAX"
+  worst=$(awk -v pj=$PJAM '!/^#/ && $2==1 && $5>pj {if(prev>0){d=(prev-$5)/prev; if(d>w)w=d} prev=$5}
+               END{printf "%.4f", w+0}' "$f")
+  echo "$g: largest relative P drop between compression states above P = $PJAM: $worst"
+  awk -v w="$worst" -v t=$DROP 'BEGIN{exit !(w <= t)}' || bad "$g: P not monotonic on compression (drop $worst > $DROP)"
+done
+read a0 w0 f0 < <(area "$WORK/g0/cycle.dat"); read a1 w1 f1 < <(area "$WORK/g05/cycle.dat")
+echo "P-rho loop area / compression work: gamma_S 0: $a0 / $w0 = $f0; gamma_S 0.5: $a1 / $w1 = $f1"
+awk -v a="$f0" -v b="$f1" 'BEGIN{exit !(b > a)}' || bad "hysteresis not larger with friction ($f1 <= $f0)"
+
+# moduli from the last saved compression state of the friction run
+last=$(ls -v "$WORK/g05"/restart.1.* 2>/dev/null | tail -1)
+if [ -z "$last" ]; then bad "no restart written by in.cycle -var save 1"; exit 1; fi
+mkdir -p "$WORK/moduli" && cd "$WORK/moduli" &&
+"$LMP" -in "$REPO/examples/moduli/in.moduli" -nocite -screen none -log log.lammps \
+  -var file "$last" -var maxiter 500 -var potentials "$REPO/potentials" ||
+  { bad "in.moduli failed (see $WORK/moduli/log.lammps)"; exit 1; }
+line=$(grep '^# B ' moduli.dat)
+echo "moduli ($(basename "$last")): $line"
+B=$(echo "$line" | awk '{print $3}')
+awk -v b="$B" 'BEGIN{exit !(b > 0)}' || bad "B = $B not > 0"
+[ $fail = 0 ] && echo "all physics checks passed"
+exit $fail
