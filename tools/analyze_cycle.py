@@ -91,8 +91,21 @@ def analyse_run(path, cyc, pth):
         NC = z[0] if i == 0 else z[i - 1] + (rhoC - rho[i - 1]) / (rho[i] - rho[i - 1]) * (z[i] - z[i - 1])
     m = P > pth
     alpha, dalpha, pref = loglog_fit(rho[m] - rhoC, P[m])
+    # 3-parameter fit P = A (rho - rho_C)^alpha over P > pth: scan rho_C below
+    # the first fitted state, least squares in log-log for each
+    rhoCf, alphaf, best = float("nan"), float("nan"), float("inf")
+    if m.sum() >= 4:
+        r0 = rho[m][0]
+        for rc in np.linspace(r0 - 0.2, r0 - 1e-4, 800):
+            dx = rho[m] - rc
+            lx, ly = np.log(dx), np.log(P[m])
+            cf = np.polyfit(lx, ly, 1)
+            res = ((np.polyval(cf, lx) - ly) ** 2).sum()
+            if res < best:
+                best, rhoCf, alphaf = res, rc, cf[0]
     lx = np.concatenate([rho, rel[:, 2]])
     AP = loop_area(lx, np.concatenate([P, rel[:, 4]]))
+    W = float(np.sum(0.5 * (P[1:] + P[:-1]) * np.diff(rho)))  # compression work, integral P drho
     Az = loop_area(lx, np.concatenate([z, rel[:, 3]]))
     # monotonicity above jamming: largest relative drop of P between successive states
     Pj = P[m]
@@ -100,6 +113,7 @@ def analyse_run(path, cyc, pth):
     for k in range(1, len(Pj)):
         drop = max(drop, (Pj[k - 1] - Pj[k]) / Pj[k - 1])
     return dict(path=path, gamma=gamma, seed=seed, cycle=c, comp=comp, rel=rel, rhoC=rhoC, NC=NC,
+                rhoCf=rhoCf, alphaf=alphaf, fdiss=AP / W if W > 0 else float("nan"),
                 alpha=alpha, dalpha=dalpha, pref=pref, AP=AP, Az=Az, P0=P[0], z0=z[0],
                 maxdrop=drop, Pmax=P.max(), Nf=int(meta.get("Nf", "0")),
                 Es=comp[-1, 5], Eb=comp[-1, 6], T=comp[:, 7:10])
@@ -159,6 +173,15 @@ def main():
             files.append(x)
     if not files:
         sys.exit("no cycle.dat found")
+    def finished(f):  # a run still going (log without its final line) is left out
+        log = os.path.join(os.path.dirname(f), "log.lammps")
+        if os.path.exists(log):
+            with open(log) as fh:
+                if "Total wall time" not in fh.read():
+                    print("# skipped (run not finished): %s" % f)
+                    return False
+        return True
+    files = [f for f in files if finished(f)]
     runs = [analyse_run(f, a.cycle, a.pth) for f in files]
     mods = [m for m in (read_moduli(f) for f in mfiles) if m is not None]
     gammas = sorted(set(r["gamma"] for r in runs))
@@ -168,7 +191,7 @@ def main():
         rr = [r for r in runs if r["gamma"] == g]
         row = dict(gamma=g, n=len(rr), seeds=",".join(str(r["seed"]) for r in rr),
                    Nf=rr[0]["Nf"], cycle=",".join(sorted(set(str(r["cycle"]) for r in rr))))
-        for k in ("rhoC", "NC", "alpha", "AP", "Az", "P0", "z0", "maxdrop", "Es", "Eb"):
+        for k in ("rhoC", "NC", "alpha", "rhoCf", "alphaf", "fdiss", "AP", "Az", "P0", "z0", "maxdrop", "Es", "Eb"):
             row[k] = ms([r[k] for r in rr])
         row["dalpha_fit"] = max([r["dalpha"] for r in rr if np.isfinite(r["dalpha"])] or [float("nan")])
         row["Tdev"] = ms([np.abs(r["T"] - 1).max() for r in rr])
@@ -176,15 +199,15 @@ def main():
         row["mod"] = mm
         rows.append(row)
 
-    hdr = ("| gamma_S | runs (seeds) | cycle | rho_C | N_C | alpha | P-rho loop area | z-rho loop area "
-           "| P at start | z at start | E_s/E_b at Pmax | max \\|T-1\\| |")
-    lines = [hdr, "|" + "---|" * 12]
+    hdr = ("| gamma_S | runs (seeds) | cycle | rho_C | N_C | alpha | P-rho loop area | loop area / compression work | z-rho loop area "
+           "| P at start | z at start | E_s/E_b at Pmax | max \\|T-1\\| | rho_C (3-par fit) | alpha (3-par fit) |")
+    lines = [hdr, "|" + "---|" * 15]
     for r in rows:
         es = r["Es"][0] / r["Eb"][0] if r["Eb"][0] > 0 else float("nan")
-        lines.append("| %g | %d (%s) | %s | %s | %s | %s | %s | %s | %s | %s | %.2g | %s |" % (
+        lines.append("| %g | %d (%s) | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.2g | %s | %s | %s |" % (
             r["gamma"], r["n"], r["seeds"], r["cycle"], fmt(*r["rhoC"][:2]), fmt(*r["NC"][:2]),
-            fmt(*r["alpha"][:2]), fmt(*r["AP"][:2]), fmt(*r["Az"][:2]), fmt(*r["P0"][:2]),
-            fmt(*r["z0"][:2]), es, fmt(*r["Tdev"][:2], p=2)))
+            fmt(*r["alpha"][:2]), fmt(*r["AP"][:2]), fmt(*r["fdiss"][:2]), fmt(*r["Az"][:2]), fmt(*r["P0"][:2]),
+            fmt(*r["z0"][:2]), es, fmt(*r["Tdev"][:2], p=2), fmt(*r["rhoCf"][:2]), fmt(*r["alphaf"][:2])))
     lines.append("")
     lines.append("Nf = %d; mean ± standard deviation over seeds; rho_C where P first exceeds "
                  "%g K_B l0/L^4 on compression; alpha from log P vs log(rho - rho_C) over P > %g "
@@ -205,8 +228,9 @@ def main():
     print(text)
     for r in runs:
         print("# %s: gamma %g seed %d cycle %d rho_C %.4f N_C %.2f alpha %.2f ± %.2f A_P %.3g A_z %.3g "
-              "largest P drop above jamming %.1f%%" % (r["path"], r["gamma"], r["seed"], r["cycle"],
-              r["rhoC"], r["NC"], r["alpha"], r["dalpha"], r["AP"], r["Az"], 100 * r["maxdrop"]))
+              "largest P drop above jamming %.1f%%; 3-par fit rho_C %.4f alpha %.2f" % (r["path"], r["gamma"],
+              r["seed"], r["cycle"], r["rhoC"], r["NC"], r["alpha"], r["dalpha"], r["AP"], r["Az"],
+              100 * r["maxdrop"], r["rhoCf"], r["alphaf"]))
     if a.md:
         with open(a.md, "w") as f:
             f.write(text + "\n")
