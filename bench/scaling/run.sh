@@ -4,7 +4,8 @@
 # 0.27 as bench/friction), 1 and 2 MPI ranks, and LAMMPS's lj/cut (melt,
 # same build) at similar atom counts. Writes bench/scaling/results.tsv.
 #
-#   bench/scaling/run.sh        (env: SIZES="250 1000 4000", NPS="1 2", STYLES="history")
+#   bench/scaling/run.sh        (env: SIZES="250 1000 4000", NPS="1 2", STYLES="history",
+#                                OUT=bench/scaling/results.tsv, LJ=1: also lj/cut)
 #
 # The frozen run is bench/friction/in.bench: run 0, zero velocities,
 # fix setforce 0 0 0, then NSTEP steps, each one force evaluation of the same
@@ -39,13 +40,13 @@ parse() {    # log nstep -> pair neigh comm modify loop mem_MB neighbors
   awk -v n="$2" '
     /^Loop time of/ {loop=$4}
     /^Pair +\|/ {pair=$5} /^Neigh +\|/ {neigh=$5} /^Comm +\|/ {comm=$5} /^Modify +\|/ {mod=$5}
-    /^Bond +\|/ {bond=$5} /^Other +\|/ {other=$3}
+    /^Bond +\|/ {bond=$5} /^Other +\|/ {other=$4}
     /Per MPI rank memory allocation/ {mem=$(NF-1)}
     /^Total # of neighbors/ {nn=$NF}
     END {printf "%.4g\t%.4g\t%.4g\t%.4g\t%.4g\t%.4g\t%.4g\t%s\t%s\n", 1e3*pair/n, 1e3*bond/n,
          1e3*neigh/n, 1e3*comm/n, 1e3*mod/n, 1e3*other/n, 1e3*loop/n, mem, nn}' "$1"
 }
-out=$here/results.tsv
+out=${OUT:-$here/results.tsv}
 echo -e "style\tfibers\tatoms\tranks\tnstep\tpair_ms\tbond_ms\tneigh_ms\tcomm_ms\tmodify_ms\tother_ms\tloop_ms_per_eval\tmem_MB_per_rank(max)\tneighbor_pairs\tload_avg" > "$out"
 for nf in $SIZES; do
   side=$(python3 -c "print('%.6f' % (24.0 * ($nf / 250.0) ** (1.0 / 3.0)))")
@@ -83,7 +84,7 @@ fix nve all nve
 thermo ${NSTEP}
 run ${NSTEP}
 LJ
-for nf in $SIZES; do
+for nf in $([ "${LJ:-1}" = 1 ] && echo $SIZES); do
   n=$(python3 -c "print(max(1, round((5 * $nf / 4.0) ** (1.0 / 3.0))))")
   nstep=$(python3 -c "print(max(3, int(25000 // $nf)))")
   for np in $NPS; do
@@ -93,3 +94,4 @@ for nf in $SIZES; do
   done
 done
 mkdir -p "$here/logs" && cp log.* "$here/logs/"
+rm -f "$here"/logs/data.* 2>/dev/null || true
