@@ -223,6 +223,16 @@ def main():
                     r["gamma"], os.path.basename(m["path"]), m["seed"], m["rho"], m["rho"] - rc,
                     m["B"], m["G"], m["G"] / m["B"] if m["B"] else float("nan")))
         lines.append("")
+        for r in rows:
+            mm = r["mod"]
+            if len(mm) >= 3:
+                dx = np.array([m["rho"] for m in mm]) - r["rhoC"][0]
+                bB = loglog_fit(dx, np.array([m["B"] for m in mm]))
+                bG = loglog_fit(dx, np.array([m["G"] for m in mm]))
+                lines.append("gamma_S %g: B ~ (rho - rho_C)^beta, beta = %s; G ~ (rho - rho_C)^g, g = %s "
+                             "(log-log fit over the states with positive values, ± fit standard error)"
+                             % (r["gamma"], fmt(bB[0], bB[1]), fmt(bG[0], bG[1])))
+        lines.append("")
         lines.append("B = -(P(+1%) - P(-1%))/0.02, G = (s_xy(+1%) - s_xy(-1%))/0.02, in K_B l0/L^4.")
     text = "\n".join(lines)
     print(text)
