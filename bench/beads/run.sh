@@ -30,4 +30,32 @@ for f in sys.argv[1:]:
                                           (max(fz) - min(fz)) / m, min(fz) / m))
 print("\n%d positions, B slid by 0.02 D from x = 2 to 6 D." % len(r))
 PY
+
+# cost per force evaluation, frozen (bench/friction/in.bench protocol): the
+# same 250 random fibers (volume fraction 0.27, not relaxed) as segments
+# (fiber/hertz/history gamma_S 0.5, fiber/hertz) and as bead chains
+python3 "$root/tools/make_assembly.py" --fibers 250 --segments 4 --aspect 20 --box-factor 1.2 \
+  --seed 1 -o fib.data
+cp "$root"/bench/friction/in.bench "$root"/bench/friction/in.pair.* .
+for st in history hertz; do
+  "$work/bin/lmp" -in in.bench -log log.fib.$st -screen none -var DATA fib.data -var L0 4.75 \
+    -var STYLE $st -var NSTEP 100
+done
+for s in 0.5 1.0; do
+  python3 "$here/beads_from_fibers.py" fib.data $s 1.0 beads.$s.data
+  "$work/bin/lmp" -in "$here/in.bench.beads" -log log.beads.$s -screen none -var DATA beads.$s.data \
+    -var S $s -var NSTEP 100
+done
+{
+  echo
+  echo "Cost per force evaluation (frozen, 100 steps, 250 fibers, load average $(cut -d' ' -f1 /proc/loadavg)):"
+  echo
+  echo "| model | atoms | neighbor pairs | Pair (ms) | total loop (ms) | memory (MB) |"
+  echo "|---|---|---|---|---|---|"
+  for f in log.fib.history log.fib.hertz log.beads.0.5 log.beads.1.0; do
+    awk -v name=$f '/^Loop time of/ {loop=$4; n=$9; at=$12} /^Pair +\|/ {pair=$5}
+      /^Total # of neighbors/ {nn=$NF} /Per MPI rank memory/ {mem=$(NF-1)}
+      END {printf "| %s | %d | %d | %.3g | %.3g | %s |\n", name, at, nn, 1e3*pair/n, 1e3*loop/n, mem}' $f
+  done
+} >> "$here/results.md"
 cat "$here/results.md"
