@@ -2,7 +2,8 @@
 # Friction sweep of the compression-release protocol (examples/cycle/in.cycle):
 # every gamma_S x seed is one independent lmp run, JOBS of them at a time.
 #
-#   tools/sweep.sh                                  (small defaults, ~10-20 min on 2 cores)
+#   tools/sweep.sh                                  (10 runs of 40 fibers, 2 cycles, maxiter 3000)
+#   NCYCLE=1 MAXITER=1000 tools/sweep.sh            (took 17 min on the 2 shared cores, doc/results.md)
 #   GAMMAS="0 0.5" SEEDS="1 2 3" NF=100 NCYCLE=2 tools/sweep.sh
 #
 # Output: $OUT/<gamma>_<seed>/cycle.dat (+ log.lammps, and restart.<seed>.<k>
