@@ -23,6 +23,7 @@
    All serial (MPI_COMM_SELF), small, fire minimizer.
 ------------------------------------------------------------------------- */
 
+#include "coulomb_check.h"
 #include "lammps_fixture.h"
 
 #include "domain.h"
@@ -36,18 +37,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-/* test-only view of the pair style's protected state (same layout), as in
-   test_pair_fiber_friction.cpp */
-struct PairPeek : public LAMMPS_NS::PairFiberHertzHistory {
-  using PairFiberHertzHistory::diam;
-  using PairFiberHertzHistory::fix_history;
-  using PairFiberHertzHistory::kn;
-  using PairFiberHertzHistory::kt;
-  using PairFiberHertzHistory::mu;
-  using PairFiberHertzHistory::partner;
-  using PairFiberHertzHistory::partner_tag;
-  using PairFiberHertzHistory::slot_index;
-};
 
 double cP(Lammps &L, int k)
 {
@@ -368,63 +357,6 @@ TEST(FiberExtremes, FibersLongerThanHalfBox)
 // instance reads it and does the last 15 steps: final positions, forces,
 // pe and spring count as the uninterrupted run (1e-10 relative).
 namespace {
-struct CoulombCheck {
-  LAMMPS_NS::LAMMPS *lmp;
-  long nevals = 0, nsprings = 0, nviolations = 0, nnonfinite = 0;
-  double max_ratio = 0.0;
-};
-
-void coulomb_callback(void *ptr, LAMMPS_NS::bigint, int nlocal, LAMMPS_NS::tagint *, double **,
-                      double **fext)
-{
-  auto *chk = (CoulombCheck *) ptr;
-  LAMMPS_NS::LAMMPS *lmp = chk->lmp;
-  for (int i = 0; i < nlocal; i++) fext[i][0] = fext[i][1] = fext[i][2] = 0.0;
-  auto *pair = (PairPeek *) lmp->force->pair;
-  LAMMPS_NS::FixNeighHistory *fh = pair->fix_history;
-  LAMMPS_NS::NeighList *list = pair->list;
-  double **x = lmp->atom->x, **f = lmp->atom->f;
-  const LAMMPS_NS::tagint *tag = lmp->atom->tag;
-  const int *type = lmp->atom->type;
-  chk->nevals++;
-  for (int i = 0; i < nlocal; i++)
-    for (int d = 0; d < 3; d++)
-      if (!std::isfinite(f[i][d]) || !std::isfinite(x[i][d])) chk->nnonfinite++;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = list->firstneigh[i][jj] & NEIGHMASK;
-      const double *hist = &fh->firstvalue[i][12 * jj];
-      for (int ki = 0; ki < 2; ki++) {
-        if (pair->partner_tag[i][ki] <= tag[i]) continue;
-        for (int kj = 0; kj < 2; kj++) {
-          if (pair->partner_tag[j][kj] <= tag[j]) continue;
-          const double *slot = &hist[3 * pair->slot_index(i, ki, j, kj)];
-          if (slot[0] == 0.0) continue;
-          const int a0 = i, a1 = pair->partner[i][ki], b0 = j, b1 = pair->partner[j][kj];
-          const auto c = FiberGeometry::segment_closest(x[a0], x[a1], x[b0], x[b1]);
-          const int it = type[i], jt = type[j];
-          const double delta = pair->diam[it][jt] - c.dist;
-          if (delta <= 0.0) continue;
-          const double fn = pair->kn[it][jt] * std::pow(delta, 1.5);
-          double sep[3], sn = 0.0, ft2 = 0.0;
-          for (int d = 0; d < 3; d++) {
-            sep[d] = (x[a0][d] + slot[1] * (x[a1][d] - x[a0][d])) -
-                (x[b0][d] + slot[2] * (x[b1][d] - x[b0][d]));
-            sn += sep[d] * c.n[d];
-          }
-          for (int d = 0; d < 3; d++)
-            ft2 += std::pow(pair->kt[it][jt] * (sep[d] - sn * c.n[d]), 2);
-          const double ratio = std::sqrt(ft2) / (pair->mu[it][jt] * fn);
-          chk->nsprings++;
-          chk->max_ratio = std::max(chk->max_ratio, ratio);
-          if (ratio > 1.0 + 1e-12) chk->nviolations++;
-        }
-      }
-    }
-  }
-}
-
 constexpr double SBOX = 7.0;
 void seq_settings(Lammps &L)
 {

@@ -21,6 +21,7 @@
    evaluation is at an accepted point, so the history is well defined).
 ------------------------------------------------------------------------- */
 
+#include "coulomb_check.h"
 #include "lammps_fixture.h"
 
 #include "domain.h"
@@ -39,17 +40,6 @@ using ::testing::HasSubstr;
 
 namespace {
 
-/* test-only view of the pair style's protected state (same layout) */
-struct PairPeek : public LAMMPS_NS::PairFiberHertzHistory {
-  using PairFiberHertzHistory::diam;
-  using PairFiberHertzHistory::fix_history;
-  using PairFiberHertzHistory::kn;
-  using PairFiberHertzHistory::kt;
-  using PairFiberHertzHistory::mu;
-  using PairFiberHertzHistory::partner;
-  using PairFiberHertzHistory::partner_tag;
-  using PairFiberHertzHistory::slot_index;
-};
 
 /* box, zero bond/angle styles (bond equilibrium 1), special_bonds lj 1 1 1,
    pair style and coefficients, compute P = pair diagnostics */
@@ -341,65 +331,6 @@ double max_image_diff(Lammps &L, const std::vector<double> &a, const std::vector
   return m;
 }
 
-/* independent check of the Coulomb bound on every spring after every force
-   evaluation (fix external pf/callback runs after the pair's compute):
-   recomputes F_n and F_t of each sticking slot from the anchors in fix
-   neigh/history and the current positions */
-struct CoulombCheck {
-  LAMMPS_NS::LAMMPS *lmp;
-  long nevals = 0, nsprings = 0, nviolations = 0, nnocontact = 0;
-  double max_ratio = 0.0;    // max |F_t| / (gamma_S F_n)
-};
-
-void coulomb_callback(void *ptr, LAMMPS_NS::bigint, int nlocal, LAMMPS_NS::tagint *, double **,
-                      double **fext)
-{
-  auto *chk = (CoulombCheck *) ptr;
-  LAMMPS_NS::LAMMPS *lmp = chk->lmp;
-  for (int i = 0; i < nlocal; i++) fext[i][0] = fext[i][1] = fext[i][2] = 0.0;
-  auto *pair = (PairPeek *) lmp->force->pair;
-  LAMMPS_NS::FixNeighHistory *fh = pair->fix_history;
-  LAMMPS_NS::NeighList *list = pair->list;
-  double **x = lmp->atom->x;
-  const LAMMPS_NS::tagint *tag = lmp->atom->tag;
-  const int *type = lmp->atom->type;
-  chk->nevals++;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = list->firstneigh[i][jj] & NEIGHMASK;
-      const double *hist = &fh->firstvalue[i][12 * jj];
-      for (int ki = 0; ki < 2; ki++) {
-        if (pair->partner_tag[i][ki] <= tag[i]) continue;
-        for (int kj = 0; kj < 2; kj++) {
-          if (pair->partner_tag[j][kj] <= tag[j]) continue;
-          const double *slot = &hist[3 * pair->slot_index(i, ki, j, kj)];
-          if (slot[0] == 0.0) continue;
-          const int a0 = i, a1 = pair->partner[i][ki], b0 = j, b1 = pair->partner[j][kj];
-          const auto c = FiberGeometry::segment_closest(x[a0], x[a1], x[b0], x[b1]);
-          const int it = type[i], jt = type[j];
-          const double delta = pair->diam[it][jt] - c.dist;
-          if (delta <= 0.0) {
-            chk->nnocontact++;
-            continue;
-          }
-          const double fn = pair->kn[it][jt] * std::pow(delta, 1.5);
-          double sep[3], sn = 0.0, ft2 = 0.0;
-          for (int d = 0; d < 3; d++) {
-            sep[d] = (x[a0][d] + slot[1] * (x[a1][d] - x[a0][d])) -
-                (x[b0][d] + slot[2] * (x[b1][d] - x[b0][d]));
-            sn += sep[d] * c.n[d];
-          }
-          for (int d = 0; d < 3; d++) ft2 += std::pow(pair->kt[it][jt] * (sep[d] - sn * c.n[d]), 2);
-          const double ratio = std::sqrt(ft2) / (pair->mu[it][jt] * fn);
-          chk->nsprings++;
-          chk->max_ratio = std::max(chk->max_ratio, ratio);
-          if (ratio > 1.0 + 1e-12) chk->nviolations++;
-        }
-      }
-    }
-  }
-}
 }    // namespace
 
 // Coulomb bound: 8 shear cycles of 2% strain, 300 fire iterations each,
