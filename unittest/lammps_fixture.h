@@ -13,6 +13,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "exceptions.h"
 #include "force.h"
 #include "input.h"
@@ -221,6 +222,19 @@ inline void remove_dir(const std::string &dir, MPI_Comm comm = MPI_COMM_WORLD)
     const std::string c = "rm -rf '" + dir + "'";
     if (std::system(c.c_str()) != 0) std::perror("rm");
   }
+}
+
+/* largest distance between the positions in a and b (x y z per atom),
+   minimum image in L's box */
+inline double max_image_diff(Lammps &L, const std::vector<double> &a, const std::vector<double> &b)
+{
+  double m = 0.0;
+  for (size_t i = 0; i + 2 < a.size(); i += 3) {
+    double d[3] = {a[i] - b[i], a[i + 1] - b[i + 1], a[i + 2] - b[i + 2]};
+    L.lmp->domain->minimum_image(d[0], d[1], d[2]);
+    m = std::max(m, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+  }
+  return m;
 }
 
 inline double max_abs_diff(const std::vector<double> &a, const std::vector<double> &b)

@@ -404,16 +404,6 @@ std::vector<int> seq_kinds(int n)
   k[0] = 0;    // start by compressing (contacts to load)
   return k;
 }
-double max_image_diff(Lammps &L, const std::vector<double> &a, const std::vector<double> &b)
-{
-  double m = 0.0;
-  for (size_t i = 0; i + 2 < a.size(); i += 3) {
-    double d[3] = {a[i] - b[i], a[i + 1] - b[i + 1], a[i + 2] - b[i + 2]};
-    L.lmp->domain->minimum_image(d[0], d[1], d[2]);
-    m = std::max(m, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
-  }
-  return m;
-}
 }    // namespace
 
 TEST(FiberExtremes, RandomSequenceCoulombAndRestart)

@@ -81,17 +81,6 @@ double fmax_of(const std::vector<double> &f)
   return m;
 }
 
-/* largest distance between the positions in a and b, minimum image */
-double max_image_diff(Lammps &L, const std::vector<double> &a, const std::vector<double> &b)
-{
-  double m = 0.0;
-  for (size_t i = 0; i + 2 < a.size(); i += 3) {
-    double d[3] = {a[i] - b[i], a[i + 1] - b[i + 1], a[i + 2] - b[i + 2]};
-    L.lmp->domain->minimum_image(d[0], d[1], d[2]);
-    m = std::max(m, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
-  }
-  return m;
-}
 
 /* tags owned by this rank */
 std::vector<LAMMPS_NS::tagint> owned(Lammps &L)
