@@ -7,7 +7,7 @@
    hand, Nf, contacts and z with pair fiber/hertz; bad input.
 ------------------------------------------------------------------------- */
 
-#include "lammps_fixture.h"
+#include "compute_fiber_stats_helper.h"
 
 #include <fstream>
 
@@ -17,17 +17,6 @@ using ::testing::HasSubstr;
 namespace {
 
 constexpr double PI = 3.14159265358979323846;
-
-// vector of compute s, evaluated by the thermo output of a run 0
-std::vector<double> stats(Lammps &L)
-{
-  L.cmd("thermo_style custom step pe c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6] c_s[7] c_s[8] "
-        "c_s[9] c_s[10] c_s[11]");
-  L.run0();
-  std::vector<double> v(11);
-  for (int k = 0; k < 11; k++) v[k] = L.compute_vector("s", k);
-  return v;
-}
 
 }    // namespace
 

@@ -7,7 +7,7 @@
    segments and contacts straddling the processor boundary are counted once.
 ------------------------------------------------------------------------- */
 
-#include "lammps_fixture.h"
+#include "compute_fiber_stats_helper.h"
 
 using namespace FiberTest;
 
@@ -25,12 +25,7 @@ std::vector<double> evaluate(MPI_Comm comm)
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int m = 1; m <= 40; m++)
     add_fiber(L, random_fiber(rng, {6 * u(rng), 6 * u(rng), 6 * u(rng)}, 4, 1.0, 0.2, 1.0), m);
-  L.cmd("thermo_style custom step pe c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6] c_s[7] c_s[8] "
-        "c_s[9] c_s[10] c_s[11]");
-  L.run0();
-  std::vector<double> v(11);
-  for (int k = 0; k < 11; k++) v[k] = L.compute_vector("s", k);
-  return v;
+  return stats(L);
 }
 
 }    // namespace
