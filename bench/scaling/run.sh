@@ -1,11 +1,13 @@
 #!/bin/bash
-# Scaling: time per force evaluation and memory of pair fiber/hertz/history
-# (gamma_S = 0.5) on frozen random assemblies of NF fibers (volume fraction
-# 0.27 as bench/friction), 1 and 2 MPI ranks, and LAMMPS's lj/cut (melt,
-# same build) at similar atom counts. Writes bench/scaling/results.tsv.
+# Scaling: time per force evaluation and memory of pair fiber/hertz and
+# fiber/hertz/history (gamma_S = 0.5) on frozen random assemblies of NF
+# fibers (volume fraction 0.27 as bench/friction), 1 and 2 MPI ranks, and
+# LAMMPS's lj/cut (melt, same build) at similar atom counts.
+# Writes bench/scaling/results.tsv; bench/scaling/report.py makes the table.
 #
-#   bench/scaling/run.sh        (env: SIZES="250 1000 4000", NPS="1 2", STYLES="history",
-#                                OUT=bench/scaling/results.tsv, LJ=1: also lj/cut)
+#   bench/scaling/run.sh        (env: SIZES="250 1000 4000 25000", NPS="1 2",
+#                                STYLES="hertz history", OUT=bench/scaling/results.tsv,
+#                                LJ=1: also lj/cut)
 #
 # The frozen run is bench/friction/in.bench: run 0, zero velocities,
 # fix setforce 0 0 0, then NSTEP steps, each one force evaluation of the same
@@ -16,9 +18,9 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-SIZES=${SIZES:-"250 1000 4000"}
+SIZES=${SIZES:-"250 1000 4000 25000"}
 NPS=${NPS:-"1 2"}
-STYLES=${STYLES:-"history"}
+STYLES=${STYLES:-"hertz history"}
 L0=4.75
 work=$(mktemp -d /tmp/fiberfric_scaling.XXXXXX)
 [ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT

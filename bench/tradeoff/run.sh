@@ -1,65 +1,78 @@
 #!/bin/bash
 # Speed against accuracy: one compression-release cycle of a small frictional
-# assembly (examples/cycle/in.cycle) for a few settings of one knob at a time,
-# wall time and force evaluations against the error in rho_C.
-# Writes bench/tradeoff/results.tsv (one line per setting).
+# assembly (examples/cycle/in.cycle) for the settings of one knob at a time
+# around a baseline. Writes bench/tradeoff/results.tsv (one line per run) and
+# keeps each run's per-state output in bench/tradeoff/dat/; the errors against
+# the reference runs are computed by bench/tradeoff/report.py.
 #
-#   bench/tradeoff/run.sh          (env: LMP=build/lmp NF=40 GAMMA=0.5 PC=1 CASES="...")
+#   bench/tradeoff/run.sh        (env: LMP=build/lmp NF=40 GAMMA=0.5 CASES="knob:value ...")
 #
-# rho_C = volume fraction at which the compression first reaches P = PC
-# (K_B l0/L^4), interpolated linearly in log P between the two bracketing
-# equilibrium states. Error = |rho_C - rho_C(ref)| / rho_C(ref), ref = the
-# finest setting of the same knob, all other knobs at the baseline
-# (N 4, dV/V 0.03, ftol 1e-4, skin 1.0). N = 2 needs a box side > 2.4 l0 = 1.14 (L+D),
-# far more dilute than BOX = 0.8: not run.
+# Baseline: N 4, dV/V 0.03, fire, ftol 1e-4 with maxiter 5000, k_n and k_t
+# of the material set, skin 0.5, seed 1. Knobs (the value ending in * is the
+# knob's reference, its finest setting):
+#   N     segments per fiber at fixed fiber length; K_B = N/4 keeps the
+#         material (K_B l0, K_S/l0, k_n) of N = 4
+#   dvv   volume step dV/V
+#   tol   minimizer stopping rule ftol/maxiter
+#   min   minimizer
+#   kn    k_n as a multiple of the set's (k_t follows it: default rule)
+#   kt    k_t as a multiple of its default k_n sqrt(0.01 D)
+#   skin  neighbor skin (D): same physics, only the summation order changes,
+#         so its "error" is the round-off noise floor of this chaotic system
+#   seed  other random assemblies: the sample-to-sample scatter
+# N = 1 and 2 cannot run here: a bond must be shorter than half the box
+# (minimum image), and the box (0.8 (L+D) at the start) is shorter than
+# 2 segmax = 2.4 l0 for l0 >= L/2.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-NF=${NF:-40}; GAMMA=${GAMMA:-0.5}; PC=${PC:-5}
-BOX=${BOX:-0.8}; PMAX=${PMAX:-10}; PMIN=${PMIN:-1}; MAXITER=${MAXITER:-5000}
-CASES=${CASES:-"N:4 N:8 ftol:1e-3 ftol:1e-5 dvv:0.01 skin:0.3 N:16"}
+NF=${NF:-40}; GAMMA=${GAMMA:-0.5}
+BOX=${BOX:-0.8}; PMAX=${PMAX:-15}; PMIN=${PMIN:-1}
+CASES=${CASES:-"base N:8 N:16* dvv:0.01 dvv:0.003* tol:1e-3/1000 tol:1e-5/20000* min:quickmin
+  kn:0.25 kn:4* kt:0.25 kt:4* skin:0.2 skin:1.0* seed:2 seed:3"}
 work=$(mktemp -d /tmp/fiberfric_tradeoff.XXXXXX)
 [ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
 # private copy of lmp + liblammps (taken under the build lock) so that the
 # long runs never hold the lock nor see a half-linked library
-mkdir -p "$work/bin"
+mkdir -p "$work/bin" "$here/dat"
 flock /tmp/fiberfric-build.lock cp "${LMP:-$root/build/lmp}" "$root/build/liblammps.so.0" "$work/bin/"
 export LD_LIBRARY_PATH="$work/bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-# in.cycle with the neighbor skin as a variable (only change)
-# (the committed version of the example, so that edits in progress do not enter)
-git -C "$root" show HEAD:examples/cycle/in.cycle |
-  sed -E 's/^neighbor +[0-9.]+ bin/neighbor        ${skin} bin/' > "$work/in.cycle"
-grep -q 'neighbor        ${skin} bin' "$work/in.cycle" || { echo "in.cycle: no neighbor line" >&2; exit 1; }
+cp "$root/examples/cycle/in.cycle" "$work/"
+# the material set's k_n (k_t defaults to k_n sqrt(0.01 D) = 0.1 k_n, D = 1)
+KN0=$(printf 'include %s/potentials/paper_reduced.fiberfric\nprint "KN0 ${fiber_kn}"\n' "$root" |
+      "$work/bin/lmp" -log none | awk '/^KN0/ {print $2}')
 out=$here/results.tsv
-echo -e "knob\tvalue\tN\tdvv\tftol\tskin\twall_s\tcpu_s\tforce_evals\tstates\trho_C\tPmax_reached" > "$out"
+echo -e "knob\tvalue\tref\tN\tdvv\tmin\tftol\tmaxiter\tkn\tkt\tskin\tseed\twall_s\tcpu_s\tcycle_evals\tstates\tload_start\tload_end\tdat" > "$out"
 cd "$work"
 for c in $CASES; do
-  k=${c%%:*}; v=${c#*:}
-  N=4; dvv=0.03; ftol=1e-4; skin=1.0
-  case $k in N) N=$v;; dvv) dvv=$v;; ftol) ftol=$v;; skin) skin=$v;; esac
+  k=${c%%:*}; v=${c#*:}; ref=0
+  [ "$k" = "$c" ] && v=-
+  case $v in *\*) ref=1; v=${v%\*};; esac
+  N=4; dvv=0.03; min=fire; ftol=1e-4; maxiter=5000; kn=$KN0; kt=0; skin=0.5; seed=1
+  case $k in
+    N) N=$v;; dvv) dvv=$v;; min) min=$v;; skin) skin=$v;; seed) seed=$v;;
+    tol) ftol=${v%/*}; maxiter=${v#*/};;
+    kn) kn=$(python3 -c "print($KN0 * $v)");;
+    kt) kt=$(python3 -c "print(0.1 * $KN0 * $v)");;
+  esac
+  name=$k; [ "$v" = - ] || name=$k.${v//\//_}
+  load0=$(cut -d' ' -f1 /proc/loadavg)
   t0=$(date +%s.%N)
   TIMEFORMAT='%U %S'
-  { time "$work/bin/lmp" -in in.cycle -log log.$k.$v -screen none -var gamma $GAMMA -var N $N \
-    -var Nf $NF -var box $BOX -var dvv $dvv -var ftol $ftol -var skin $skin -var ncycle 1 \
-    -var Pmax $PMAX -var Pmin $PMIN -var maxiter $MAXITER -var out $k.$v.dat \
-    -var tools "$root/tools" -var potentials "$root/potentials" ; } 2> time.$k.$v
+  { time "$work/bin/lmp" -in in.cycle -log log.$name -screen none -var gamma $GAMMA -var N $N \
+    -var fiber_KB "$(python3 -c "print($N / 4)")" -var Nf $NF -var box $BOX -var seed $seed \
+    -var dvv $dvv -var min $min -var ftol $ftol -var maxiter $maxiter -var kn $kn -var kt $kt \
+    -var skin $skin -var ncycle 1 -var Pmax $PMAX -var Pmin $PMIN -var out $name.dat \
+    -var tools "$root/tools" -var potentials "$root/potentials"; } 2> time.$name
   t1=$(date +%s.%N)
-  cpu=$(tail -1 time.$k.$v | awk '{print $1+$2}')
-  python3 - "$k" "$v" $N $dvv $ftol $skin "$t0" "$t1" "$k.$v.dat" "$PC" "$cpu" >> "$out" <<'PY'
-import sys, math
-k, v, N, dvv, ftol, skin = sys.argv[1:7]
-t0, t1 = float(sys.argv[7]), float(sys.argv[8]); PC = float(sys.argv[10])
-rows = [list(map(float, l.split())) for l in open(sys.argv[9]) if not l.startswith('#')]
-comp = [r for r in rows if r[1] == 1]
-rhoc = float('nan')
-for a, b in zip(comp, comp[1:]):
-    if a[4] < PC <= b[4]:
-        la, lb = math.log(max(a[4], 1e-300)), math.log(b[4])
-        rhoc = a[2] + (b[2] - a[2]) * (math.log(PC) - la) / (lb - la)
-        break
-print("\t".join([k, v, N, dvv, ftol, skin, "%.1f" % (t1 - t0), sys.argv[11], "%d" % rows[-1][-1],
-                 "%d" % len(rows), "%.6f" % rhoc, "%.3g" % max(r[4] for r in rows)]))
-PY
+  cpu=$(tail -1 time.$name | awk '{print $1 + $2}')
+  # force evaluations of the cycle: every minimization but the first (the
+  # relaxation of the random placement)
+  evals=$(awk '/force evaluations =/ {n++; if (n > 1) s += $NF} END {print s}' log.$name)
+  states=$(grep -vc '^#' $name.dat)
+  cp $name.dat "$here/dat/"
+  # the baseline's log holds LAMMPS's timing breakdown of every minimization
+  [ "$k" = base ] && cp log.$name "$here/dat/log.base"
+  echo -e "$k\t$v\t$ref\t$N\t$dvv\t$min\t$ftol\t$maxiter\t$kn\t$kt\t$skin\t$seed\t$(python3 -c "print('%.1f' % ($t1 - $t0))")\t$cpu\t$evals\t$states\t$load0\t$(cut -d' ' -f1 /proc/loadavg)\tdat/$name.dat" >> "$out"
   tail -1 "$out"
 done
-cp "$work"/*.dat "$here/" 2>/dev/null || true

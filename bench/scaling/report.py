@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""Scaling table from bench/scaling/run.sh: time per force evaluation and
+memory against size, parallel efficiency on 2 ranks, cost per neighbor pair
+against lj/cut.
+
+  py=$(tools/find-python.sh)
+  $py bench/scaling/report.py bench/scaling/results.tsv FIGDIR > section.md
+"""
+import csv
+import os
+import sys
+
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+
+def slope(x, y):
+    """least-squares exponent of y ~ x^a"""
+    return np.polyfit(np.log(x), np.log(y), 1)[0]
+
+
+def main():
+    tsv, figdir = sys.argv[1], sys.argv[2]
+    rows = list(csv.DictReader(open(tsv), delimiter="\t"))
+    for r in rows:
+        for k in ("atoms", "ranks", "nstep", "pair_ms", "comm_ms", "modify_ms", "loop_ms_per_eval",
+                  "mem_MB_per_rank(max)", "neighbor_pairs"):
+            r[k] = float(r[k])
+    styles = sorted(set(r["style"] for r in rows), key=lambda s: (s == "lj/cut", s))
+    one = {(r["style"], r["atoms"]): r for r in rows if r["ranks"] == 1}
+
+    P = print
+    P("## 2. Scaling (`bench/scaling/run.sh`)\n")
+    P("Frozen random assemblies (`bench/friction/in.bench`): straight fibers of the paper's geometry "
+      "(N = 4, l0 = 4.75 D) from `tools/make_assembly.py` at volume fraction 0.27, not relaxed, "
+      "k_n = 1000, gamma_S = 0.5 for the history style; NSTEP = 25000/fibers (at least 3) force "
+      "evaluations of the same configuration without neighbor rebuilds (setup excluded). "
+      "lj/cut: LAMMPS's melt (fcc 0.8442, cutoff 2.5, skin 0.3) at similar atom counts. "
+      "Times are the timing breakdown's average over ranks per force evaluation; memory is "
+      "LAMMPS's per-rank maximum; parallel efficiency = t(1 rank) / (2 t(2 ranks)).\n")
+    P("| style | fibers | atoms | ranks | Pair (ms) | Comm (ms) | Modify (ms) | total (ms) | "
+      "memory/rank (MB) | neighbor pairs | ns per neighbor pair (Pair) | parallel efficiency | load avg |")
+    P("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for s in styles:
+        for r in sorted((r for r in rows if r["style"] == s), key=lambda r: (r["atoms"], r["ranks"])):
+            eff = ""
+            if r["ranks"] == 2 and (s, r["atoms"]) in one:
+                eff = "%.2f" % (one[(s, r["atoms"])]["loop_ms_per_eval"] / (2 * r["loop_ms_per_eval"]))
+            per_pair = 1e6 * r["pair_ms"] * r["ranks"] / r["neighbor_pairs"]
+            P("| %s | %s | %d | %d | %.4g | %.3g | %.3g | %.4g | %.4g | %d | %.3g | %s | %s |" % (
+                s, r["fibers"], r["atoms"], r["ranks"], r["pair_ms"], r["comm_ms"], r["modify_ms"],
+                r["loop_ms_per_eval"], r["mem_MB_per_rank(max)"], r["neighbor_pairs"], per_pair, eff,
+                r["load_avg"]))
+    P("")
+    fits = []
+    for s in styles:
+        rr = sorted((r for r in rows if r["style"] == s and r["ranks"] == 1), key=lambda r: r["atoms"])
+        if len(rr) >= 2:
+            x = [r["atoms"] for r in rr]
+            fits.append("%s: time ~ atoms^%.2f, memory ~ atoms^%.2f (%d sizes, %d to %d atoms)" % (
+                s, slope(x, [r["loop_ms_per_eval"] for r in rr]),
+                slope(x, [r["mem_MB_per_rank(max)"] for r in rr]), len(rr), x[0], x[-1]))
+    P("Exponents (1 rank, least squares in log-log): " + "; ".join(fits) + ".\n")
+    lj = [r for r in rows if r["style"] == "lj/cut" and r["ranks"] == 1]
+    if lj:
+        ljc = np.mean([1e6 * r["pair_ms"] / r["neighbor_pairs"] for r in lj])
+        for s in styles:
+            if s == "lj/cut":
+                continue
+            c = [1e6 * r["pair_ms"] / r["neighbor_pairs"] for r in rows if r["style"] == s and r["ranks"] == 1]
+            P("Pair time per neighbor pair, %s against lj/cut (1 rank, mean over sizes): %.3g ns "
+              "against %.3g ns, ratio %.2f." % (s, np.mean(c), ljc, np.mean(c) / ljc))
+        P("")
+
+    os.makedirs(figdir, exist_ok=True)
+    fig, axs = plt.subplots(1, 2, figsize=(10, 4))
+    for s in styles:
+        for nr, m in ((1, "o-"), (2, "s--")):
+            rr = sorted((r for r in rows if r["style"] == s and r["ranks"] == nr), key=lambda r: r["atoms"])
+            if rr:
+                x = [r["atoms"] for r in rr]
+                axs[0].plot(x, [r["loop_ms_per_eval"] for r in rr], m, label="%s, %d rank%s" % (s, nr, "s" * (nr > 1)))
+                axs[1].plot(x, [r["mem_MB_per_rank(max)"] * nr for r in rr], m, label="%s, %d rank%s" % (s, nr, "s" * (nr > 1)))
+    for ax, yl in zip(axs, ("time per force evaluation (ms)", "memory, all ranks (MB)")):
+        ax.set_xscale("log"); ax.set_yscale("log"); ax.set_xlabel("atoms"); ax.set_ylabel(yl)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figdir, "scaling.png"), dpi=110)
+    P("![time and memory against size](figures/scaling.png)\n")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,195 @@
+#!/usr/bin/env python3
+"""Speed against accuracy from bench/tradeoff/run.sh: errors of every run
+against its knob's reference run, the Pareto front, a recommended setting.
+
+  py=$(tools/find-python.sh)
+  $py bench/tradeoff/report.py bench/tradeoff FIGDIR [--pth 5]  > section.md
+
+Measures per run, on the compression-release cycle (tools/analyze_cycle.py):
+  rho_C  volume fraction where P first exceeds pth on compression
+  N_C    z at rho_C
+  P(rho) RMS difference of the compression branches over their common rho
+         range (linear interpolation), relative to the reference's largest P there
+  A_P    area of the P-rho loop
+Errors are relative to the reference run of the same knob (its finest
+setting); the minimizer choice is compared with the reference of the stopping
+rule. The skin rows change only the summation order, the seed rows the
+assembly: they give the noise floor and the sample-to-sample scatter.
+"""
+import argparse
+import csv
+import os
+import sys
+
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from analyze_cycle import analyse_run  # noqa: E402
+
+# which knob's reference a knob is measured against
+REF_OF = {"min": "tol"}
+KNOB_TEXT = {"base": "baseline", "N": "segments N", "dvv": "dV/V", "tol": "ftol/maxiter",
+             "min": "minimizer", "kn": "k_n factor", "kt": "k_t factor", "skin": "skin (D)",
+             "seed": "seed"}
+RECOMMEND_ERR = 0.02  # largest |error in rho_C| accepted for the recommended setting
+
+
+def curve_error(a, b):
+    """RMS of P_a - P_b on the compression branches' common rho range, / max P_b there"""
+    ra, pa = a["comp"][:, 2], a["comp"][:, 4]
+    rb, pb = b["comp"][:, 2], b["comp"][:, 4]
+    lo, hi = max(ra[0], rb[0]), min(ra[-1], rb[-1])
+    if hi <= lo:
+        return float("nan")
+    g = np.linspace(lo, hi, 200)
+    d = np.interp(g, ra, pa) - np.interp(g, rb, pb)
+    return float(np.sqrt(np.mean(d * d)) / np.interp(g, rb, pb).max())
+
+
+def rel(x, y):
+    return (x - y) / y if np.isfinite(x) and np.isfinite(y) and y != 0 else float("nan")
+
+
+def pct(x):
+    return "n/a" if not np.isfinite(x) else "%+.2f%%" % (100 * x)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("dir")
+    ap.add_argument("figdir")
+    ap.add_argument("--pth", type=float, default=5.0, help="pressure threshold for rho_C (K_B l0/L^4)")
+    a = ap.parse_args()
+    rows = list(csv.DictReader(open(os.path.join(a.dir, "results.tsv")), delimiter="\t"))
+    for r in rows:
+        r.update(analyse_run(os.path.join(a.dir, r["dat"]), None, a.pth))
+        r["cpu"] = float(r["cpu_s"])
+        r["wall"] = float(r["wall_s"])
+    base = next(r for r in rows if r["knob"] == "base")
+    refs = {r["knob"]: r for r in rows if r["ref"] == "1"}
+
+    def errors(r, ref):
+        return dict(e_rho=rel(r["rhoC"], ref["rhoC"]), e_nc=rel(r["NC"], ref["NC"]),
+                    e_p=curve_error(r, ref), e_a=rel(r["AP"], ref["AP"]))
+
+    # every non-reference run against its knob's reference; the baseline
+    # against each reference (one line per knob)
+    lines = []
+    for r in rows:
+        k = r["knob"]
+        if k == "base":
+            continue
+        ref = refs.get(REF_OF.get(k, k))
+        lines.append((r, ref, errors(r, ref) if ref is not None and ref is not r else None))
+    base_err = {k: errors(base, ref) for k, ref in refs.items() if k != "skin"}
+
+    P = print
+    P("## 1. Speed against accuracy (`bench/tradeoff/run.sh`)\n")
+    P("One compression-release cycle of %d fibers (N = %s, aspect 20, `potentials/paper_reduced`), "
+      "gamma_S = %s, from the random assembly at volume fraction %.3f up to P > %g and back, run by "
+      "`examples/cycle/in.cycle`. One knob at a time is changed from the baseline (N 4, dV/V 0.03, "
+      "fire, ftol 1e-4 with maxiter 5000, the set's k_n and default k_t, skin 0.5 D, seed 1). "
+      "rho_C is where P first exceeds %g K_B l0/L^4. Errors are relative to the knob's reference "
+      "run (its finest setting, marked *); quickmin is compared with the reference of the stopping "
+      "rule. CPU = user+sys of the lmp process (whole run, including the relaxation of the random "
+      "placement); force evaluations = those of the cycle. Load average at the start of each run "
+      "in `bench/tradeoff/results.tsv`.\n"
+      % (base["Nf"], base["N"], base.get("gamma"), base["comp"][0, 2], max(r["Pmax"] for r in rows),
+         a.pth))
+    P("| knob | value | CPU (s) | wall (s) | force evaluations | states | rho_C | N_C | error rho_C "
+      "| error N_C | error P(rho) | error A_P | CPU / baseline |")
+    P("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+
+    def row(r, e, name, value):
+        P("| %s | %s | %.1f | %.1f | %s | %d | %.4f | %.2f | %s | %s | %s | %s | %.2f |" % (
+            name, value, r["cpu"], r["wall"], r["cycle_evals"], int(r["states"]), r["rhoC"], r["NC"],
+            pct(e["e_rho"]) if e else "reference", pct(e["e_nc"]) if e else "",
+            ("%.3f" % e["e_p"]) if e else "", pct(e["e_a"]) if e else "", r["cpu"] / base["cpu"]))
+
+    row(base, None, "baseline", "-")
+    for k, e in base_err.items():
+        P("| (baseline vs %s ref) | | | | | | | | %s | %s | %.3f | %s | |" % (
+            KNOB_TEXT[k], pct(e["e_rho"]), pct(e["e_nc"]), e["e_p"], pct(e["e_a"])))
+    for r, ref, e in lines:
+        if r["knob"] == "seed":
+            continue
+        row(r, e, KNOB_TEXT[r["knob"]], r["value"] + ("*" if r["ref"] == "1" else ""))
+
+    seeds = [base] + [r for r in rows if r["knob"] == "seed"]
+    rhos = np.array([r["rhoC"] for r in seeds])
+    ncs = np.array([r["NC"] for r in seeds])
+    skin = [(r, e) for r, ref, e in lines if r["knob"] == "skin" and e]
+    P("\nNoise floor and scatter: the skin runs (same physics, other summation order) differ from "
+      "the skin reference by %s in rho_C; seeds %s give rho_C = %.4f ± %.4f (%.1f%%) and N_C = "
+      "%.2f ± %.2f (standard deviation). Errors below these are not resolved by a single run of "
+      "this small system.\n" % (
+          ", ".join(pct(e["e_rho"]) for r, e in skin),
+          ", ".join(str(r["seed"]) for r in seeds), rhos.mean(), rhos.std(ddof=1),
+          100 * rhos.std(ddof=1) / rhos.mean(), ncs.mean(), ncs.std(ddof=1)))
+
+    # N: what the relaxation of the random placement leaves (first state)
+    P("First state of the compression (after relaxing the random placement) against N: " + "; ".join(
+        "N = %s: P = %.3g, E_bend = %.3g K_B, E_stretch = %.3g K_B, z = %.2f" % (
+            r["N"], r["comp"][0, 4], r["comp"][0, 6], r["comp"][0, 5], r["comp"][0, 3])
+        for r in [base] + [r for r in rows if r["knob"] == "N"]) + ".\n")
+
+    # Pareto front over (CPU, |error in rho_C|) for the numerical knobs (same
+    # model); the baseline's error is its larger one against their references
+    numeric = ("dvv", "tol", "min")
+    scatter = rhos.std(ddof=1) / rhos.mean()
+    pts = [(base["cpu"], max(abs(base_err[k]["e_rho"]) for k in numeric if k in base_err), "baseline")]
+    pts += [(r["cpu"], abs(e["e_rho"]), "%s %s" % (r["knob"], r["value"]))
+            for r, ref, e in lines if e and r["knob"] in numeric and np.isfinite(e["e_rho"])]
+    front = sorted([p for p in pts if not any(q[0] <= p[0] and q[1] <= p[1] and q != p for q in pts)])
+    P("Pareto front of the numerical knobs (dV/V, stopping rule, minimizer; CPU time against "
+      "|error in rho_C|, non-dominated runs): " +
+      ", ".join("%s (%.1f s, %.2f%%)" % (n, c, 100 * e) for c, e, n in front) + ".\n")
+    ok = [p for p in pts if p[1] <= scatter]
+    if ok:
+        c, e, n = min(ok)
+        P("Cheapest numerical setting whose error in rho_C is below the seed scatter (%.1f%%): "
+          "**%s** (%.1f s CPU, %.2f%%). N, k_n and k_t are choices of the model (its "
+          "discretization and contact stiffnesses) rather than of how accurately it is solved: "
+          "their rows give the sensitivity of the result to them.\n" % (
+              100 * scatter, n, c, 100 * e))
+
+    os.makedirs(a.figdir, exist_ok=True)
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for c, e, n in pts:
+        ax.plot(c, max(e, 1e-5), "o", color="C0")
+        ax.annotate(n, (c, max(e, 1e-5)), fontsize=7, xytext=(3, 3), textcoords="offset points")
+    ax.plot([p[0] for p in front], [max(p[1], 1e-5) for p in front], "-", color="C3", label="Pareto front")
+    ylo = 0.3 * min(max(p[1], 1e-5) for p in pts)
+    floor = max(abs(e["e_rho"]) for r, e in skin) if skin else 0.0
+    if floor > ylo:
+        ax.axhline(floor, ls=":", color="gray", label="noise floor (skin)")
+    ax.set_ylim(bottom=ylo)
+    ax.set_xscale("log"); ax.set_yscale("log")
+    ax.axhline(scatter, ls="--", color="C2", label="seed scatter")
+    ax.set_xlabel("CPU time of one cycle (s)"); ax.set_ylabel("|relative error in rho_C|")
+    ax.legend(fontsize=8); fig.tight_layout()
+    fig.savefig(os.path.join(a.figdir, "tradeoff_pareto.png"), dpi=120)
+
+    knobs = [k for k in ("N", "dvv", "tol", "kn", "kt", "seed") if any(r["knob"] == k for r in rows)]
+    fig, axs = plt.subplots(2, 3, figsize=(11, 6.5), sharex=True, sharey=True)
+    for ax, k in zip(axs.flat, knobs):
+        for r in [base] + [r for r in rows if r["knob"] == k or (k == "tol" and r["knob"] == "min")]:
+            lab = "baseline" if r is base else "%s %s" % (r["knob"], r["value"])
+            line, = ax.plot(r["comp"][:, 2], r["comp"][:, 4], "-", lw=1, label=lab)
+            ax.plot(r["rel"][:, 2], r["rel"][:, 4], "--", lw=1, color=line.get_color())
+        ax.set_yscale("log"); ax.set_title(KNOB_TEXT[k]); ax.legend(fontsize=7)
+    for ax in axs[-1]:
+        ax.set_xlabel("rho")
+    for ax in axs[:, 0]:
+        ax.set_ylabel("P (K_B l0/L^4)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.figdir, "tradeoff_curves.png"), dpi=110)
+    P("![Pareto front](figures/tradeoff_pareto.png)\n")
+    P("![P-rho cycles per knob (solid: compression, dashed: release)](figures/tradeoff_curves.png)\n")
+
+
+if __name__ == "__main__":
+    main()
