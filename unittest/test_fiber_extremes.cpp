@@ -229,9 +229,10 @@ TEST(FiberExtremes, NearFolding)
 // material set (K_B = 1, K_S = 16 (l0/D)^2, k_n = 50): aspect 200 fibers
 // (L = 199) are longer than the box (150 > 2 segmax = 119.4). Aspect 5
 // (l0 = D, K_S = 16): the random start has overlaps up to D, whose Hertz
-// forces stretch the soft short segments by > 20%: with the default segmax
-// (1.2 l0) the run stops with the segmax error (documented below), with
-// segmax 1.5 l0 it runs.
+// forces can stretch the soft short segments by > 20%, so it runs with
+// segmax 1.5 l0; with the default segmax (1.2 l0) segments stretched by 30%
+// (an affine box change without fix fiber/affine) stop the run with the
+// segmax error.
 TEST(FiberExtremes, AspectRatios)
 {
   for (double aspect : {5.0, 200.0}) {
@@ -249,7 +250,8 @@ TEST(FiberExtremes, AspectRatios)
   Lammps L(MPI_COMM_SELF);
   scene(L, 5.0, "fiber/hertz/history", "1.0 50.0 0.5", 16.0, 1.0, 1.0);
   random_fibers(L, 30, 4, 1.0, 5.0, 0.2, 14);
-  const std::string err = L.error_of("minimize 0.0 1.0e-8 300 600");
+  L.cmd("change_box all x scale 1.3 y scale 1.3 z scale 1.3 remap");
+  const std::string err = L.error_of("run 0");
   std::printf("[ extremes ] aspect 5, default segmax: %s\n", err.c_str());
   EXPECT_THAT(err, HasSubstr("longer than segmax"));
 }

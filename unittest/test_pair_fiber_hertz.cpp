@@ -233,7 +233,9 @@ TEST(PairFiberHertz, BentJointOutsideOneContact)
       (void) fb;
     }
   // inside of the bend: a fiber along z at y = -0.3 is 0.3 below the apex and
-  // |(-0.3) * 2/sqrt(5)| = 0.268 from each arm's axis -> two contacts
+  // |(-0.3) * 2/sqrt(5)| = 0.268 from each arm's axis -> two contacts; the
+  // apex, a barrier between them inside both overlaps, takes its own overlap
+  // D - 0.3 off once
   Lammps L(MPI_COMM_SELF);
   hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 2.0);
   add_fiber(L, {{-1, -0.5, 0}, {0, 0, 0}, {1, -0.5, 0}}, 1);
@@ -241,7 +243,48 @@ TEST(PairFiberHertz, BentJointOutsideOneContact)
   const Eval r = evaluate(L);
   EXPECT_EQ(r.ncontact, 2.0);
   const double dist = 0.3 * 2.0 / std::sqrt(5.0);
-  EXPECT_NEAR(r.e, 2 * 0.4 * kn * std::pow(D - dist, 2.5), 1e-12 * kn);
+  EXPECT_NEAR(r.e, 0.4 * kn * (2 * std::pow(D - dist, 2.5) - std::pow(D - 0.3, 2.5)), 1e-12 * kn);
+}
+
+/* ---------------------------------------------------------------------- */
+// A straight fiber along z slides inside a bent joint (apex at the origin,
+// arms down to (+-1, -0.5)) at y = -0.3: two contacts, one per arm, with the
+// apex a barrier between them, until at x = 0.15 the contact on the left arm
+// reaches the apex and ends there with the apex's overlap 0.165 (D = 0.5).
+// Without the apex correction the energy would drop by 2/5 k_n 0.165^2.5 =
+// 0.44 and the force by k_n 0.165^1.5 = 6.7 there. Checked: over steps of
+// h = 1e-4 the energy changes by no more than max|F_x| h (+1%, the force's
+// change over a step), and F_x by no more than 0.05 (its slope is at most
+// about 1.5 k_n sqrt(0.2) = 67 per unit length, i.e. 0.007 per step).
+TEST(PairFiberHertz, SlideIntoBentJointContinuous)
+{
+  const double D = 0.5, kn = 100.0, h = 1e-4;
+  Lammps L(MPI_COMM_SELF);
+  hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 4.0);
+  add_fiber(L, {{-1, -0.5, 0}, {0, 0, 0}, {1, -0.5, 0}}, 1);
+  const int b = add_fiber(L, {{0.1, -0.3, -1.5}, {0.1, -0.3, 1.5}}, 2);
+  std::vector<double> x = L.gather3("x");
+  double e0 = 0.0, f0 = 0.0, maxjump = 0.0, maxdf = 0.0;
+  int ncontact_before = 0, ncontact_after = 0;
+  for (int k = 0; k <= 1000; k++) {
+    const double x0 = 0.1 + k * h;
+    x[3 * (b - 1)] = x[3 * b] = x0;
+    L.scatter_x(x);
+    const Eval r = evaluate(L);
+    const double fx = sum_force(r.f, b, 2)[0];
+    if (k > 0) {
+      maxjump = std::max(maxjump, std::fabs(r.e - e0) / (1.01 * std::max(std::fabs(fx), std::fabs(f0)) * h));
+      maxdf = std::max(maxdf, std::fabs(fx - f0));
+    }
+    if (k == 0) ncontact_before = (int) r.ncontact;
+    ncontact_after = (int) r.ncontact;
+    e0 = r.e;
+    f0 = fx;
+  }
+  EXPECT_EQ(ncontact_before, 2);
+  EXPECT_EQ(ncontact_after, 1);
+  EXPECT_LE(maxjump, 1.0);
+  EXPECT_LE(maxdf, 0.05);
 }
 
 /* ---------------------------------------------------------------------- */

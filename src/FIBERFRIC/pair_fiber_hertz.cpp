@@ -143,7 +143,17 @@ void PairFiberHertz::compute(int eflag, int vflag)
           double *slot = history ? &history[SLOT_SIZE * slot_index(i, ki, j, kj)] : nullptr;
           SegmentPair c;
           double delta;
-          if (!contact(i, ia, j, jb, itype, jtype, c, delta)) {
+          const bool touch = overlap(i, ia, j, jb, itype, jtype, c, delta);
+          if (touch) {
+            JointOverlap jo[4];
+            const int njo = joint_overlaps(i, ia, j, jb, c, diam[itype][jtype], jo);
+            for (int k = 0; k < njo; k++) {
+              const int node[4] = {jo[k].joint, jo[k].joint, jo[k].q0, jo[k].q1};
+              const double w[4] = {1.0, 0.0, -(1.0 - jo[k].c.t), -jo[k].c.t};
+              hertz_force(node, w, jo[k].c, jo[k].delta, kn[itype][jtype], -1.0, eflag);
+            }
+          }
+          if (!touch || !minimum(i, ia, j, jb, c)) {
             if (slot) slot[0] = slot[1] = slot[2] = 0.0;
             continue;
           }
@@ -166,12 +176,11 @@ void PairFiberHertz::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   segments (a0,a1) and (b0,b1) touch: closest points c and overlap delta;
-   false if they share a node, are apart, or the closest point is not a local
-   minimum of the distance between the two fiber polylines
+   segments (a0,a1) and (b0,b1) overlap: closest points c and overlap delta;
+   false if they share a node or are apart
 ------------------------------------------------------------------------- */
 
-bool PairFiberHertz::contact(int a0, int a1, int b0, int b1, int itype, int jtype, SegmentPair &c,
+bool PairFiberHertz::overlap(int a0, int a1, int b0, int b1, int itype, int jtype, SegmentPair &c,
                              double &delta) const
 {
   // a segment of a ghost owner without its far node is out of reach
@@ -193,7 +202,17 @@ bool PairFiberHertz::contact(int a0, int a1, int b0, int b1, int itype, int jtyp
 
   c = FiberGeometry::segment_closest(x[a0], x[a1], x[b0], x[b1]);
   delta = diam[itype][jtype] - c.dist;
-  if (delta <= 0.0) return false;
+  return delta > 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   overlapping segments are a contact where their closest points are a local
+   minimum of the distance between the two fiber polylines
+------------------------------------------------------------------------- */
+
+bool PairFiberHertz::minimum(int a0, int a1, int b0, int b1, const SegmentPair &c) const
+{
+  double **x = atom->x;
   return polyline_minimum(a0, a1, c.s, x[b0], x[b1]) && polyline_minimum(b0, b1, c.t, x[a0], x[a1]);
 }
 
@@ -227,6 +246,58 @@ bool PairFiberHertz::polyline_minimum(int n0, int n1, double s, const double *q0
 }
 
 /* ----------------------------------------------------------------------
+   joints of the overlapping segments (a0,a1), (b0,b1) where the distance to
+   the other segment has a local maximum inside the overlap (a barrier
+   between two contacts, one on each segment at the joint). Both contacts
+   push, so the joint's own overlap with the other segment is taken off once
+   (inclusion-exclusion): when one contact slides into the joint and ends
+   there, its overlap equals the joint's, and the force stays continuous.
+   Each joint is corrected by the segment that owns it (polyline_minimum's
+   rule), against the other fiber's segment nearest to it.
+------------------------------------------------------------------------- */
+
+int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const SegmentPair &c, double d,
+                                   JointOverlap out[4]) const
+{
+  double **x = atom->x;
+  const tagint *tag = atom->tag;
+  const int seg[2][2] = {{a0, a1}, {b0, b1}};
+  const double par[2] = {c.s, c.t};
+  int n = 0;
+  for (int side = 0; side < 2; side++) {
+    const int q0 = seg[1 - side][0], q1 = seg[1 - side][1];
+    for (int e = 0; e < 2; e++) {
+      // the closest point of this segment must be away from the joint
+      if (par[side] == static_cast<double>(e)) continue;
+      const int joint = seg[side][e], far = seg[side][1 - e];
+      const int k = (partner_tag[joint][0] == tag[far]) ? 1 : 0;
+      const tagint next = partner_tag[joint][k];
+      if (next == 0 || next < tag[far]) continue;    // free end, or owned by the other segment
+      JointOverlap &jo = out[n];
+      jo.c = FiberGeometry::segment_closest(x[joint], x[joint], x[q0], x[q1]);
+      jo.delta = d - jo.c.dist;
+      if (jo.delta <= 0.0) continue;
+      const int m = partner[joint][k];
+      if (m < 0)
+        error->one(FLERR,
+                   "Pair fiber/hertz: fiber node {} next to a contact is not a ghost atom; "
+                   "segments may be longer than segmax",
+                   next);
+      // ... and so must the closest point of the segment on the joint's other side
+      if (FiberGeometry::segment_closest(x[m], x[joint], x[q0], x[q1]).s == 1.0) continue;
+      // the joint's overlap with the other fiber is taken off once: at the
+      // segment of that fiber that holds the joint's nearest point
+      if (!polyline_minimum(q0, q1, jo.c.t, x[joint], x[joint])) continue;
+      jo.joint = joint;
+      jo.q0 = q0;
+      jo.q1 = q1;
+      n++;
+    }
+  }
+  return n;
+}
+
+/* ----------------------------------------------------------------------
    Hertz force along the normal at the closest points, shared between each
    segment's nodes with the barycentric weights; energy and virial tallied
    once per contact (owner list is newton-on)
@@ -235,19 +306,31 @@ bool PairFiberHertz::polyline_minimum(int n0, int n1, double s, const double *q0
 double PairFiberHertz::apply_contact(int a0, int a1, int b0, int b1, const SegmentPair &c,
                                      double delta, double kn_one, int eflag)
 {
-  const FiberContact::Hertz law{kn_one};
-  const double fn = law.force(delta);
-  const double F[3] = {fn * c.n[0], fn * c.n[1], fn * c.n[2]};
   const double w[4] = {1.0 - c.s, c.s, -(1.0 - c.t), -c.t};
   const int node[4] = {a0, a1, b0, b1};
+  ncontact++;
+  return hertz_force(node, w, c, delta, kn_one, 1.0, eflag);
+}
+
+/* ----------------------------------------------------------------------
+   sign times the Hertz force of overlap delta along c.n, on the nodes with
+   weights w (points c.s of the first, c.t of the second segment); returns
+   its magnitude
+------------------------------------------------------------------------- */
+
+double PairFiberHertz::hertz_force(const int node[4], const double w[4], const SegmentPair &c,
+                                   double delta, double kn_one, double sign, int eflag)
+{
+  const FiberContact::Hertz law{kn_one};
+  const double fn = law.force(delta);
+  const double F[3] = {sign * fn * c.n[0], sign * fn * c.n[1], sign * fn * c.n[2]};
   double **f = atom->f;
   for (int k = 0; k < 4; k++)
     for (int d = 0; d < 3; d++) f[node[k]][d] += w[k] * F[d];
-  ncontact++;
 
   if (evflag) {
     const double sep[3] = {c.dist * c.n[0], c.dist * c.n[1], c.dist * c.n[2]};
-    tally(node, w, eflag ? law.energy(delta, fn) : 0.0, F, sep);
+    tally(node, w, eflag ? sign * law.energy(delta, fn) : 0.0, F, sep);
   }
   return fn;
 }
@@ -661,11 +744,15 @@ double PairFiberHertz::single(int i, int j, int itype, int jtype, double /*rsq*/
     if (partner_tag[i][ki] <= tag[i]) continue;
     for (int kj = 0; kj < 2; kj++) {
       if (partner_tag[j][kj] <= tag[j]) continue;
+      const int ia = partner[i][ki], jb = partner[j][kj];
       SegmentPair c;
       double delta;
-      if (!contact(i, partner[i][ki], j, partner[j][kj], itype, jtype, c, delta)) continue;
+      if (!overlap(i, ia, j, jb, itype, jtype, c, delta)) continue;
       const FiberContact::Hertz law{kn[itype][jtype]};
-      energy += law.energy(delta, law.force(delta));
+      JointOverlap jo[4];
+      const int njo = joint_overlaps(i, ia, j, jb, c, diam[itype][jtype], jo);
+      for (int k = 0; k < njo; k++) energy -= law.energy(jo[k].delta, law.force(jo[k].delta));
+      if (minimum(i, ia, j, jb, c)) energy += law.energy(delta, law.force(delta));
     }
   }
   return energy;

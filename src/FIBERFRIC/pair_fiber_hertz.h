@@ -58,9 +58,21 @@ class PairFiberHertz : public Pair {
   void bound_segments();
   void check_box();
   void check_segment_lengths();
-  bool contact(int, int, int, int, int, int, FiberGeometry::SegmentPair &, double &) const;
+  bool overlap(int, int, int, int, int, int, FiberGeometry::SegmentPair &, double &) const;
+  bool minimum(int, int, int, int, const FiberGeometry::SegmentPair &) const;
   bool polyline_minimum(int, int, double, const double *, const double *) const;
+  // a joint's overlap with the other segment of a pair: the node, the other
+  // segment, their closest points (s = 0 on the joint) and the overlap
+  struct JointOverlap {
+    int joint, q0, q1;
+    FiberGeometry::SegmentPair c;
+    double delta;
+  };
+  int joint_overlaps(int, int, int, int, const FiberGeometry::SegmentPair &, double,
+                     JointOverlap[4]) const;
   double apply_contact(int, int, int, int, const FiberGeometry::SegmentPair &, double, double, int);
+  double hertz_force(const int[4], const double[4], const FiberGeometry::SegmentPair &, double,
+                     double, double, int);
   void tally(const int[4], const double[4], double, const double[3], const double[3]);
   int slot_index(int, int, int, int) const;
   int owned_rank(int, int) const;
