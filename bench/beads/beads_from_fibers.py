@@ -1,12 +1,15 @@
 #!/usr/bin/env python3
 """Convert a FIBERFRIC data file (tools/make_assembly.py, atom_style angle)
 into bead chains: spheres of diameter D every s along each fiber's polyline
-(atom_style hybrid sphere bond: id type x y z diameter density mol), bonded
-consecutively.  usage: beads_from_fibers.py in.data s D out.data"""
+(atom_style hybrid sphere bond, or hybrid sphere angle with angles: id type x
+y z diameter density mol), bonded consecutively; with a 5th argument
+"angles", also one angle per inner bead (for a bending stiffness).
+usage: beads_from_fibers.py in.data s D out.data [angles]"""
 import math
 import sys
 
 src, s, D, out = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
+with_angles = len(sys.argv) > 5 and sys.argv[5] == "angles"
 lines = open(src).read().split("\n")
 box = {}
 for l in lines:
@@ -25,7 +28,7 @@ for l in lines[i + 2:]:
     L = [box[c][1] - box[c][0] for c in "xyz"]
     u = [x[d] + img[d] * L[d] for d in range(3)]
     fibers.setdefault(mol, []).append((aid, u))
-atoms, bonds = [], []
+atoms, bonds, angles = [], [], []
 lo = [box[c][0] for c in "xyz"]
 L = [box[c][1] - box[c][0] for c in "xyz"]
 for mol in sorted(fibers):
@@ -49,9 +52,16 @@ for mol in sorted(fibers):
         atoms.append((len(atoms) + 1, mol, x, img))
     for k in range(nb - 1):
         bonds.append((first + k, first + k + 1))
+    for k in range(nb - 2):
+        angles.append((first + k, first + k + 1, first + k + 2))
+if not with_angles:
+    angles = []
 with open(out, "w") as o:
     o.write("bead chains from %s, spacing %g, D %g\n\n%d atoms\n%d bonds\n1 atom types\n"
-            "1 bond types\n\n" % (src, s, D, len(atoms), len(bonds)))
+            "1 bond types\n" % (src, s, D, len(atoms), len(bonds)))
+    if angles:
+        o.write("%d angles\n1 angle types\n" % len(angles))
+    o.write("\n")
     for d, c in enumerate("xyz"):
         o.write("%.12g %.12g %slo %shi\n" % (box[c][0], box[c][1], c, c))
     o.write("\nAtoms # hybrid\n\n")
@@ -60,3 +70,7 @@ with open(out, "w") as o:
     o.write("\nBonds\n\n")
     for n, (a, b) in enumerate(bonds, 1):
         o.write("%d 1 %d %d\n" % (n, a, b))
+    if angles:
+        o.write("\nAngles\n\n")
+        for n, (a, b, c) in enumerate(angles, 1):
+            o.write("%d 1 %d %d %d\n" % (n, a, b, c))
