@@ -66,6 +66,10 @@ def main():
     rows = list(csv.DictReader(open(os.path.join(a.dir, "results.tsv")), delimiter="\t"))
     for r in rows:
         r.update(analyse_run(os.path.join(a.dir, r["dat"]), None, a.pth))
+        # already above pth at the first state: rho_C lies below the range
+        r["below"] = r["comp"][0, 4] > a.pth
+        if r["below"]:
+            r["rhoC"] = r["NC"] = float("nan")
         r["cpu"] = float(r["cpu_s"])
         r["wall"] = float(r["wall_s"])
     base = next(r for r in rows if r["knob"] == "base")
@@ -94,7 +98,7 @@ def main():
       "fire, ftol 1e-4 with maxiter 5000, the set's k_n and default k_t, skin 0.5 D, seed 1). "
       "rho_C is where P first exceeds %g K_B l0/L^4. Errors are relative to the knob's reference "
       "run (its finest setting, marked *); quickmin is compared with the reference of the stopping "
-      "rule. CPU = user+sys of the lmp process (whole run, including the relaxation of the random "
+      "rule; rho_C < x: P exceeds the threshold already at the first state. CPU = user+sys of the lmp process (whole run, including the relaxation of the random "
       "placement); force evaluations = those of the cycle. Load average at the start of each run "
       "in `bench/tradeoff/results.tsv`.\n"
       % (base["Nf"], base["N"], base.get("gamma"), base["comp"][0, 2], max(r["Pmax"] for r in rows),
@@ -104,8 +108,10 @@ def main():
     P("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 
     def row(r, e, name, value):
-        P("| %s | %s | %.1f | %.1f | %s | %d | %.4f | %.2f | %s | %s | %s | %s | %.2f |" % (
-            name, value, r["cpu"], r["wall"], r["cycle_evals"], int(r["states"]), r["rhoC"], r["NC"],
+        rho = ("< %.4f" % r["comp"][0, 2]) if r["below"] else "%.4f" % r["rhoC"]
+        P("| %s | %s | %.1f | %.1f | %s | %d | %s | %s | %s | %s | %s | %s | %.2f |" % (
+            name, value, r["cpu"], r["wall"], r["cycle_evals"], int(r["states"]), rho,
+            ("%.2f" % r["NC"]) if np.isfinite(r["NC"]) else "n/a",
             pct(e["e_rho"]) if e else "reference", pct(e["e_nc"]) if e else "",
             ("%.3f" % e["e_p"]) if e else "", pct(e["e_a"]) if e else "", r["cpu"] / base["cpu"]))
 
