@@ -231,18 +231,36 @@ bool PairFiberHertz::polyline_minimum(int n0, int n1, double s, const double *q0
   const tagint *tag = atom->tag;
   const int joint = (s == 0.0) ? n0 : n1;
   const int far = (s == 0.0) ? n1 : n0;
-  const int k = (partner_tag[joint][0] == tag[far]) ? 1 : 0;
+  const int k = beyond(joint, far);
   const tagint next = partner_tag[joint][k];
   if (next == 0) return true;    // free fiber end
   if (next < tag[far]) return false;
+  double **x = atom->x;
+  return FiberGeometry::segment_closest(x[partner_atom(joint, k)], x[joint], q0, q1).s == 1.0;
+}
+
+/* ----------------------------------------------------------------------
+   which of the joint's two partners lies beyond it, seen from far
+------------------------------------------------------------------------- */
+
+int PairFiberHertz::beyond(int joint, int far) const
+{
+  return (partner_tag[joint][0] == atom->tag[far]) ? 1 : 0;
+}
+
+/* ----------------------------------------------------------------------
+   local index of the k-th partner of a node next to a contact
+------------------------------------------------------------------------- */
+
+int PairFiberHertz::partner_atom(int joint, int k) const
+{
   const int m = partner[joint][k];
   if (m < 0)
     error->one(FLERR,
                "Pair fiber/hertz: fiber node {} next to a contact is not a ghost atom; "
                "segments may be longer than segmax",
-               next);
-  double **x = atom->x;
-  return FiberGeometry::segment_closest(x[m], x[joint], q0, q1).s == 1.0;
+               partner_tag[joint][k]);
+  return m;
 }
 
 /* ----------------------------------------------------------------------
@@ -270,20 +288,15 @@ int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const Segment
       // the closest point of this segment must be away from the joint
       if (par[side] == static_cast<double>(e)) continue;
       const int joint = seg[side][e], far = seg[side][1 - e];
-      const int k = (partner_tag[joint][0] == tag[far]) ? 1 : 0;
+      const int k = beyond(joint, far);
       const tagint next = partner_tag[joint][k];
       if (next == 0 || next < tag[far]) continue;    // free end, or owned by the other segment
       JointOverlap &jo = out[n];
       jo.c = FiberGeometry::segment_closest(x[joint], x[joint], x[q0], x[q1]);
       jo.delta = d - jo.c.dist;
       if (jo.delta <= 0.0) continue;
-      const int m = partner[joint][k];
-      if (m < 0)
-        error->one(FLERR,
-                   "Pair fiber/hertz: fiber node {} next to a contact is not a ghost atom; "
-                   "segments may be longer than segmax",
-                   next);
       // ... and so must the closest point of the segment on the joint's other side
+      const int m = partner_atom(joint, k);
       if (FiberGeometry::segment_closest(x[m], x[joint], x[q0], x[q1]).s == 1.0) continue;
       // the joint's overlap with the other fiber is taken off once: at the
       // segment of that fiber that holds the joint's nearest point

@@ -61,6 +61,8 @@ class PairFiberHertz : public Pair {
   bool overlap(int, int, int, int, int, int, FiberGeometry::SegmentPair &, double &) const;
   bool minimum(int, int, int, int, const FiberGeometry::SegmentPair &) const;
   bool polyline_minimum(int, int, double, const double *, const double *) const;
+  int beyond(int, int) const;
+  int partner_atom(int, int) const;
   // a joint's overlap with the other segment of a pair: the node, the other
   // segment, their closest points (s = 0 on the joint) and the overlap
   struct JointOverlap {
