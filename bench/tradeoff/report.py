@@ -136,6 +136,18 @@ def main():
           ", ".join(str(r["seed"]) for r in seeds), rhos.mean(), rhos.std(ddof=1),
           100 * rhos.std(ddof=1) / rhos.mean(), ncs.mean(), ncs.std(ddof=1)))
 
+    # N = 1, 2: a bond must be shorter than half the box (minimum image), and
+    # pair fiber/hertz asks for a box side > 2 segmax = 2.4 l0
+    L = 19.0
+    vfib = np.pi / 4 * L + np.pi / 6
+    rho_end = max(r["comp"][:, 2].max() for r in rows)
+    need = ", ".join("N = %d needs %.0f fibers" % (n, (2.4 * L / n) ** 3 * rho_end / vfib) for n in (1, 2))
+    P("N = 1 and 2 are not in the table: the box side must exceed 2 segmax = 2.4 l0 (%.1f D and "
+      "%.1f D) up to the densest state (rho = %.3f), where %d fibers fill a cube of %.1f D: %s at "
+      "that density. `bench/bending` covers N = 2; `FiberExtremes.SegmentsOneAndSixtyFour` runs "
+      "N = 1.\n" % (2.4 * L, 1.2 * L, rho_end, base["Nf"], (base["Nf"] * vfib / rho_end) ** (1 / 3),
+                     need))
+
     # N: what the relaxation of the random placement leaves (first state)
     P("First state of the compression (after relaxing the random placement) against N: " + "; ".join(
         "N = %s: P = %.3g, E_bend = %.3g K_B, E_stretch = %.3g K_B, z = %.2f" % (
