@@ -1,6 +1,6 @@
 #!/bin/bash
 # Every benchmark of doc/performance.md, one after the other, then the report:
-#   bench/run.sh                 (about 40 min on 2 idle cores; env: LMP=build/lmp,
+#   bench/run.sh                 (25 min on 2 idle cores; env: LMP=build/lmp,
 #                                 SKIP="beads scaling": reuse those results as they are)
 # Each part writes its results next to its script (bench/<part>/*.tsv);
 # bench/report.py turns them into doc/performance.md and doc/figures/*.png.
