@@ -14,6 +14,17 @@ import math
 import random
 
 
+def write_topology(out, bonds, angles):
+    """Bonds and (if any) Angles sections of a data file, one type each"""
+    out.write("\nBonds\n\n")
+    for n, (i, j) in enumerate(bonds, 1):
+        out.write("%d 1 %d %d\n" % (n, i, j))
+    if angles:
+        out.write("\nAngles\n\n")
+        for n, (i, j, k) in enumerate(angles, 1):
+            out.write("%d 1 %d %d %d\n" % (n, i, j, k))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -68,13 +79,7 @@ def main():
         out.write("0 0 0 xy xz yz\n\nMasses\n\n1 1.0\n\nAtoms # angle\n\n")
         for i, m, x, img in atoms:
             out.write("%d %d 1 %.12g %.12g %.12g %d %d %d\n" % (i, m, x[0], x[1], x[2], *img))
-        out.write("\nBonds\n\n")
-        for n, (i, j) in enumerate(bonds, 1):
-            out.write("%d 1 %d %d\n" % (n, i, j))
-        if angles:
-            out.write("\nAngles\n\n")
-            for n, (i, j, k) in enumerate(angles, 1):
-                out.write("%d 1 %d %d %d\n" % (n, i, j, k))
+        write_topology(out, bonds, angles)
 
 
 if __name__ == "__main__":

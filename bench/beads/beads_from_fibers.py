@@ -6,7 +6,11 @@ y z diameter density mol), bonded consecutively; with a 5th argument
 "angles", also one angle per inner bead (for a bending stiffness).
 usage: beads_from_fibers.py in.data s D out.data [angles]"""
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from make_assembly import write_topology  # noqa: E402
 
 src, s, D, out = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
 with_angles = len(sys.argv) > 5 and sys.argv[5] == "angles"
@@ -67,10 +71,4 @@ with open(out, "w") as o:
     o.write("\nAtoms # hybrid\n\n")
     for aid, mol, x, img in atoms:
         o.write("%d 1 %.12g %.12g %.12g %g 1.0 %d %d %d %d\n" % (aid, *x, D, mol, *img))
-    o.write("\nBonds\n\n")
-    for n, (a, b) in enumerate(bonds, 1):
-        o.write("%d 1 %d %d\n" % (n, a, b))
-    if angles:
-        o.write("\nAngles\n\n")
-        for n, (a, b, c) in enumerate(angles, 1):
-            o.write("%d 1 %d %d %d\n" % (n, a, b, c))
+    write_topology(o, bonds, angles)
