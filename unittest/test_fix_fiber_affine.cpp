@@ -193,11 +193,7 @@ TEST(FiberAffine, IsotropicCompression)
   const auto u1 = unwrapped(L);
   const AffineErrors e = affine_errors(fibers, u0, u1, A, b0.lo, b1.lo);
   report("compression 3%", e);
-  EXPECT_LT(e.centre, 1e-12);
-  EXPECT_LT(e.direction, 1e-12);
-  EXPECT_LT(e.shape, 1e-12);
-  EXPECT_LT(e.angle, 1e-12);
-  EXPECT_LT(e.rotation, 1e-12);    // pure dilation: no rotation, a translation only
+  expect_affine(e, 1e-12, "compression 3%");    // pure dilation: a translation only
 
   // another run 0 without a box change moves nothing
   L.run0();
@@ -244,11 +240,7 @@ TEST(FiberAffine, SimpleShearChangeBox)
   EXPECT_NEAR(A[0][1], 0.01, 1e-15);    // A = I + 0.01 e_x e_y^T
   const AffineErrors e = affine_errors(fibers, u0, unwrapped(L), A, b0.lo, b1.lo);
   report("shear 1% (change_box)", e);
-  EXPECT_LT(e.centre, 1e-12);
-  EXPECT_LT(e.direction, 1e-12);
-  EXPECT_LT(e.shape, 1e-12);
-  EXPECT_LT(e.angle, 1e-12);
-  EXPECT_LT(e.rotation, 1e-12);
+  expect_affine(e, 1e-12, "shear 1% (change_box)");
   // the test sees a rotation: directions did change by O(1e-3)
   double turned = 0.0;
   for (const auto &f : fibers) {
@@ -282,11 +274,7 @@ TEST(FiberAffine, SimpleShearFixDeformWithFlip)
   EXPECT_NEAR(A[0][1], 0.1 * 8 / 7, 1e-14);
   const AffineErrors e = affine_errors(fibers, u0, unwrapped(L), A, b0.lo, b1.lo);
   report("shear with flip (fix deform, 100 steps)", e);
-  EXPECT_LT(e.centre, 1e-10);
-  EXPECT_LT(e.direction, 1e-10);
-  EXPECT_LT(e.shape, 1e-10);
-  EXPECT_LT(e.angle, 1e-10);
-  EXPECT_LT(e.rotation, 1e-10);
+  expect_affine(e, 1e-10, "shear with flip");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -451,11 +439,7 @@ TEST(FiberAffine, FlipsInAnyOrder)
     const std::string what = fmt::format("{} flip, fix deform {} fiber/affine", name,
                                          c.deform_first ? "before" : "after");
     report(what.c_str(), e);
-    EXPECT_LT(e.centre, 1e-10) << what;
-    EXPECT_LT(e.direction, 1e-10) << what;
-    EXPECT_LT(e.shape, 1e-10) << what;
-    EXPECT_LT(e.angle, 1e-10) << what;
-    EXPECT_LT(e.rotation, 1e-10) << what;
+    expect_affine(e, 1e-10, what);
   }
 }
 

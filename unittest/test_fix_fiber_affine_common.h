@@ -206,6 +206,16 @@ struct AffineErrors {
   double centre = 0, direction = 0, shape = 0, angle = 0, rotation = 0;
 };
 
+// every measure of the rigid affine move within tol
+inline void expect_affine(const AffineErrors &e, double tol, const std::string &what)
+{
+  EXPECT_LT(e.centre, tol) << what;
+  EXPECT_LT(e.direction, tol) << what;
+  EXPECT_LT(e.shape, tol) << what;
+  EXPECT_LT(e.angle, tol) << what;
+  EXPECT_LT(e.rotation, tol) << what;
+}
+
 /* how far u1 is from the rigid affine move of u0 under the cell change
    (A, lo0 -> lo1): centre error, direction error (unit vectors), largest
    change of any node-to-node distance and of any bend angle, and distance of
