@@ -18,6 +18,16 @@ fiberfric_mpi_env() {
   export OMPI_MCA_rmaps_base_oversubscribe=${OMPI_MCA_rmaps_base_oversubscribe:-1}
 }
 
+# Copy lmp (or $LMP) and liblammps into DIR/bin under the build lock and put
+# it first on LD_LIBRARY_PATH: long benchmark runs then neither hold the lock
+# nor see a library that a concurrent build is relinking.
+fiberfric_private_lmp() {
+  mkdir -p "$1/bin"
+  flock "${FIBERFRIC_BUILD_LOCK:-/tmp/fiberfric-build.lock}" \
+    cp "${LMP:-$FIBERFRIC_BUILD_DIR/lmp}" "$FIBERFRIC_BUILD_DIR/liblammps.so.0" "$1/bin/"
+  export LD_LIBRARY_PATH="$1/bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+}
+
 # Print a python3 that can import numpy and matplotlib (the analysis scripts
 # need both). Tries $FIBERFRIC_PYTHON, then every python3 on PATH, then
 # Debian's /usr/bin/python3 (python3-numpy, python3-matplotlib).

@@ -14,14 +14,11 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
+. "$root/tools/common.sh"
 work=$(mktemp -d /tmp/fiberfric_beads.XXXXXX)
 [ -n "${KEEP:-}" ] && echo "work folder: $work" >&2
 [ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
-# private copy of lmp + liblammps (taken under the build lock) so that a
-# concurrent build never relinks the library under a running bench
-mkdir -p "$work/bin"
-flock /tmp/fiberfric-build.lock cp "${LMP:-$root/build/lmp}" "$root/build/liblammps.so.0" "$work/bin/"
-export LD_LIBRARY_PATH="$work/bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+fiberfric_private_lmp "$work"
 lmp="$work/bin/lmp"
 load() { cut -d' ' -f1 /proc/loadavg; }
 cd "$work"

@@ -10,6 +10,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
+. "$root/tools/common.sh"
 NS=${NS:-"2 4 8 16 32 64"}
 # tip force (K_B/D): small enough for the linear regime at N = 64 (the
 # geometric nonlinearity is 1.6e-3 at 1e-4 and scales as F^2)
@@ -17,10 +18,7 @@ FORCE=${FORCE:-1e-5}
 OUT=${OUT:-$here/results.tsv}
 work=$(mktemp -d /tmp/fiberfric_bending.XXXXXX)
 if [ -n "${KEEP:-}" ]; then echo "logs kept in $work" >&2; else trap 'rm -rf "$work"' EXIT; fi
-mkdir -p "$work/bin"
-# private copy: another job may rebuild build/ while this runs
-flock /tmp/fiberfric-build.lock cp "${LMP:-$root/build/lmp}" "$root/build/liblammps.so.0" "$work/bin/"
-export LD_LIBRARY_PATH="$work/bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+fiberfric_private_lmp "$work"
 lmp="$work/bin/lmp"
 cd "$work"
 

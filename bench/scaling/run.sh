@@ -18,15 +18,14 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
+. "$root/tools/common.sh"
 SIZES=${SIZES:-"250 1000 4000 25000"}
 NPS=${NPS:-"1 2"}
 STYLES=${STYLES:-"hertz history"}
 L0=4.75
 work=$(mktemp -d /tmp/fiberfric_scaling.XXXXXX)
 [ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/bin"
-flock /tmp/fiberfric-build.lock cp "${LMP:-$root/build/lmp}" "$root/build/liblammps.so.0" "$work/bin/"
-export LD_LIBRARY_PATH="$work/bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+fiberfric_private_lmp "$work"
 cp "$root"/bench/friction/in.bench "$root"/bench/friction/in.pair.* "$work/"
 cd "$work"
 run() {    # np, log, args...

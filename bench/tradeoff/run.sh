@@ -26,17 +26,15 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
+. "$root/tools/common.sh"
 NF=${NF:-40}; GAMMA=${GAMMA:-0.5}
 BOX=${BOX:-0.8}; PMAX=${PMAX:-15}; PMIN=${PMIN:-1}
 CASES=${CASES:-"base N:8 N:16* dvv:0.01 dvv:0.003* tol:1e-3/1000 tol:1e-5/20000* min:quickmin
   kn:0.25 kn:4* kt:0.25 kt:4* skin:0.2 skin:1.0* seed:2 seed:3"}
 work=$(mktemp -d /tmp/fiberfric_tradeoff.XXXXXX)
 [ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
-# private copy of lmp + liblammps (taken under the build lock) so that the
-# long runs never hold the lock nor see a half-linked library
-mkdir -p "$work/bin" "$here/dat"
-flock /tmp/fiberfric-build.lock cp "${LMP:-$root/build/lmp}" "$root/build/liblammps.so.0" "$work/bin/"
-export LD_LIBRARY_PATH="$work/bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+mkdir -p "$here/dat"
+fiberfric_private_lmp "$work"
 cp "$root/examples/cycle/in.cycle" "$work/"
 # the material set's k_n (k_t defaults to k_n sqrt(0.01 D) = 0.1 k_n, D = 1)
 KN0=$(printf 'include %s/potentials/paper_reduced.fiberfric\nprint "KN0 ${fiber_kn}"\n' "$root" |
