@@ -1,9 +1,18 @@
 # Shared settings for the FIBERFRIC tools/ scripts; source it, do not run it.
 #   FIBERFRIC_REPO       the repository root (found from this file)
-#   FIBERFRIC_BUILD_DIR  the CMake build folder (default <repo>/build)
+#   FIBERFRIC_LAMMPS     LAMMPS release to build against: 2025 (default, 4 Feb
+#                        2025, Debian 13) or 2021 (29 Sep 2021, Debian 12)
+#   FIBERFRIC_BUILD_DIR  the CMake build folder (default <repo>/build for 2025,
+#                        <repo>/build-2021 for 2021)
 #   FIBERFRIC_JOBS       parallel build jobs (default: all cores)
 FIBERFRIC_REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-FIBERFRIC_BUILD_DIR=${FIBERFRIC_BUILD_DIR:-$FIBERFRIC_REPO/build}
+FIBERFRIC_LAMMPS=${FIBERFRIC_LAMMPS:-2025}
+case $FIBERFRIC_LAMMPS in
+  2025) FIBERFRIC_BUILD_DIR=${FIBERFRIC_BUILD_DIR:-$FIBERFRIC_REPO/build} ;;
+  2021) FIBERFRIC_BUILD_DIR=${FIBERFRIC_BUILD_DIR:-$FIBERFRIC_REPO/build-2021} ;;
+  *) echo "[fiberfric] ERROR: FIBERFRIC_LAMMPS=$FIBERFRIC_LAMMPS (allowed: 2025, 2021)" >&2; exit 2 ;;
+esac
+export FIBERFRIC_LAMMPS
 FIBERFRIC_JOBS=${FIBERFRIC_JOBS:-$(nproc 2>/dev/null || getconf _NPROCESSORS_ONLN 2>/dev/null || echo 2)}
 
 say() { echo "[fiberfric] $*" >&2; }
@@ -26,6 +35,12 @@ fiberfric_private_lmp() {
   flock "${FIBERFRIC_BUILD_LOCK:-/tmp/fiberfric-build.lock}" \
     cp "${LMP:-$FIBERFRIC_BUILD_DIR/lmp}" "$FIBERFRIC_BUILD_DIR/liblammps.so.0" "$1/bin/"
   export LD_LIBRARY_PATH="$1/bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+}
+
+# The LAMMPS release of an lmp binary as YYYYMMDD, from the banner of "lmp -h"
+fiberfric_lmp_version() {
+  "$1" -h 2>/dev/null | sed -n 's/.*Simulator - \([0-9]*\) \([A-Z][a-z][a-z]\) \([0-9]\{4\}\).*/\3 \2 \1/p' |
+    head -n 1 | awk '{ printf "%04d%02d%02d\n", $1, (index("JanFebMarAprMayJunJulAugSepOctNovDec", $2) + 2) / 3, $3 }'
 }
 
 # Print a python3 that can import numpy and matplotlib (the analysis scripts

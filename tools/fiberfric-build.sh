@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Build LAMMPS with the FIBERFRIC package: install missing Debian packages,
-# configure <repo>/build (first time, or when CMake arguments are given) and
-# build with all cores. Extra arguments go to the CMake configure step, e.g.
+# fetch the LAMMPS release (tools/get-lammps.sh) unless a tree is given,
+# configure the build folder (first time, or when CMake arguments are given)
+# and build with all cores. Extra arguments go to the CMake configure step, e.g.
 #   tools/fiberfric-build.sh -DLAMMPS_SOURCE_DIR=$HOME/lammps
-# Environment: FIBERFRIC_BUILD_DIR (default <repo>/build), FIBERFRIC_JOBS
+# Environment: FIBERFRIC_LAMMPS (2025, the default, or 2021: which Debian
+# LAMMPS release), FIBERFRIC_BUILD_DIR (default <repo>/build, or
+# <repo>/build-2021 for FIBERFRIC_LAMMPS=2021), FIBERFRIC_JOBS
 # (default: all cores), FIBERFRIC_SKIP_DEPS=1 skips the package check,
 # FIBERFRIC_BUILD_LOCK (default /tmp/fiberfric-build.lock) serialises builds.
 set -eu
@@ -29,8 +32,14 @@ done
 
 start=$(date +%s)
 if [ ! -f "$build/CMakeCache.txt" ] || [ $# -gt 0 ]; then
-  say "configuring $build (LAMMPS source: ${LAMMPS_SOURCE_DIR:-fetched by tools/get-lammps.sh})"
-  cmake -S "$repo" -B "$build" "$@" || die "CMake configure failed"
+  case " $* " in
+    *" -DLAMMPS_SOURCE_DIR="*) tree_args=() ;;
+    *)
+      tree=$(bash "$repo/tools/get-lammps.sh" "$FIBERFRIC_LAMMPS") || die "could not fetch LAMMPS $FIBERFRIC_LAMMPS"
+      tree_args=(-DFIBERFRIC_LAMMPS="$FIBERFRIC_LAMMPS" -DLAMMPS_SOURCE_DIR="$tree") ;;
+  esac
+  say "configuring $build (LAMMPS ${FIBERFRIC_LAMMPS}: ${tree:-given by -DLAMMPS_SOURCE_DIR})"
+  cmake -S "$repo" -B "$build" "${tree_args[@]}" "$@" || die "CMake configure failed"
 fi
 say "building in $build with $FIBERFRIC_JOBS jobs"
 cmake --build "$build" -j "$FIBERFRIC_JOBS" || die "build failed"

@@ -15,7 +15,8 @@ function(fiberfric_gtest name)
   add_executable(${name} ${name}.cpp)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   # LAMMPS's src/ comes with the lammps target (PUBLIC include directory)
-  target_include_directories(${name} PRIVATE ${FIBERFRIC_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${FIBERFRIC_DIR} ${FIBERFRIC_GENERATED_DIR}
+                                             ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE fiberfric_testmain lammps GTest::gmock GTest::gtest
                                                 MPI::MPI_CXX)
   target_compile_definitions(${name} PRIVATE
@@ -96,3 +97,10 @@ add_test(NAME physics.cycle_moduli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/physics/check_cycle_physics.sh
                  $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/physics_cycle)
 set_tests_properties(physics.cycle_moduli PROPERTIES TIMEOUT 400 PROCESSORS 2 LABELS physics)
+
+# the make route (tools/install-into-lammps.sh, Install.sh, make yes-fiberfric)
+# on a copy of this build's LAMMPS tree: version header, compiles, uninstall
+add_test(NAME make_route
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_route/check_make_route.sh ${LAMMPS_TREE}
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/make_route ${MPI_CXX_COMPILER})
+set_tests_properties(make_route PROPERTIES TIMEOUT 300 LABELS build)

@@ -15,6 +15,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "exceptions.h"
+#include "fiber_version.h"
 #include "force.h"
 #include "input.h"
 #include "lammps.h"
@@ -111,6 +112,16 @@ class Lammps {
     return thermo("pe");
   }
 };
+
+/* "compute ID all reduce MODE VALUES" over local values (compute bond/local,
+   angle/local): LAMMPS needs "inputs local" for them since 21 Nov 2023 and
+   knows no such keyword before */
+inline std::string reduce_local(const std::string &id, const std::string &mode,
+                                const std::string &values)
+{
+  return "compute " + id + " all reduce " + mode + " " + values +
+      (FIBERFRIC_LAMMPS_VERSION >= 20231121 ? " inputs local" : "");
+}
 
 /* Simulation box for fibers: atom_style angle, lj units, one bond and one
    angle type, no pair style. periodicity e.g. "p p p" or "f f f". */

@@ -9,6 +9,7 @@
 #include "lammps_fixture.h"
 
 #include "compute.h"
+#include "fiber_compat.h"
 #include "modify.h"
 
 using namespace FiberTest;
@@ -31,7 +32,7 @@ void crossed(Lammps &L, const std::string &pair)
 
 std::vector<std::vector<double>> rows(Lammps &L)
 {
-  auto *c = L.lmp->modify->compute[L.lmp->modify->find_compute("net")];
+  auto *c = FiberLammps::compute_by_id(L.lmp->modify, "net");
   c->compute_local();
   std::vector<std::vector<double>> r;
   for (int i = 0; i < c->size_local_rows; i++)

@@ -11,6 +11,7 @@
 #include "lammps_fixture.h"
 
 #include "compute.h"
+#include "fiber_compat.h"
 #include "modify.h"
 
 using namespace FiberTest;
@@ -133,7 +134,7 @@ TEST(FiberElastic, SingleMatchesCompute)
   Lammps L(MPI_COMM_SELF);
   build_configuration(L, "p p p");
   L.cmds({"compute bl all bond/local dist engpot force", "compute al all angle/local theta eng",
-          "compute sb all reduce sum c_bl[2]", "compute sa all reduce sum c_al[2]",
+          reduce_local("sb", "sum", "c_bl[2]"), reduce_local("sa", "sum", "c_al[2]"),
           "thermo_style custom step pe ebond eangle c_sb c_sa", "thermo_modify norm no"});
   L.run0();
   // sum of single() energies equals the energies tallied by compute()
@@ -145,8 +146,8 @@ TEST(FiberElastic, SingleMatchesCompute)
   auto *al = (double **) lammps_extract_compute(L.lmp, "al", LMP_STYLE_LOCAL, LMP_TYPE_ARRAY);
   ASSERT_NE(bl, nullptr);
   ASSERT_NE(al, nullptr);
-  const int nb = L.lmp->modify->compute[L.lmp->modify->find_compute("bl")]->size_local_rows;
-  const int na = L.lmp->modify->compute[L.lmp->modify->find_compute("al")]->size_local_rows;
+  const int nb = FiberLammps::compute_by_id(L.lmp->modify, "bl")->size_local_rows;
+  const int na = FiberLammps::compute_by_id(L.lmp->modify, "al")->size_local_rows;
   EXPECT_EQ(nb, 5 + 4 + 3 + 3);
   EXPECT_EQ(na, 4 + 3 + 2 + 2);
   for (int n = 0; n < nb; n++) {

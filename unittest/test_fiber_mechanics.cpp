@@ -116,8 +116,8 @@ TEST_P(BucklingTest, StableBelowBuckledAbove)
   std::vector<Vec3> nodes;
   for (int k = 0; k < 2 * n; k++) nodes.push_back({(k + 0.5) * l, u(rng), u(rng)});
   add_fiber(Lm, nodes, 1, true);
-  Lm.cmds({"compute bl all bond/local force", "compute fmax all reduce max c_bl",
-           "compute fmin all reduce min c_bl",
+  Lm.cmds({"compute bl all bond/local force", reduce_local("fmax", "max", "c_bl"),
+           reduce_local("fmin", "min", "c_bl"),
            "thermo_style custom step pe ebond eangle c_fmax c_fmin", "thermo_modify norm no"});
   Lm.run0();
   // the compressed straight chain carries F in every bond (force is -dE/dr > 0

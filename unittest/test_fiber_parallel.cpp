@@ -90,7 +90,7 @@ TEST(FiberParallel, SameAsSerial)
   // angles that cross periodic boundaries and sub-domains: sums equal the
   // energies from compute(), relative 1e-12
   par.cmds({"compute bl all bond/local engpot", "compute al all angle/local eng",
-            "compute sb all reduce sum c_bl", "compute sa all reduce sum c_al",
+            reduce_local("sb", "sum", "c_bl"), reduce_local("sa", "sum", "c_al"),
             "thermo_style custom step pe ebond eangle press c_sb c_sa",
             "thermo_modify norm no"});    // thermo_style resets norm
   par.run0();

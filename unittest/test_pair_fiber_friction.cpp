@@ -16,6 +16,8 @@
        evaluation of a dense sheared assembly (recomputed independently from
        the history in fix neigh/history)
      - gamma_S = 0 reproduces fiber/hertz bit for bit
+     - the history copy of a pair's second atom (transfer_history) keeps
+       the stick flag and swaps the anchors
      - bad input errors
    The minimizer is always min_style fire (no line search: every force
    evaluation is at an accepted point, so the history is well defined).
@@ -425,6 +427,65 @@ TEST(PairFiberFriction, HistorySurvivesRebuilds)
   EXPECT_LE(nb, 5);
   EXPECT_GT(cP(A, 4), 0.0);
   EXPECT_GT(cP(A, 2), 10.0);
+}
+
+/* ---------------------------------------------------------------------- */
+// History transfer. fix neigh/history keeps each contact's history twice,
+// once per atom of the owner pair; the copy of the second atom comes from
+// the pair style's transfer_history() (LAMMPS's default negates every
+// value, and a transfer_history() with the wrong signature for the LAMMPS
+// release is never called). Seen from the other atom, slot (ri, rj) must be
+// slot (rj, ri) of the first with the same stick flag and the anchors s, t
+// swapped. Scene: B (one segment, t = 0.25 at the crossing) pressed onto A
+// (s = 0.7), so s != t and a swap shows. Exact copies: equality expected.
+namespace {
+struct HistoryPeek : public LAMMPS_NS::FixNeighHistory {
+  using FixNeighHistory::npartner;
+  using FixNeighHistory::partner;
+  using FixNeighHistory::valuepartner;
+};
+}    // namespace
+
+TEST(PairFiberFriction, TransferHistoryKeepsValues)
+{
+  Lammps L(MPI_COMM_SELF);
+  const Scene S;
+  friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f", "fiber/hertz/history segmax 2.5",
+                 fmt::format("{} {} 0.5", S.D, S.kn));
+  add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
+  add_fiber(L, {{0.4, -0.25, 0.9}, {0.4, 0.75, 0.9}}, 2);
+  L.cmd("run 0");    // creates the spring; post_run stores both copies
+  auto *pair = (PairPeek *) L.lmp->force->pair;
+  auto *fh = (HistoryPeek *) pair->fix_history;
+  ASSERT_NE(fh, nullptr);
+  const int nslot = 4, size = 3;
+  int ncompared = 0, nstick = 0;
+  for (int i = 0; i < L.lmp->atom->nlocal; i++)
+    for (int p = 0; p < fh->npartner[i]; p++) {
+      const int j = L.lmp->atom->map(fh->partner[i][p]);
+      ASSERT_GE(j, 0);
+      int q = -1;
+      for (int k = 0; k < fh->npartner[j]; k++)
+        if (fh->partner[j][k] == L.lmp->atom->tag[i]) q = k;
+      ASSERT_GE(q, 0) << "atom " << L.lmp->atom->tag[j] << " has no copy for its partner";
+      const double *hi = fh->valuepartner[i] + nslot * size * p;
+      const double *hj = fh->valuepartner[j] + nslot * size * q;
+      for (int ri = 0; ri < 2; ri++)
+        for (int rj = 0; rj < 2; rj++) {
+          const double *a = &hi[size * (2 * ri + rj)], *b = &hj[size * (2 * rj + ri)];
+          EXPECT_EQ(b[0], a[0]);
+          EXPECT_EQ(b[1], a[2]);
+          EXPECT_EQ(b[2], a[1]);
+          ncompared++;
+          if (a[0] == 1.0) {
+            nstick++;
+            EXPECT_NEAR(std::min(a[1], a[2]), 0.25, 1e-12);
+            EXPECT_NEAR(std::max(a[1], a[2]), 0.7, 1e-12);
+          }
+        }
+    }
+  EXPECT_EQ(nstick, 2);    // the one spring, seen from each of its atoms
+  EXPECT_EQ(ncompared, 8);
 }
 
 /* ---------------------------------------------------------------------- */

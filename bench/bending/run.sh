@@ -45,9 +45,12 @@ for N in $NS; do
     { echo "ERROR: no cantilever result for N = $N (log.cantilever.$N)" >&2; exit 1; }
 done
 
+local_inputs=1
+[ "$(fiberfric_lmp_version "$lmp")" -ge 20231121 ] || local_inputs=0
 for N in $NS; do
   t0=$(now)
   "$lmp" -in "$here/in.buckle" -var potentials "$root/potentials" -var fiber_N "$N" \
+    -var local_inputs "$local_inputs" \
     -log "log.buckle.$N" -screen none
   t1=$(now)
   # "RESULT buckling N n l0 x F_c x bracket lo hi trials k F_disc x F_Euler x ..."

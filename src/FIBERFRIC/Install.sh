@@ -3,7 +3,8 @@
 # Run from src/FIBERFRIC (LAMMPS's "make yes-fiberfric" / "make no-fiberfric"
 # do that). Every *.cpp and *.h of this folder is handled, so new styles need
 # no edit here; the plugin/ subfolder is not installed (it is for the CMake
-# plugin build only).
+# plugin build only). fiber_lammps_version.h is generated in src/ from the
+# tree's version.h (fiber_lammps_version.sh).
 
 mode=$1
 
@@ -35,6 +36,24 @@ action () {
 for file in *.cpp *.h; do
   test -f ${file} && action $file
 done
+
+# the LAMMPS release of this tree as a number for fiber_version.h (no
+# LAMMPS release defines one), rewritten only when it changes
+
+if (test $mode = 0) then
+  rm -f ../fiber_lammps_version.h
+else
+  if (! sh fiber_lammps_version.sh ../version.h > fiber_lammps_version.h.tmp) then
+    echo "  FIBERFRIC: cannot read the LAMMPS version from src/version.h"
+    rm -f fiber_lammps_version.h.tmp
+    exit 1
+  fi
+  if (! cmp -s fiber_lammps_version.h.tmp ../fiber_lammps_version.h) then
+    mv fiber_lammps_version.h.tmp ../fiber_lammps_version.h
+  else
+    rm -f fiber_lammps_version.h.tmp
+  fi
+fi
 
 # fibers need atom styles with bonds and angles (MOLECULE package)
 

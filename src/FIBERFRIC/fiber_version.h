@@ -3,16 +3,27 @@
    This software is distributed under the GNU General Public License.
 ------------------------------------------------------------------------- */
 
-// LAMMPS defines LAMMPS_VERSION_NUMBER in lammps.h since 2022; the oldest
-// release FIBERFRIC supports (29 Sep 2021) predates it.
+// The LAMMPS release being built against, and the API forms it has.
+// FIBERFRIC_LAMMPS_VERSION (YYYYMMDD) is read from the tree's version.h by
+// CMake or by Install.sh into fiber_lammps_version.h: no LAMMPS release
+// defines a version number a compiler can test. Supported: 29 Sep 2021 and
+// later; tested: 29 Sep 2021 and 4 Feb 2025.
 
 #ifndef LMP_FIBER_VERSION_H
 #define LMP_FIBER_VERSION_H
 
-#include "lammps.h"
+#include "fiber_lammps_version.h"
 
-#ifndef LAMMPS_VERSION_NUMBER
-#define LAMMPS_VERSION_NUMBER 20210929
+#if FIBERFRIC_LAMMPS_VERSION < 20210929
+#error "FIBERFRIC needs LAMMPS 29 Sep 2021 or later"
 #endif
+
+// releases that changed the API used here: the comm and neighbor request
+// refactor (24 Mar 2022), fixes and computes by ID (in 15 Sep 2022) and
+// the granular history transfer with atom types (28 Mar 2023)
+#define FIBERFRIC_COMM_BY_CLASS (FIBERFRIC_LAMMPS_VERSION >= 20220324)
+#define FIBERFRIC_ADD_REQUEST (FIBERFRIC_LAMMPS_VERSION >= 20220324)
+#define FIBERFRIC_TYPED_HISTORY_TRANSFER (FIBERFRIC_LAMMPS_VERSION >= 20230328)
+#define FIBERFRIC_FIX_BY_ID (FIBERFRIC_LAMMPS_VERSION >= 20220915)
 
 #endif

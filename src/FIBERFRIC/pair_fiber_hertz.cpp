@@ -18,12 +18,11 @@
 #include "error.h"
 #include "fiber_contact_laws.h"
 #include "fiber_geometry.h"
-#include "fiber_version.h"
+#include "fiber_compat.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
-#include "neigh_request.h"
 #include "neighbor.h"
 
 #include <cmath>
@@ -483,11 +482,7 @@ void PairFiberHertz::build_partners()
                "Pair fiber/hertz: an atom has more than 2 bond partners; fibers must be "
                "linear chains of bonds");
 
-#if LAMMPS_VERSION_NUMBER >= 20220324
-  comm->forward_comm(this);
-#else
-  comm->forward_comm_pair(this);
-#endif
+  FiberLammps::forward_comm(comm, this);
 
   // every node a contact needs is within the neighbor cutoff D + 2 segmax
   // (+ skin) of an owned atom, so the default ghost cutoff holds them; a
@@ -549,11 +544,7 @@ void PairFiberHertz::check_segment_lengths()
 
 void PairFiberHertz::comm_ghost_forces()
 {
-#if LAMMPS_VERSION_NUMBER >= 20220324
-  comm->reverse_comm(this);
-#else
-  comm->reverse_comm_pair(this);
-#endif
+  FiberLammps::reverse_comm(comm, this);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -643,14 +634,7 @@ void PairFiberHertz::init_style()
 
   check_box();
 
-#if LAMMPS_VERSION_NUMBER >= 20220324
-  neighbor->add_request(this,
-                        NeighConst::REQ_NEWTON_ON | (use_history ? NeighConst::REQ_HISTORY : 0));
-#else
-  const int irequest = neighbor->request(this, instance_me);
-  neighbor->requests[irequest]->newton = 1;
-  neighbor->requests[irequest]->history = use_history;
-#endif
+  FiberLammps::request_newton_list(neighbor, this, instance_me, use_history);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -12,6 +12,7 @@
 #include "comm.h"
 #include "error.h"
 #include "fiber_contact_laws.h"
+#include "fiber_compat.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
@@ -125,7 +126,11 @@ int PairFiberHertzHistory::tangential(double *slot, int a0, int a1, int b0, int 
    history of pair (i,j) seen from j: segment slots and anchors swapped
 ------------------------------------------------------------------------- */
 
+#if FIBERFRIC_TYPED_HISTORY_TRANSFER
+void PairFiberHertzHistory::transfer_history(double *source, double *target, int, int)
+#else
 void PairFiberHertzHistory::transfer_history(double *source, double *target)
+#endif
 {
   for (int ri = 0; ri < 2; ri++)
     for (int rj = 0; rj < 2; rj++) {
@@ -190,13 +195,12 @@ void PairFiberHertzHistory::init_style()
   // on first init, fix neigh/history replaces the placeholder
   const std::string id = HISTORY_ID;
   if (!fix_history) {
-    fix_history = (FixNeighHistory *) modify->replace_fix(
-        id + "_DUMMY", id + " all NEIGH_HISTORY " + std::to_string(SIZE_HISTORY), 1);
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
+        id + "_DUMMY", id + " all NEIGH_HISTORY " + std::to_string(SIZE_HISTORY), 1));
     fix_history->pair = this;
   }
-  const int ifix = modify->find_fix(id);
-  if (ifix < 0) error->all(FLERR, "Pair fiber/hertz/history: could not find fix {}", id);
-  fix_history = (FixNeighHistory *) modify->fix[ifix];
+  fix_history = dynamic_cast<FixNeighHistory *>(FiberLammps::fix_by_id(modify, id));
+  if (!fix_history) error->all(FLERR, "Pair fiber/hertz/history: could not find fix {}", id);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -12,6 +12,7 @@ PairStyle(fiber/hertz/history,PairFiberHertzHistory);
 #ifndef LMP_PAIR_FIBER_HERTZ_HISTORY_H
 #define LMP_PAIR_FIBER_HERTZ_HISTORY_H
 
+#include "fiber_version.h"
 #include "pair_fiber_hertz.h"
 
 namespace LAMMPS_NS {
@@ -28,7 +29,11 @@ class PairFiberHertzHistory : public PairFiberHertz {
   void read_restart(FILE *) override;
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
+#if FIBERFRIC_TYPED_HISTORY_TRANSFER
+  void transfer_history(double *, double *, int, int) override;
+#else
   void transfer_history(double *, double *) override;
+#endif
 
  protected:
   double **mu;        // static friction coefficient gamma_S

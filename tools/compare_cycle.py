@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""Compare two cycle.dat files of examples/cycle/in.cycle state by state.
+
+    compare_cycle.py A.dat B.dat [--rtol 1e-9]
+
+For every column prints the largest difference relative to the column's
+scale (its largest magnitude in A), then the first state whose difference
+exceeds rtol. Exits 0 if both files have the same states and every column
+agrees within rtol, 1 otherwise. Plain Python, no numpy needed.
+"""
+import argparse
+import sys
+
+
+def read(path):
+    header, rows = [], []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                header.append(line.rstrip("\n"))
+            elif line.strip():
+                rows.append([float(v) for v in line.split()])
+    return header, rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("a")
+    ap.add_argument("b")
+    ap.add_argument("--rtol", type=float, default=1e-9)
+    args = ap.parse_args()
+    ha, ra = read(args.a)
+    hb, rb = read(args.b)
+    names = ha[-1].lstrip("# ").split() if ha else []
+    print(f"states: {len(ra)} in {args.a}, {len(rb)} in {args.b}")
+    n = min(len(ra), len(rb))
+    ncol = min(len(ra[0]), len(rb[0])) if n else 0
+    worst, first = [], None
+    for c in range(ncol):
+        scale = max(abs(r[c]) for r in ra[:n]) or 1.0
+        diffs = [abs(ra[k][c] - rb[k][c]) / scale for k in range(n)]
+        worst.append(max(diffs))
+        for k, d in enumerate(diffs):
+            if d > args.rtol and (first is None or k < first[0]):
+                first = (k, c, d)
+    for c in range(ncol):
+        name = names[c] if c < len(names) else f"col{c + 1}"
+        print(f"  {name:>28s}: max |A-B|/max|A| = {worst[c]:.3e}")
+    ok = len(ra) == len(rb) and first is None
+    if first is not None:
+        k, c, d = first
+        name = names[c] if c < len(names) else f"col{c + 1}"
+        print(f"first difference above rtol {args.rtol:g}: state {k + 1} (cycle {ra[k][0]:g}, "
+              f"rho {ra[k][2]:.6g}), column {name}: {d:.3e}")
+    print("equal within rtol" if ok else "DIFFERENT")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
