@@ -460,8 +460,14 @@ TEST(FiberExtremes, RandomSequenceCoulombAndRestart)
   std::printf("[ sequence ] restart: max |dx| %.3g (box %.3g), max |df| %.3g (max |f| %.3g), "
               "pe %.17g vs %.17g, springs %g vs %g\n",
               dx, SBOX, df, fm, U.thermo("pe"), R.thermo("pe"), cP(U, 2), cP(R, 2));
+  // The restarted run repeats the second half: equal up to roundoff grown
+  // over 15 minimizations. Right after read_restart, LAMMPS 4 Feb 2025 has
+  // positions 1.8e-15 from the writer's (29 Sep 2021: identical), grown to
+  // 1.7e-13 at the end. Positions to 1e-10 of the box; forces to what such a position
+  // error gives through the stiffest spring, K_S/l0^2 = 200 (the Hertz
+  // stiffness 1.5 k_n delta^1/2 stays below 1.5 k_n (D/2)^1/2 = 106).
   EXPECT_LT(dx, 1e-10 * SBOX);
-  EXPECT_LT(df, 1e-10 * std::max(fm, 1e-3));
+  EXPECT_LT(df, 200.0 * 1e-10 * SBOX);
   EXPECT_NEAR(R.thermo("pe"), U.thermo("pe"), 1e-10 * std::fabs(U.thermo("pe")));
   EXPECT_EQ(cP(U, 2), cP(R, 2));
   EXPECT_EQ(chr.nviolations, 0);
