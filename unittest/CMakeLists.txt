@@ -21,7 +21,8 @@ function(fiberfric_gtest name)
                                                 MPI::MPI_CXX)
   target_compile_definitions(${name} PRIVATE
     FIBERFRIC_PLUGIN_PATH="$<TARGET_FILE:fiberfricplugin>"
-    FIBERFRIC_TEST_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/inputs")
+    FIBERFRIC_TEST_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/inputs"
+    FIBERFRIC_TEST_REFERENCE="${CMAKE_CURRENT_SOURCE_DIR}/reference")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS unit)
 endfunction()
 
@@ -42,6 +43,7 @@ fiberfric_gtest(test_compute_fiber_stats)
 fiberfric_gtest(test_compute_fiber_stats_mpi)
 fiberfric_gtest(test_compute_fiber_contacts)
 fiberfric_gtest(test_fiber_extremes)
+fiberfric_gtest(test_pair_fiber_reference)
 add_dependencies(test_fiber_plugin fiberfricplugin)
 
 # the parallel/restart tests again on 2 MPI ranks (each rank also builds a
@@ -62,6 +64,15 @@ add_test(NAME mpi2.test_pair_fiber_friction_parallel
          COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_pair_fiber_friction_parallel>)
 set_tests_properties(mpi2.test_pair_fiber_friction_parallel PROPERTIES TIMEOUT 120 PROCESSORS 2
                      LABELS mpi)
+
+# the recorded reference physics on 2 and 4 ranks
+add_test(NAME mpi2.test_pair_fiber_reference
+         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_pair_fiber_reference>)
+add_test(NAME mpi4.test_pair_fiber_reference
+         COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 4
+                 $<TARGET_FILE:test_pair_fiber_reference>)
+set_tests_properties(mpi2.test_pair_fiber_reference mpi4.test_pair_fiber_reference PROPERTIES
+                     TIMEOUT 120 PROCESSORS 2 LABELS mpi)
 
 # fix fiber/affine: same final coordinates on 2 ranks as serially
 add_test(NAME mpi2.test_fix_fiber_affine_mpi
