@@ -44,6 +44,7 @@ fiberfric_gtest(test_compute_fiber_stats_mpi)
 fiberfric_gtest(test_compute_fiber_contacts)
 fiberfric_gtest(test_fiber_extremes)
 fiberfric_gtest(test_pair_fiber_reference)
+fiberfric_gtest(test_pair_fiber_candidates)
 add_dependencies(test_fiber_plugin fiberfricplugin)
 
 # the parallel/restart tests again on 2 MPI ranks (each rank also builds a
@@ -71,7 +72,13 @@ add_test(NAME mpi2.test_pair_fiber_reference
 add_test(NAME mpi4.test_pair_fiber_reference
          COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 4
                  $<TARGET_FILE:test_pair_fiber_reference>)
-set_tests_properties(mpi2.test_pair_fiber_reference mpi4.test_pair_fiber_reference PROPERTIES
+add_test(NAME mpi2.test_pair_fiber_candidates
+         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_pair_fiber_candidates>)
+add_test(NAME mpi4.test_pair_fiber_candidates
+         COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 4
+                 $<TARGET_FILE:test_pair_fiber_candidates>)
+set_tests_properties(mpi2.test_pair_fiber_reference mpi4.test_pair_fiber_reference
+                     mpi2.test_pair_fiber_candidates mpi4.test_pair_fiber_candidates PROPERTIES
                      TIMEOUT 120 PROCESSORS 2 LABELS mpi)
 
 # fix fiber/affine: same final coordinates on 2 ranks as serially

@@ -6,7 +6,9 @@
 // Hertz repulsion between fiber segments (bonds) whose axes come closer than
 // the fiber diameter. Every atom owns the segments to its bond partners with
 // larger tags; the neighbor list of owners (cutoff D + 2 segmax) then visits
-// every pair of segments that can touch exactly once.
+// every pair of segments that can touch exactly once. At each list build it
+// is reduced to the segment pairs within D + skin (build_candidates), and
+// force evaluations visit only those.
 
 #include "pair_fiber_hertz.h"
 
@@ -92,8 +94,65 @@ void PairFiberHertz::compute(int eflag, int vflag)
     check_box();
     build_partners();
     check_segment_lengths();
+    build_candidates();
   }
 
+  double **x = atom->x;
+  const int *type = atom->type;
+  // contact history (friction) is per owner pair: one slot per pair of
+  // their segments; an owner pair holds history while a spring sticks
+  int **firsttouch = fix_history ? fix_history->firstflag : nullptr;
+  double **firsthistory = fix_history ? fix_history->firstvalue : nullptr;
+  if (firsttouch)
+    for (const Candidate &c : candidates) firsttouch[c.i][c.jj] = 0;
+
+  ncontact = 0;
+  nrecord = 0;
+  for (const Candidate &cand : candidates) {
+    const int i = cand.i, ia = cand.ia, j = cand.j, jb = cand.jb;
+    const int itype = type[i], jtype = type[j];
+    double *slot =
+        firsthistory ? &firsthistory[i][SIZE_HISTORY * cand.jj + SLOT_SIZE * cand.slot] : nullptr;
+    const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
+    const double delta = diam[itype][jtype] - c.dist;
+    const bool touch = delta > 0.0;
+    if (touch) {
+      JointOverlap jo[4];
+      const int njo = joint_overlaps(i, ia, j, jb, c, diam[itype][jtype], jo);
+      for (int k = 0; k < njo; k++) {
+        const int node[4] = {jo[k].joint, jo[k].joint, jo[k].q0, jo[k].q1};
+        const double w[4] = {1.0, 0.0, -(1.0 - jo[k].c.t), -jo[k].c.t};
+        hertz_force(node, w, jo[k].c, jo[k].delta, kn[itype][jtype], -1.0, eflag);
+      }
+    }
+    if (!touch || !minimum(i, ia, j, jb, c)) {
+      if (slot) slot[0] = slot[1] = slot[2] = 0.0;
+      continue;
+    }
+    const double fn = apply_contact(i, ia, j, jb, c, delta, kn[itype][jtype], eflag);
+    double ft = 0.0;
+    int stick = 0;
+    if (slot) {
+      stick = tangential(slot, i, ia, j, jb, c, fn, itype, jtype, ft);
+      if (stick) firsttouch[i][cand.jj] = 1;
+    }
+    if (keep_contacts) record(i, ia, j, jb, c, delta, fn, ft, stick);
+  }
+  pvector[0] = ncontact;
+
+  if (!force->newton) comm_ghost_forces();
+}
+
+/* ----------------------------------------------------------------------
+   at a neighbor list build: the segment pairs that can touch before the
+   next build. LAMMPS rebuilds before any atom (box changes included) has
+   moved by half the skin, so no point of a segment moves further and two
+   segments approach by less than the skin: pairs apart by D + skin or more
+   now cannot touch until then. The history of the others is cleared.
+------------------------------------------------------------------------- */
+
+void PairFiberHertz::build_candidates()
+{
   double **x = atom->x;
   const tagint *tag = atom->tag;
   const int *type = atom->type;
@@ -101,16 +160,12 @@ void PairFiberHertz::compute(int eflag, int vflag)
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-
-  // contact history (friction) is per owner pair: one slot per pair of
-  // their segments
   int **firsttouch = fix_history ? fix_history->firstflag : nullptr;
   double **firsthistory = fix_history ? fix_history->firstvalue : nullptr;
+  const double skin = neighbor->skin;
 
   bound_segments();
-
-  ncontact = 0;
-  nrecord = 0;
+  candidates.clear();
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -120,67 +175,43 @@ void PairFiberHertz::compute(int eflag, int vflag)
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
-      double *history = firsthistory ? &firsthistory[i][SIZE_HISTORY * jj] : nullptr;
+      const double reach = diam[itype][jtype] + skin;
       // most owner pairs are out of reach: one test on their bounding spheres
       const double *bj = bound[j];
-      const double reach = diam[itype][jtype] + bi[3] + bj[3];
+      const double sr = reach + bi[3] + bj[3];
       const double dx = bi[0] - bj[0], dy = bi[1] - bj[1], dz = bi[2] - bj[2];
-      if (bi[3] < 0.0 || bj[3] < 0.0 || dx * dx + dy * dy + dz * dz > reach * reach) {
-        if (history && firsttouch[i][jj]) {
-          for (int k = 0; k < SIZE_HISTORY; k++) history[k] = 0.0;
-          firsttouch[i][jj] = 0;
-        }
-        continue;
-      }
-      int touching = 0;
-      for (int ki = 0; ki < 2; ki++) {
-        if (partner_tag[i][ki] <= tag[i]) continue;
-        const int ia = partner[i][ki];
-        for (int kj = 0; kj < 2; kj++) {
-          if (partner_tag[j][kj] <= tag[j]) continue;
-          const int jb = partner[j][kj];
-          double *slot = history ? &history[SLOT_SIZE * slot_index(i, ki, j, kj)] : nullptr;
-          SegmentPair c;
-          double delta;
-          const bool touch = overlap(i, ia, j, jb, itype, jtype, c, delta);
-          if (touch) {
-            JointOverlap jo[4];
-            const int njo = joint_overlaps(i, ia, j, jb, c, diam[itype][jtype], jo);
-            for (int k = 0; k < njo; k++) {
-              const int node[4] = {jo[k].joint, jo[k].joint, jo[k].q0, jo[k].q1};
-              const double w[4] = {1.0, 0.0, -(1.0 - jo[k].c.t), -jo[k].c.t};
-              hertz_force(node, w, jo[k].c, jo[k].delta, kn[itype][jtype], -1.0, eflag);
-            }
+      int kept = 0;    // bit per history slot
+      if (bi[3] >= 0.0 && bj[3] >= 0.0 && dx * dx + dy * dy + dz * dz < sr * sr) {
+        for (int ki = 0; ki < 2; ki++) {
+          if (partner_tag[i][ki] <= tag[i]) continue;
+          const int ia = partner[i][ki];
+          for (int kj = 0; kj < 2; kj++) {
+            if (partner_tag[j][kj] <= tag[j]) continue;
+            const int jb = partner[j][kj];
+            if (!within(i, ia, j, jb, reach)) continue;
+            const int slot = slot_index(i, ki, j, kj);
+            candidates.push_back({i, ia, j, jb, jj, slot});
+            kept |= 1 << slot;
           }
-          if (!touch || !minimum(i, ia, j, jb, c)) {
-            if (slot) slot[0] = slot[1] = slot[2] = 0.0;
-            continue;
-          }
-          const double fn = apply_contact(i, ia, j, jb, c, delta, kn[itype][jtype], eflag);
-          double ft = 0.0;
-          int stick = 0;
-          if (slot) {
-            stick = tangential(slot, i, ia, j, jb, c, fn, itype, jtype, ft);
-            touching |= stick;
-          }
-          if (keep_contacts) record(i, ia, j, jb, c, delta, fn, ft, stick);
         }
       }
-      if (history) firsttouch[i][jj] = touching;
+      if (firsthistory && firsttouch[i][jj]) {
+        double *history = &firsthistory[i][SIZE_HISTORY * jj];
+        for (int slot = 0; slot < SIZE_HISTORY / SLOT_SIZE; slot++)
+          if (!(kept & (1 << slot)))
+            for (int k = 0; k < SLOT_SIZE; k++) history[SLOT_SIZE * slot + k] = 0.0;
+        if (!kept) firsttouch[i][jj] = 0;
+      }
     }
   }
-  pvector[0] = ncontact;
-
-  if (!force->newton) comm_ghost_forces();
 }
 
 /* ----------------------------------------------------------------------
-   segments (a0,a1) and (b0,b1) overlap: closest points c and overlap delta;
-   false if they share a node or are apart
+   segments (a0,a1) and (b0,b1) of different fibers, or of one fiber without
+   a shared node, whose axes are closer than reach
 ------------------------------------------------------------------------- */
 
-bool PairFiberHertz::overlap(int a0, int a1, int b0, int b1, int itype, int jtype, SegmentPair &c,
-                             double &delta) const
+bool PairFiberHertz::within(int a0, int a1, int b0, int b1, double reach) const
 {
   // a segment of a ghost owner without its far node is out of reach
   if (b1 < 0) return false;
@@ -189,19 +220,15 @@ bool PairFiberHertz::overlap(int a0, int a1, int b0, int b1, int itype, int jtyp
     return false;
 
   // cheap rejection first: segments within reach have midpoints closer than
-  // D + (la + lb)/2 <= D + segmax
+  // reach + (la + lb)/2 <= reach + segmax
   double **x = atom->x;
   double dm2 = 0.0;
   for (int d = 0; d < 3; d++) {
     const double dm = 0.5 * (x[a0][d] + x[a1][d] - x[b0][d] - x[b1][d]);
     dm2 += dm * dm;
   }
-  const double reach = diam[itype][jtype] + segmax;
-  if (dm2 > reach * reach) return false;
-
-  c = FiberGeometry::segment_closest(x[a0], x[a1], x[b0], x[b1]);
-  delta = diam[itype][jtype] - c.dist;
-  return delta > 0.0;
+  if (dm2 > (reach + segmax) * (reach + segmax)) return false;
+  return FiberGeometry::segment_closest(x[a0], x[a1], x[b0], x[b1]).dist < reach;
 }
 
 /* ----------------------------------------------------------------------
@@ -742,9 +769,10 @@ double PairFiberHertz::single(int i, int j, int itype, int jtype, double /*rsq*/
     for (int kj = 0; kj < 2; kj++) {
       if (partner_tag[j][kj] <= tag[j]) continue;
       const int ia = partner[i][ki], jb = partner[j][kj];
-      SegmentPair c;
-      double delta;
-      if (!overlap(i, ia, j, jb, itype, jtype, c, delta)) continue;
+      if (!within(i, ia, j, jb, diam[itype][jtype])) continue;
+      double **x = atom->x;
+      const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
+      const double delta = diam[itype][jtype] - c.dist;
       const FiberContact::Hertz law{kn[itype][jtype]};
       JointOverlap jo[4];
       const int njo = joint_overlaps(i, ia, j, jb, c, diam[itype][jtype], jo);
@@ -814,5 +842,6 @@ void PairFiberHertz::unpack_reverse_comm(int n, int *list, double *buf)
 double PairFiberHertz::memory_usage()
 {
   return Pair::memory_usage() +
-      (double) nmax_partner * (sizeof(tagint[2]) + sizeof(int[2]) + sizeof(double[4]));
+      (double) nmax_partner * (sizeof(tagint[2]) + sizeof(int[2]) + sizeof(double[4])) +
+      (double) candidates.capacity() * sizeof(Candidate);
 }

@@ -15,6 +15,8 @@ PairStyle(fiber/hertz,PairFiberHertz);
 #include "fiber_geometry.h"
 #include "pair.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class PairFiberHertz : public Pair {
@@ -58,7 +60,16 @@ class PairFiberHertz : public Pair {
   void bound_segments();
   void check_box();
   void check_segment_lengths();
-  bool overlap(int, int, int, int, int, int, FiberGeometry::SegmentPair &, double &) const;
+  bool within(int, int, int, int, double) const;
+
+  // segment pairs that can touch before the next neighbor list build: the
+  // owner atoms' local indices, their segments' far nodes, the neighbor
+  // index of j in i's list and the history slot of the segment pair
+  struct Candidate {
+    int i, ia, j, jb, jj, slot;
+  };
+  std::vector<Candidate> candidates;
+  void build_candidates();
   bool minimum(int, int, int, int, const FiberGeometry::SegmentPair &) const;
   bool polyline_minimum(int, int, double, const double *, const double *) const;
   int beyond(int, int) const;
