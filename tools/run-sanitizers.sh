@@ -21,13 +21,20 @@ if [ ! -f "$FIBERFRIC_BUILD_DIR/CMakeCache.txt" ]; then
         "-DCMAKE_EXE_LINKER_FLAGS=$san" "-DCMAKE_SHARED_LINKER_FLAGS=$san"
         "-DCMAKE_MODULE_LINKER_FLAGS=$san")
 fi
-bash "$FIBERFRIC_REPO/tools/fiberfric-build.sh" "${args[@]}"
-
-# Open MPI's and hwloc's own allocations that live until exit are not the
-# package's: suppressed by library, nothing else
+# Open MPI's own allocations that live until exit are not the package's:
+# suppressed by library; so is the command object LAMMPS's Input leaks when
+# a command raises an error (command_creator's allocation only; the tests
+# raise many errors on purpose). The slow unwinder on every allocation gives leak
+# reports full stacks (Open MPI's libraries are built without frame
+# pointers), so that only stacks through those libraries are suppressed.
+# The build needs the same options: it runs every test executable once to
+# list its tests.
+mkdir -p "$FIBERFRIC_BUILD_DIR"
 supp=$FIBERFRIC_BUILD_DIR/lsan.supp
-printf 'leak:libmpi.so\nleak:libopen-pal.so\nleak:libopen-rte.so\nleak:libhwloc.so\nleak:libpmix.so\nleak:libevent\nleak:mca_\n' > "$supp"
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:halt_on_error=1}
+printf '%s\n' 'leak:libmpi.so' 'leak:libopen-pal.so' 'leak:libopen-rte.so' 'leak:libhwloc.so' \
+  'leak:libpmix.so' 'leak:libevent' 'leak:command_creator' > "$supp"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:halt_on_error=1:fast_unwind_on_malloc=0}
 export LSAN_OPTIONS=suppressions=$supp:print_suppressions=0
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+bash "$FIBERFRIC_REPO/tools/fiberfric-build.sh" "${args[@]}"
 FIBERFRIC_SKIP_BUILD=1 bash "$FIBERFRIC_REPO/tools/run-tests.sh" "$@"

@@ -23,16 +23,27 @@
 
 namespace FiberTest {
 
-/* test-only view of the pair style's protected state (same layout) */
+/* test-only view of the pair style's protected state. The members are read
+   through pointers to members formed in a derived class, so that no object
+   is cast to a class it is not. */
+struct PairView {
+  double **diam, **kn, **kt, **mu;
+  LAMMPS_NS::FixNeighHistory *fix_history;
+  LAMMPS_NS::tagint (*partner_tag)[2];
+  int (*partner)[2];
+  LAMMPS_NS::PairFiberHertzHistory *pair;
+  int (LAMMPS_NS::PairFiberHertz::*slot_of)(int, int, int, int) const;
+  int slot_index(int i, int k, int j, int l) const { return (pair->*slot_of)(i, k, j, l); }
+};
+
 struct PairPeek : public LAMMPS_NS::PairFiberHertzHistory {
-  using PairFiberHertzHistory::diam;
-  using PairFiberHertzHistory::fix_history;
-  using PairFiberHertzHistory::kn;
-  using PairFiberHertzHistory::kt;
-  using PairFiberHertzHistory::mu;
-  using PairFiberHertzHistory::partner;
-  using PairFiberHertzHistory::partner_tag;
-  using PairFiberHertzHistory::slot_index;
+  static PairView view(LAMMPS_NS::Pair *base)
+  {
+    auto *p = dynamic_cast<LAMMPS_NS::PairFiberHertzHistory *>(base);
+    return {p->*&PairPeek::diam,        p->*&PairPeek::kn,          p->*&PairPeek::kt,
+            p->*&PairPeek::mu,          p->*&PairPeek::fix_history, p->*&PairPeek::partner_tag,
+            p->*&PairPeek::partner,     p,                          &PairPeek::slot_index};
+  }
 };
 
 /* independent check of the Coulomb bound on every spring after every force
@@ -51,9 +62,10 @@ inline void coulomb_callback(void *ptr, LAMMPS_NS::bigint, int nlocal, LAMMPS_NS
   auto *chk = (CoulombCheck *) ptr;
   LAMMPS_NS::LAMMPS *lmp = chk->lmp;
   for (int i = 0; i < nlocal; i++) fext[i][0] = fext[i][1] = fext[i][2] = 0.0;
-  auto *pair = (PairPeek *) lmp->force->pair;
+  const PairView view = PairPeek::view(lmp->force->pair);
+  const PairView *pair = &view;
   LAMMPS_NS::FixNeighHistory *fh = pair->fix_history;
-  LAMMPS_NS::NeighList *list = pair->list;
+  LAMMPS_NS::NeighList *list = view.pair->list;
   double **x = lmp->atom->x, **f = lmp->atom->f;
   const LAMMPS_NS::tagint *tag = lmp->atom->tag;
   const int *type = lmp->atom->type;

@@ -439,10 +439,11 @@ TEST(PairFiberFriction, HistorySurvivesRebuilds)
 // swapped. Scene: B (one segment, t = 0.25 at the crossing) pressed onto A
 // (s = 0.7), so s != t and a swap shows. Exact copies: equality expected.
 namespace {
+// fix neigh/history's partner lists, read through pointers to members
 struct HistoryPeek : public LAMMPS_NS::FixNeighHistory {
-  using FixNeighHistory::npartner;
-  using FixNeighHistory::partner;
-  using FixNeighHistory::valuepartner;
+  static constexpr auto npartner_of = &HistoryPeek::npartner;
+  static constexpr auto partner_of = &HistoryPeek::partner;
+  static constexpr auto valuepartner_of = &HistoryPeek::valuepartner;
 };
 }    // namespace
 
@@ -455,21 +456,23 @@ TEST(PairFiberFriction, TransferHistoryKeepsValues)
   add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
   add_fiber(L, {{0.4, -0.25, 0.9}, {0.4, 0.75, 0.9}}, 2);
   L.cmd("run 0");    // creates the spring; post_run stores both copies
-  auto *pair = (PairPeek *) L.lmp->force->pair;
-  auto *fh = (HistoryPeek *) pair->fix_history;
-  ASSERT_NE(fh, nullptr);
+  LAMMPS_NS::FixNeighHistory *fix = PairPeek::view(L.lmp->force->pair).fix_history;
+  ASSERT_NE(fix, nullptr);
+  const int *npartner = fix->*HistoryPeek::npartner_of;
+  LAMMPS_NS::tagint **partner = fix->*HistoryPeek::partner_of;
+  double **valuepartner = fix->*HistoryPeek::valuepartner_of;
   const int nslot = 4, size = 3;
   int ncompared = 0, nstick = 0;
   for (int i = 0; i < L.lmp->atom->nlocal; i++)
-    for (int p = 0; p < fh->npartner[i]; p++) {
-      const int j = L.lmp->atom->map(fh->partner[i][p]);
+    for (int p = 0; p < npartner[i]; p++) {
+      const int j = L.lmp->atom->map(partner[i][p]);
       ASSERT_GE(j, 0);
       int q = -1;
-      for (int k = 0; k < fh->npartner[j]; k++)
-        if (fh->partner[j][k] == L.lmp->atom->tag[i]) q = k;
+      for (int k = 0; k < npartner[j]; k++)
+        if (partner[j][k] == L.lmp->atom->tag[i]) q = k;
       ASSERT_GE(q, 0) << "atom " << L.lmp->atom->tag[j] << " has no copy for its partner";
-      const double *hi = fh->valuepartner[i] + nslot * size * p;
-      const double *hj = fh->valuepartner[j] + nslot * size * q;
+      const double *hi = valuepartner[i] + nslot * size * p;
+      const double *hj = valuepartner[j] + nslot * size * q;
       for (int ri = 0; ri < 2; ri++)
         for (int rj = 0; rj < 2; rj++) {
           const double *a = &hi[size * (2 * ri + rj)], *b = &hj[size * (2 * rj + ri)];
