@@ -2,13 +2,17 @@
    FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
    This software is distributed under the GNU General Public License.
 
-   Contact laws between two fiber segments, one small class per law, as pure
-   functions of the contact geometry. The pair styles own the loop over
-   segment pairs and the LAMMPS bookkeeping around them.
+   The contact physics between two fiber segments, apart from the loop over
+   segment pairs and the LAMMPS bookkeeping around it (the pair styles):
+   one small class per law, the model of one type pair that combines them,
+   the contact record the loop hands over and the history of a spring.
+   Pure functions, no LAMMPS types.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIBER_CONTACT_LAWS_H
 #define LMP_FIBER_CONTACT_LAWS_H
+
+#include "fiber_geometry.h"
 
 #include <cmath>
 
@@ -49,6 +53,52 @@ struct CoulombSpring {
     return 0.5 * (ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]) / kt;
   }
 };
+
+// The contact model of one pair of atom types: fiber diameter D, the normal
+// law and (mu > 0) the spring
+struct Model {
+  double diam;
+  Hertz normal;
+  CoulombSpring spring;
+
+  bool frictional() const { return spring.mu > 0.0; }
+};
+
+/* One contact as the loop hands it to the laws: the nodes of the two
+   segments (the first segment's two, then the second's), each node's share
+   of the force on the first segment's point (1 - s, s; then -(1 - t), -t
+   on the second), the closest points and the overlap D - d. */
+struct Contact {
+  int node[4];
+  double w[4];
+  FiberGeometry::SegmentPair c;
+  double delta;
+};
+
+// contact of segment (a0,a1) at c.s with segment (b0,b1) at c.t
+inline Contact segment_contact(int a0, int a1, int b0, int b1, const FiberGeometry::SegmentPair &c,
+                               double delta)
+{
+  return {{a0, a1, b0, b1}, {1.0 - c.s, c.s, -(1.0 - c.t), -c.t}, c, delta};
+}
+
+// a joint (a point: both first nodes the joint) against segment (q0,q1)
+inline Contact joint_contact(int joint, int q0, int q1, const FiberGeometry::SegmentPair &c,
+                             double delta)
+{
+  return {{joint, joint, q0, q1}, {1.0, 0.0, -(1.0 - c.t), -c.t}, c, delta};
+}
+
+/* The history of one contact's spring, as a history slot holds it. */
+struct Spring {
+  double stick;    // 1 while the spring holds, 0 for none
+  double s0, t0;   // anchors: parameters on the first and on the second segment
+
+  // seen from the other segment of the pair: same spring, anchors swapped
+  Spring swapped() const { return {stick, t0, s0}; }
+};
+constexpr int SPRING_SIZE = sizeof(Spring) / sizeof(double);
+static_assert(sizeof(Spring) == 3 * sizeof(double), "a spring is 3 doubles of history");
 
 }    // namespace FiberContact
 

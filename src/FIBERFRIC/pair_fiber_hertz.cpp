@@ -18,9 +18,9 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fiber_compat.h"
 #include "fiber_contact_laws.h"
 #include "fiber_geometry.h"
-#include "fiber_compat.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
@@ -31,6 +31,8 @@
 #include <cstring>
 
 using namespace LAMMPS_NS;
+using FiberContact::Contact;
+using FiberContact::Spring;
 using FiberGeometry::SegmentPair;
 
 // default segmax, relative to the longest equilibrium bond length
@@ -39,7 +41,7 @@ static constexpr double SEGMAX_MARGIN = 1.2;
 /* ---------------------------------------------------------------------- */
 
 PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
-    Pair(lmp), diam(nullptr), kn(nullptr), segmax(0.0), segmax_user(0), partner_tag(nullptr),
+    Pair(lmp), diam(nullptr), kn(nullptr), model(nullptr), segmax(0.0), segmax_user(0), partner_tag(nullptr),
     partner(nullptr), bound(nullptr), nmax_partner(0), ncontact(0), use_history(0),
     fix_history(nullptr), keep_contacts(0), nrecord(0), records(nullptr), maxrecord(0)
 {
@@ -71,6 +73,7 @@ PairFiberHertz::~PairFiberHertz()
     memory->destroy(cutsq);
     memory->destroy(diam);
     memory->destroy(kn);
+    memory->destroy(model);
   }
 }
 
@@ -110,33 +113,33 @@ void PairFiberHertz::compute(int eflag, int vflag)
   nrecord = 0;
   for (const Candidate &cand : candidates) {
     const int i = cand.i, ia = cand.ia, j = cand.j, jb = cand.jb;
-    const int itype = type[i], jtype = type[j];
-    double *slot =
-        firsthistory ? &firsthistory[i][SIZE_HISTORY * cand.jj + SLOT_SIZE * cand.slot] : nullptr;
+    const FiberContact::Model &m = model[type[i]][type[j]];
+    Spring *spring = firsthistory ? springs(firsthistory[i], cand.jj) + cand.slot : nullptr;
     const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
-    const double delta = diam[itype][jtype] - c.dist;
+    const double delta = m.diam - c.dist;
     const bool touch = delta > 0.0;
     if (touch) {
       JointOverlap jo[4];
-      const int njo = joint_overlaps(i, ia, j, jb, c, diam[itype][jtype], jo);
-      for (int k = 0; k < njo; k++) {
-        const int node[4] = {jo[k].joint, jo[k].joint, jo[k].q0, jo[k].q1};
-        const double w[4] = {1.0, 0.0, -(1.0 - jo[k].c.t), -jo[k].c.t};
-        hertz_force(node, w, jo[k].c, jo[k].delta, kn[itype][jtype], -1.0, eflag);
-      }
+      const int njo = joint_overlaps(i, ia, j, jb, c, m.diam, jo);
+      for (int k = 0; k < njo; k++)
+        normal_force(FiberContact::joint_contact(jo[k].joint, jo[k].q0, jo[k].q1, jo[k].c,
+                                                 jo[k].delta),
+                     m, -1.0, eflag);
     }
     if (!touch || !minimum(i, ia, j, jb, c)) {
-      if (slot) slot[0] = slot[1] = slot[2] = 0.0;
+      if (spring) *spring = Spring{};
       continue;
     }
-    const double fn = apply_contact(i, ia, j, jb, c, delta, kn[itype][jtype], eflag);
+    const Contact contact = FiberContact::segment_contact(i, ia, j, jb, c, delta);
+    ncontact++;
+    const double fn = normal_force(contact, m, 1.0, eflag);
     double ft = 0.0;
     int stick = 0;
-    if (slot) {
-      stick = tangential(slot, i, ia, j, jb, c, fn, itype, jtype, ft);
+    if (spring) {
+      stick = tangential(*spring, contact, m, fn, ft);
       if (stick) firsttouch[i][cand.jj] = 1;
     }
-    if (keep_contacts) record(i, ia, j, jb, c, delta, fn, ft, stick);
+    if (keep_contacts) record(contact, fn, ft, stick);
   }
   pvector[0] = ncontact;
 
@@ -153,7 +156,6 @@ void PairFiberHertz::compute(int eflag, int vflag)
 
 void PairFiberHertz::build_candidates()
 {
-  double **x = atom->x;
   const tagint *tag = atom->tag;
   const int *type = atom->type;
   const int inum = list->inum;
@@ -163,6 +165,7 @@ void PairFiberHertz::build_candidates()
   int **firsttouch = fix_history ? fix_history->firstflag : nullptr;
   double **firsthistory = fix_history ? fix_history->firstvalue : nullptr;
   const double skin = neighbor->skin;
+  constexpr int NSLOT = SIZE_HISTORY / FiberContact::SPRING_SIZE;
 
   bound_segments();
   candidates.clear();
@@ -175,7 +178,7 @@ void PairFiberHertz::build_candidates()
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
-      const double reach = diam[itype][jtype] + skin;
+      const double reach = model[itype][jtype].diam + skin;
       // most owner pairs are out of reach: one test on their bounding spheres
       const double *bj = bound[j];
       const double sr = reach + bi[3] + bj[3];
@@ -196,10 +199,9 @@ void PairFiberHertz::build_candidates()
         }
       }
       if (firsthistory && firsttouch[i][jj]) {
-        double *history = &firsthistory[i][SIZE_HISTORY * jj];
-        for (int slot = 0; slot < SIZE_HISTORY / SLOT_SIZE; slot++)
-          if (!(kept & (1 << slot)))
-            for (int k = 0; k < SLOT_SIZE; k++) history[SLOT_SIZE * slot + k] = 0.0;
+        Spring *spring = springs(firsthistory[i], jj);
+        for (int slot = 0; slot < NSLOT; slot++)
+          if (!(kept & (1 << slot))) spring[slot] = Spring{};
         if (!kept) firsttouch[i][jj] = 0;
       }
     }
@@ -337,47 +339,30 @@ int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const Segment
 }
 
 /* ----------------------------------------------------------------------
-   Hertz force along the normal at the closest points, shared between each
-   segment's nodes with the barycentric weights; energy and virial tallied
-   once per contact (owner list is newton-on)
+   sign times the Hertz force of the contact's overlap along its normal,
+   shared between the nodes with the contact's weights; energy and virial
+   tallied once per contact (the owner list is newton-on). Returns F_n.
 ------------------------------------------------------------------------- */
 
-double PairFiberHertz::apply_contact(int a0, int a1, int b0, int b1, const SegmentPair &c,
-                                     double delta, double kn_one, int eflag)
+double PairFiberHertz::normal_force(const Contact &k, const FiberContact::Model &m, double sign,
+                                    int eflag)
 {
-  const double w[4] = {1.0 - c.s, c.s, -(1.0 - c.t), -c.t};
-  const int node[4] = {a0, a1, b0, b1};
-  ncontact++;
-  return hertz_force(node, w, c, delta, kn_one, 1.0, eflag);
-}
-
-/* ----------------------------------------------------------------------
-   sign times the Hertz force of overlap delta along c.n, on the nodes with
-   weights w (points c.s of the first, c.t of the second segment); returns
-   its magnitude
-------------------------------------------------------------------------- */
-
-double PairFiberHertz::hertz_force(const int node[4], const double w[4], const SegmentPair &c,
-                                   double delta, double kn_one, double sign, int eflag)
-{
-  const FiberContact::Hertz law{kn_one};
-  const double fn = law.force(delta);
-  const double F[3] = {sign * fn * c.n[0], sign * fn * c.n[1], sign * fn * c.n[2]};
+  const double fn = m.normal.force(k.delta);
+  const double F[3] = {sign * fn * k.c.n[0], sign * fn * k.c.n[1], sign * fn * k.c.n[2]};
   double **f = atom->f;
-  for (int k = 0; k < 4; k++)
-    for (int d = 0; d < 3; d++) f[node[k]][d] += w[k] * F[d];
+  for (int n = 0; n < 4; n++)
+    for (int d = 0; d < 3; d++) f[k.node[n]][d] += k.w[n] * F[d];
 
   if (evflag) {
-    const double sep[3] = {c.dist * c.n[0], c.dist * c.n[1], c.dist * c.n[2]};
-    tally(node, w, eflag ? sign * law.energy(delta, fn) : 0.0, F, sep);
+    const double sep[3] = {k.c.dist * k.c.n[0], k.c.dist * k.c.n[1], k.c.dist * k.c.n[2]};
+    tally(k, eflag ? sign * m.normal.energy(k.delta, fn) : 0.0, F, sep);
   }
   return fn;
 }
 
 /* ---------------------------------------------------------------------- */
 
-void PairFiberHertz::record(int a0, int a1, int b0, int b1, const SegmentPair &c, double delta,
-                            double fn, double ft, int stick)
+void PairFiberHertz::record(const Contact &k, double fn, double ft, int stick)
 {
   if (nrecord == maxrecord) {
     maxrecord += 1024;
@@ -386,25 +371,24 @@ void PairFiberHertz::record(int a0, int a1, int b0, int b1, const SegmentPair &c
   }
   const tagint *tag = atom->tag;
   double *r = records[nrecord++];
-  r[C_ID0] = tag[a0];
-  r[C_ID1] = tag[a1];
-  r[C_ID2] = tag[b0];
-  r[C_ID3] = tag[b1];
-  r[C_S] = c.s;
-  r[C_T] = c.t;
-  r[C_OVERLAP] = delta;
+  r[C_ID0] = tag[k.node[0]];
+  r[C_ID1] = tag[k.node[1]];
+  r[C_ID2] = tag[k.node[2]];
+  r[C_ID3] = tag[k.node[3]];
+  r[C_S] = k.c.s;
+  r[C_T] = k.c.t;
+  r[C_OVERLAP] = k.delta;
   r[C_FN] = fn;
   r[C_FT] = ft;
   r[C_STICK] = stick;
 }
 
 /* ----------------------------------------------------------------------
-   energy e and virial of force +F at a point of the first segment and -F at
-   a point of the second, sep apart, applied to the four nodes with weights w
+   energy e and virial of force +F at the first segment's point and -F at
+   the second's, sep apart, shared between the nodes with the weights k.w
 ------------------------------------------------------------------------- */
 
-void PairFiberHertz::tally(const int node[4], const double w[4], double e, const double F[3],
-                           const double sep[3])
+void PairFiberHertz::tally(const Contact &k, double e, const double F[3], const double sep[3])
 {
   double v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   if (vflag_either) {
@@ -420,10 +404,10 @@ void PairFiberHertz::tally(const int node[4], const double w[4], double e, const
     for (int d = 0; d < 6; d++) virial[d] += v[d];
   // per-atom shares: half to each segment, split by the barycentric weights
   if (eflag_atom)
-    for (int k = 0; k < 4; k++) eatom[node[k]] += 0.5 * std::fabs(w[k]) * e;
+    for (int n = 0; n < 4; n++) eatom[k.node[n]] += 0.5 * std::fabs(k.w[n]) * e;
   if (vflag_atom)
-    for (int k = 0; k < 4; k++)
-      for (int d = 0; d < 6; d++) vatom[node[k]][d] += 0.5 * std::fabs(w[k]) * v[d];
+    for (int n = 0; n < 4; n++)
+      for (int d = 0; d < 6; d++) vatom[k.node[n]][d] += 0.5 * std::fabs(k.w[n]) * v[d];
 }
 
 /* ----------------------------------------------------------------------
@@ -586,6 +570,7 @@ void PairFiberHertz::allocate()
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
   memory->create(diam, n + 1, n + 1, "pair:diam");
   memory->create(kn, n + 1, n + 1, "pair:kn");
+  memory->create(model, n + 1, n + 1, "pair:model");
 }
 
 /* ----------------------------------------------------------------------
@@ -674,6 +659,8 @@ double PairFiberHertz::init_one(int i, int j)
   }
   diam[j][i] = diam[i][j];
   kn[j][i] = kn[i][j];
+  // frictionless until a style with friction sets the spring
+  model[i][j] = model[j][i] = {diam[i][j], {kn[i][j]}, {0.0, 0.0}};
   return diam[i][j] + 2.0 * segmax;
 }
 
@@ -769,13 +756,14 @@ double PairFiberHertz::single(int i, int j, int itype, int jtype, double /*rsq*/
     for (int kj = 0; kj < 2; kj++) {
       if (partner_tag[j][kj] <= tag[j]) continue;
       const int ia = partner[i][ki], jb = partner[j][kj];
-      if (!within(i, ia, j, jb, diam[itype][jtype])) continue;
+      const FiberContact::Model &m = model[itype][jtype];
+      if (!within(i, ia, j, jb, m.diam)) continue;
       double **x = atom->x;
       const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
-      const double delta = diam[itype][jtype] - c.dist;
-      const FiberContact::Hertz law{kn[itype][jtype]};
+      const double delta = m.diam - c.dist;
+      const FiberContact::Hertz &law = m.normal;
       JointOverlap jo[4];
-      const int njo = joint_overlaps(i, ia, j, jb, c, diam[itype][jtype], jo);
+      const int njo = joint_overlaps(i, ia, j, jb, c, m.diam, jo);
       for (int k = 0; k < njo; k++) energy -= law.energy(jo[k].delta, law.force(jo[k].delta));
       if (minimum(i, ia, j, jb, c)) energy += law.energy(delta, law.force(delta));
     }

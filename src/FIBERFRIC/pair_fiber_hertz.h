@@ -12,6 +12,7 @@ PairStyle(fiber/hertz,PairFiberHertz);
 #ifndef LMP_PAIR_FIBER_HERTZ_H
 #define LMP_PAIR_FIBER_HERTZ_H
 
+#include "fiber_contact_laws.h"
 #include "fiber_geometry.h"
 #include "pair.h"
 
@@ -43,6 +44,7 @@ class PairFiberHertz : public Pair {
 
  protected:
   double **diam, **kn;    // per type pair: fiber diameter D, Hertz stiffness k_n
+  FiberContact::Model **model;    // per type pair: the contact model (init_one)
   double segmax;          // longest segment the cutoffs allow for
   int segmax_user;        // 1 if segmax was set in pair_style
 
@@ -83,23 +85,24 @@ class PairFiberHertz : public Pair {
   };
   int joint_overlaps(int, int, int, int, const FiberGeometry::SegmentPair &, double,
                      JointOverlap[4]) const;
-  double apply_contact(int, int, int, int, const FiberGeometry::SegmentPair &, double, double, int);
-  double hertz_force(const int[4], const double[4], const FiberGeometry::SegmentPair &, double,
-                     double, double, int);
-  void tally(const int[4], const double[4], double, const double[3], const double[3]);
+  double normal_force(const FiberContact::Contact &, const FiberContact::Model &, double, int);
+  void tally(const FiberContact::Contact &, double, const double[3], const double[3]);
   int slot_index(int, int, int, int) const;
   int owned_rank(int, int) const;
 
-  // contact history, used by the friction style: per owner pair, one slot of
-  // SLOT_SIZE values for each of the up to 2 x 2 pairs of their segments
-  static constexpr int SLOT_SIZE = 3;
-  static constexpr int SIZE_HISTORY = 4 * SLOT_SIZE;
+  // contact history, used by the friction style: per owner pair, one spring
+  // for each of the up to 2 x 2 pairs of their segments
+  static constexpr int SIZE_HISTORY = 4 * FiberContact::SPRING_SIZE;
   int use_history;    // 1 if the style keeps contact history
   class FixNeighHistory *fix_history;
-  // tangential force of one touching segment pair (its size in the last
-  // argument); returns 1 if it holds history
-  virtual int tangential(double *, int, int, int, int, const FiberGeometry::SegmentPair &, double,
-                         int, int, double &ft)
+  static FiberContact::Spring *springs(double *history, int jj)
+  {
+    return reinterpret_cast<FiberContact::Spring *>(history + SIZE_HISTORY * jj);
+  }
+  // tangential force of a touching segment pair with a spring slot, its
+  // magnitude in ft; returns 1 if the spring holds
+  virtual int tangential(FiberContact::Spring &, const FiberContact::Contact &,
+                         const FiberContact::Model &, double, double &ft)
   {
     ft = 0.0;
     return 0;
@@ -114,7 +117,7 @@ class PairFiberHertz : public Pair {
 
  protected:
   int maxrecord;
-  void record(int, int, int, int, const FiberGeometry::SegmentPair &, double, double, double, int);
+  void record(const FiberContact::Contact &, double, double, int);
   void comm_ghost_forces();
 };
 

@@ -22,7 +22,8 @@
 #include <string>
 
 using namespace LAMMPS_NS;
-using FiberGeometry::SegmentPair;
+using FiberContact::Contact;
+using FiberContact::Spring;
 
 // one fixed ID, as pair granular has, so that read_restart finds the springs
 // whatever pair styles the writing run made before
@@ -79,46 +80,44 @@ void PairFiberHertzHistory::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   slot: sticking flag and the anchors' parameters on the two segments
+   the spring of a touching segment pair: made at the contact points, then
+   pulled by the separation of its anchors until Coulomb breaks it
 ------------------------------------------------------------------------- */
 
-int PairFiberHertzHistory::tangential(double *slot, int a0, int a1, int b0, int b1,
-                                      const SegmentPair &c, double fn, int itype, int jtype,
-                                      double &ftmag)
+int PairFiberHertzHistory::tangential(Spring &spring, const Contact &k,
+                                      const FiberContact::Model &m, double fn, double &ftmag)
 {
   ftmag = 0.0;
-  const FiberContact::CoulombSpring law{kt[itype][jtype], mu[itype][jtype]};
-  if (law.mu == 0.0) return 0;
-  if (slot[0] == 0.0) {
+  if (!m.frictional()) return 0;
+  if (spring.stick == 0.0) {
     // new spring at the contact points: no tangential force yet
-    slot[0] = 1.0;
-    slot[1] = c.s;
-    slot[2] = c.t;
+    spring = {1.0, k.c.s, k.c.t};
     nstick++;
     return 1;
   }
 
+  // the anchors are material points of the two segments
+  const Contact anchors = FiberContact::segment_contact(
+      k.node[0], k.node[1], k.node[2], k.node[3], {spring.s0, spring.t0, 0.0, {}}, k.delta);
   double **x = atom->x;
-  const double s0 = slot[1], t0 = slot[2];
+  const double *a0 = x[k.node[0]], *a1 = x[k.node[1]], *b0 = x[k.node[2]], *b1 = x[k.node[3]];
   double sep[3];
   for (int d = 0; d < 3; d++)
-    sep[d] = (x[a0][d] + s0 * (x[a1][d] - x[a0][d])) - (x[b0][d] + t0 * (x[b1][d] - x[b0][d]));
+    sep[d] = (a0[d] + spring.s0 * (a1[d] - a0[d])) - (b0[d] + spring.t0 * (b1[d] - b0[d]));
   double ft[3];
-  if (!law.force(sep, c.n, fn, ft)) {
-    slot[0] = slot[1] = slot[2] = 0.0;
+  if (!m.spring.force(sep, k.c.n, fn, ft)) {
+    spring = Spring{};
     nbreak++;
     return 0;
   }
 
-  const double w[4] = {1.0 - s0, s0, -(1.0 - t0), -t0};
-  const int node[4] = {a0, a1, b0, b1};
   double **f = atom->f;
-  for (int k = 0; k < 4; k++)
-    for (int d = 0; d < 3; d++) f[node[k]][d] += w[k] * ft[d];
+  for (int n = 0; n < 4; n++)
+    for (int d = 0; d < 3; d++) f[anchors.node[n]][d] += anchors.w[n] * ft[d];
   nstick++;
-  espring += law.energy(ft);
+  espring += m.spring.energy(ft);
   ftmag = sqrt(FiberGeometry::dot(ft, ft));
-  if (evflag) tally(node, w, 0.0, ft, sep);
+  if (evflag) tally(anchors, 0.0, ft, sep);
   return 1;
 }
 
@@ -132,14 +131,10 @@ void PairFiberHertzHistory::transfer_history(double *source, double *target, int
 void PairFiberHertzHistory::transfer_history(double *source, double *target)
 #endif
 {
+  const Spring *from = springs(source, 0);
+  Spring *to = springs(target, 0);
   for (int ri = 0; ri < 2; ri++)
-    for (int rj = 0; rj < 2; rj++) {
-      const double *s = &source[SLOT_SIZE * (2 * ri + rj)];
-      double *t = &target[SLOT_SIZE * (2 * rj + ri)];
-      t[0] = s[0];
-      t[1] = s[2];
-      t[2] = s[1];
-    }
+    for (int rj = 0; rj < 2; rj++) to[2 * rj + ri] = from[2 * ri + rj].swapped();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -216,6 +211,7 @@ double PairFiberHertzHistory::init_one(int i, int j)
   mu[j][i] = mu[i][j];
   kt_set[j][i] = kt_set[i][j];
   kt[j][i] = kt[i][j];
+  model[i][j].spring = model[j][i].spring = {kt[i][j], mu[i][j]};
   return cut;
 }
 

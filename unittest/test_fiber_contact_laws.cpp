@@ -1,0 +1,110 @@
+/* ----------------------------------------------------------------------
+   FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
+   This software is distributed under the GNU General Public License.
+
+   The contact physics of fiber_contact_laws.h on its own, without LAMMPS:
+   the Hertz law (force is minus the derivative of the energy), the Coulomb
+   spring (tangential only, holds up to gamma_S F_n and breaks above), the
+   contact record's weights (they rebuild the closest points from the
+   nodes) and the spring history layout.
+------------------------------------------------------------------------- */
+
+#include "fiber_contact_laws.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace FiberContact;
+
+// F_n = k_n delta^3/2 by hand; E' = F_n by central differences, whose error
+// is h^2 E'''/6 ~ 1e-10 relative for h = 1e-5 delta
+TEST(FiberContactLaws, HertzForceIsEnergyDerivative)
+{
+  const Hertz law{50.0};
+  for (double delta : {1e-4, 0.01, 0.1, 0.5}) {
+    EXPECT_NEAR(law.force(delta), 50.0 * std::pow(delta, 1.5), 1e-14 * law.force(delta));
+    const double h = 1e-5 * delta;
+    const double e1 = law.energy(delta + h, law.force(delta + h));
+    const double e0 = law.energy(delta - h, law.force(delta - h));
+    EXPECT_NEAR((e1 - e0) / (2.0 * h), law.force(delta), 1e-8 * law.force(delta)) << delta;
+  }
+}
+
+// a separation along the normal gives no tangential force; the tangential
+// part gives -k_t times itself while k_t |u_t| <= gamma_S F_n, nothing above
+TEST(FiberContactLaws, CoulombSpringThreshold)
+{
+  const CoulombSpring law{10.0, 0.5};
+  const double n[3] = {0.0, 0.0, 1.0}, fn = 2.0;
+  const double limit = law.mu * fn / law.kt;    // largest tangential stretch that holds
+  double ft[3];
+  const double normal[3] = {0.0, 0.0, 3.0};
+  EXPECT_TRUE(law.force(normal, n, fn, ft));
+  EXPECT_EQ(ft[0], 0.0);
+  EXPECT_EQ(ft[1], 0.0);
+  EXPECT_EQ(ft[2], 0.0);
+  const double dir[2] = {0.6, 0.8};
+  for (double f : {0.5, 0.999, 1.001, 2.0}) {
+    const double u = f * limit;
+    const double sep[3] = {u * dir[0], u * dir[1], 0.7};
+    const bool holds = law.force(sep, n, fn, ft);
+    EXPECT_EQ(holds, f <= 1.0) << f;
+    if (holds) {
+      EXPECT_NEAR(ft[0], -law.kt * u * dir[0], 1e-14);
+      EXPECT_NEAR(ft[1], -law.kt * u * dir[1], 1e-14);
+      EXPECT_NEAR(ft[2], 0.0, 1e-14);
+      EXPECT_NEAR(law.energy(ft), 0.5 * law.kt * u * u, 1e-14);
+    } else {
+      EXPECT_EQ(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2], 0.0) << f;
+    }
+  }
+}
+
+// the weights of a segment contact rebuild p - q = d n from the nodes, and
+// share the force as the barycentric coordinates of the closest points
+TEST(FiberContactLaws, ContactWeightsRebuildClosestPoints)
+{
+  const double x[4][3] = {{0.0, 0.0, 0.0}, {2.0, 0.5, 0.0}, {0.7, -1.0, 0.4}, {1.1, 1.5, 0.6}};
+  const auto c = FiberGeometry::segment_closest(x[0], x[1], x[2], x[3]);
+  ASSERT_GT(c.s, 0.0);
+  ASSERT_LT(c.s, 1.0);
+  ASSERT_GT(c.t, 0.0);
+  ASSERT_LT(c.t, 1.0);
+  const Contact k = segment_contact(0, 1, 2, 3, c, 1.0 - c.dist);
+  EXPECT_NEAR(k.w[0] + k.w[1], 1.0, 1e-15);
+  EXPECT_NEAR(k.w[2] + k.w[3], -1.0, 1e-15);
+  for (int d = 0; d < 3; d++) {
+    double pq = 0.0;
+    for (int m = 0; m < 4; m++) pq += k.w[m] * x[k.node[m]][d];
+    EXPECT_NEAR(pq, c.dist * c.n[d], 1e-14) << d;
+  }
+  EXPECT_DOUBLE_EQ(k.delta, 1.0 - c.dist);
+
+  const Contact j = joint_contact(1, 2, 3, c, 0.1);
+  EXPECT_EQ(j.node[0], 1);
+  EXPECT_EQ(j.node[1], 1);
+  EXPECT_EQ(j.w[0], 1.0);
+  EXPECT_EQ(j.w[1], 0.0);
+  EXPECT_DOUBLE_EQ(j.w[2], -(1.0 - c.t));
+  EXPECT_DOUBLE_EQ(j.w[3], -c.t);
+}
+
+// a history slot is three doubles: stick flag, then the two anchors; seen
+// from the other segment the anchors swap and the flag stays
+TEST(FiberContactLaws, SpringLayout)
+{
+  EXPECT_EQ(SPRING_SIZE, 3);
+  double slot[3] = {1.0, 0.25, 0.7};
+  const Spring &sp = *reinterpret_cast<const Spring *>(slot);
+  EXPECT_EQ(sp.stick, 1.0);
+  EXPECT_EQ(sp.s0, 0.25);
+  EXPECT_EQ(sp.t0, 0.7);
+  const Spring w = sp.swapped();
+  EXPECT_EQ(w.stick, 1.0);
+  EXPECT_EQ(w.s0, 0.7);
+  EXPECT_EQ(w.t0, 0.25);
+  const Model frictionless{1.0, {10.0}, {0.0, 0.0}}, frictional{1.0, {10.0}, {1.0, 0.5}};
+  EXPECT_FALSE(frictionless.frictional());
+  EXPECT_TRUE(frictional.frictional());
+}
