@@ -91,8 +91,8 @@ inline Contact joint_contact(int joint, int q0, int q1, const FiberGeometry::Seg
 
 /* The history of one contact's spring, as a history slot holds it. */
 struct Spring {
-  double stick;    // 1 while the spring holds, 0 for none
-  double s0, t0;   // anchors: parameters on the first and on the second segment
+  double stick;     // 1 while the spring holds, 0 for none
+  double s0, t0;    // anchors: parameters on the first and on the second segment
 
   // seen from the other segment of the pair: same spring, anchors swapped
   Spring swapped() const { return {stick, t0, s0}; }

@@ -41,9 +41,10 @@ static constexpr double SEGMAX_MARGIN = 1.2;
 /* ---------------------------------------------------------------------- */
 
 PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
-    Pair(lmp), diam(nullptr), kn(nullptr), model(nullptr), segmax(0.0), segmax_user(0), partner_tag(nullptr),
-    partner(nullptr), bound(nullptr), nmax_partner(0), ncontact(0), use_history(0),
-    fix_history(nullptr), keep_contacts(0), nrecord(0), records(nullptr), maxrecord(0)
+    Pair(lmp), diam(nullptr), kn(nullptr), model(nullptr), segmax(0.0), segmax_user(0),
+    partner_tag(nullptr), partner(nullptr), bound(nullptr), nmax_partner(0), ncontact(0),
+    use_history(0), fix_history(nullptr), keep_contacts(0), nrecord(0), records(nullptr),
+    maxrecord(0)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -122,9 +123,9 @@ void PairFiberHertz::compute(int eflag, int vflag)
       JointOverlap jo[4];
       const int njo = joint_overlaps(i, ia, j, jb, c, m.diam, jo);
       for (int k = 0; k < njo; k++)
-        normal_force(FiberContact::joint_contact(jo[k].joint, jo[k].q0, jo[k].q1, jo[k].c,
-                                                 jo[k].delta),
-                     m, -1.0, eflag);
+        normal_force(
+            FiberContact::joint_contact(jo[k].joint, jo[k].q0, jo[k].q1, jo[k].c, jo[k].delta), m,
+            -1.0, eflag);
     }
     if (!touch || !minimum(i, ia, j, jb, c)) {
       if (spring) *spring = Spring{};

@@ -11,8 +11,8 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
-#include "fiber_contact_laws.h"
 #include "fiber_compat.h"
+#include "fiber_contact_laws.h"
 #include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
@@ -97,8 +97,8 @@ int PairFiberHertzHistory::tangential(Spring &spring, const Contact &k,
   }
 
   // the anchors are material points of the two segments
-  const Contact anchors = FiberContact::segment_contact(
-      k.node[0], k.node[1], k.node[2], k.node[3], {spring.s0, spring.t0, 0.0, {}}, k.delta);
+  const Contact anchors = FiberContact::segment_contact(k.node[0], k.node[1], k.node[2], k.node[3],
+                                                        {spring.s0, spring.t0, 0.0, {}}, k.delta);
   double **x = atom->x;
   const double *a0 = x[k.node[0]], *a1 = x[k.node[1]], *b0 = x[k.node[2]], *b1 = x[k.node[3]];
   double sep[3];

@@ -46,8 +46,8 @@ class PairFiberHertzHistory : public PairFiberHertz {
   double espring;         // energy stored in the springs
 
   void allocate() override;
-  int tangential(FiberContact::Spring &, const FiberContact::Contact &,
-                 const FiberContact::Model &, double, double &) override;
+  int tangential(FiberContact::Spring &, const FiberContact::Contact &, const FiberContact::Model &,
+                 double, double &) override;
 };
 
 }    // namespace LAMMPS_NS
