@@ -21,10 +21,6 @@
 
 using namespace FiberTest;
 
-#ifndef FIBERFRIC_TEST_REFERENCE
-#define FIBERFRIC_TEST_REFERENCE "reference"
-#endif
-
 namespace {
 
 constexpr double SKIN = 0.8;

@@ -33,10 +33,6 @@
 
 using namespace FiberTest;
 
-#ifndef FIBERFRIC_TEST_REFERENCE
-#define FIBERFRIC_TEST_REFERENCE "reference"
-#endif
-
 namespace {
 
 struct Scene {
