@@ -149,8 +149,53 @@ TEST(ComputeFiberStats, BadInput)
   }
   Lammps L(MPI_COMM_SELF);
   fiber_box(L, {0, 0, 0}, {5, 5, 5}, "p p p");
-  EXPECT_THAT(L.error_of("compute s all fiber/stats"), HasSubstr("needs 1 argument"));
+  EXPECT_THAT(L.error_of("compute s all fiber/stats 0.5 1"), HasSubstr("at most 1 argument"));
   EXPECT_THAT(L.error_of("compute s all fiber/stats -1"), HasSubstr("must be > 0"));
+  // without D and without a fiber pair style there is no diameter
+  L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1"});
+  add_fiber(L, {{1, 1, 1}, {2, 1, 1}}, 1);
+  L.cmds({"compute s all fiber/stats", "thermo_style custom step c_s[1]"});
+  EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("needs the fiber diameter D"));
+}
+
+/* without D the compute takes each node's D from the pair style (through
+   Pair::extract): the contact scene gives the same vector as with D, and
+   with a second type of D = 0.3 for fiber 3 (no contact with it) its
+   cylinder and sphere enter with that D: hand value of rho */
+TEST(ComputeFiberStats, DiameterFromPairStyle)
+{
+  auto scene = [](Lammps &L, const std::string &compute) {
+    fiber_box(L, {0, 0, 0}, {12, 12, 12}, "p p p");
+    L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
+            "special_bonds lj 1 1 1", "pair_style fiber/hertz segmax 2.0",
+            "pair_coeff * * 0.5 100.0", compute, "thermo_modify norm no"});
+    add_fiber(L, {{4, 5, 5}, {6, 5, 5}, {8, 5, 5}}, 1);
+    add_fiber(L, {{5, 4, 5.4}, {5, 6, 5.4}, {5, 8, 5.4}}, 2);
+    add_fiber(L, {{1, 10, 1}, {1, 10, 3}}, 3);
+  };
+  Lammps A(MPI_COMM_SELF), B(MPI_COMM_SELF);
+  scene(A, "compute s all fiber/stats 0.5");
+  scene(B, "compute s all fiber/stats");
+  const auto a = stats(A), b = stats(B);
+  for (size_t k = 0; k < a.size(); k++) EXPECT_NEAR(b[k], a[k], 1e-15 * std::fabs(a[k])) << k;
+  EXPECT_EQ(b[2], 1.0);
+
+  Lammps C(MPI_COMM_SELF);
+  C.cmds({"units lj", "atom_style angle", "atom_modify map array", "boundary p p p",
+          "comm_modify cutoff 4.0", "region box block 0 12 0 12 0 12",
+          "create_box 2 box bond/types 1 angle/types 1 extra/bond/per/atom 2 "
+          "extra/angle/per/atom 3 extra/special/per/atom 6",
+          "mass * 1.0", "neighbor 0.3 bin", "thermo_style custom step pe"});
+  C.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
+          "special_bonds lj 1 1 1"});
+  add_fiber(C, {{4, 5, 5}, {6, 5, 5}, {8, 5, 5}}, 1);
+  add_fiber(C, {{1, 10, 1}, {1, 10, 3}}, 2);
+  C.cmds({"set atom 4*5 type 2", "pair_style fiber/hertz segmax 2.0", "pair_coeff 1 1 0.5 100.0",
+          "pair_coeff 2 2 0.3 100.0", "compute s all fiber/stats", "thermo_modify norm no"});
+  const auto c = stats(C);
+  const double rho = (PI * 0.25 / 4 * 4.0 + PI * 0.125 / 6 + PI * 0.09 / 4 * 2.0 +
+                      PI * 0.027 / 6) / (12.0 * 12.0 * 12.0);
+  EXPECT_NEAR(c[0], rho, 1e-14 * rho);
 }
 
 // a group holding part of a fiber (nodes 1-3 of a 5-node fiber): only the

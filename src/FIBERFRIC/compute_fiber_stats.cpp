@@ -27,11 +27,16 @@ enum { RHO, NFIBER, NCONTACT, Z, NSTICK, TXX, TYY, TZZ, TXY, TXZ, TYZ, NVALUES }
 /* ---------------------------------------------------------------------- */
 
 ComputeFiberStats::ComputeFiberStats(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), diameter(0.0), pair(nullptr)
+    Compute(lmp, narg, arg), diameter(0.0), pair(nullptr), pair_diam(nullptr),
+    pair_ncontact(nullptr), pair_nstick(nullptr)
 {
-  if (narg != 4) error->all(FLERR, "Compute fiber/stats needs 1 argument (fiber diameter D)");
-  diameter = utils::numeric(FLERR, arg[3], false, lmp);
-  if (diameter <= 0.0) error->all(FLERR, "Compute fiber/stats: D = {} must be > 0", diameter);
+  if (narg > 4)
+    error->all(FLERR, "Compute fiber/stats takes at most 1 argument (fiber diameter D), got {}",
+               narg - 3);
+  if (narg == 4) {
+    diameter = utils::numeric(FLERR, arg[3], false, lmp);
+    if (diameter <= 0.0) error->all(FLERR, "Compute fiber/stats: D = {} must be > 0", diameter);
+  }
   if (atom->molecular != Atom::MOLECULAR)
     error->all(FLERR, "Compute fiber/stats needs an atom style with bonds (fiber segments)");
 
@@ -52,7 +57,20 @@ ComputeFiberStats::~ComputeFiberStats()
 
 void ComputeFiberStats::init()
 {
+  // the diameter and contact counts of the fiber pair style, if there is one
   pair = force->pair_match("^fiber/hertz", 0);
+  pair_diam = nullptr;
+  pair_ncontact = pair_nstick = nullptr;
+  if (pair) {
+    int dim;
+    pair_diam = (double **) pair->extract("d", dim);
+    pair_ncontact = (int *) pair->extract("ncontact", dim);
+    pair_nstick = (int *) pair->extract("nstick", dim);
+  }
+  if (diameter == 0.0 && !pair_diam)
+    error->all(FLERR,
+               "Compute fiber/stats needs the fiber diameter D: give it, or define pair style "
+               "fiber/hertz or fiber/hertz/history");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -63,16 +81,23 @@ void ComputeFiberStats::compute_vector()
 
   // segments are counted by the node with the smaller tag; a linear fiber
   // has one node more than segments
-  enum { LENGTH, NODES, NSEG, SXX, SYY, SZZ, SXY, SXZ, SYZ, NSUMS };
+  // volume: a cylinder of diameter D per segment plus a sphere per fiber
+  // (its two end caps), as one sphere per node less one per segment; D of
+  // the node's type (of the segment's owner)
+  enum { CYLINDERS, SPHERES, NODES, NSEG, SXX, SYY, SZZ, SXY, SXZ, SYZ, NSUMS };
   double **x = atom->x;
   const tagint *tag = atom->tag;
   const int *mask = atom->mask;
+  const int *type = atom->type;
   int **nspecial = atom->nspecial;
   tagint **special = atom->special;
   double local[NSUMS] = {0.0};
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    const double D = diameter > 0.0 ? diameter : pair_diam[type[i]][type[i]];
+    const double sphere = MY_PI * D * D * D / 6.0;
     local[NODES] += 1.0;
+    local[SPHERES] += sphere;
     for (int k = 0; k < nspecial[i][0]; k++) {
       if (special[i][k] <= tag[i]) continue;
       const int j = domain->closest_image(i, atom->map(special[i][k]));
@@ -83,8 +108,9 @@ void ComputeFiberStats::compute_vector()
       const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
       const double l2 = FiberGeometry::dot(d, d);
       local[NSEG] += 1.0;
+      local[SPHERES] -= sphere;
       if (l2 <= 0.0) continue;
-      local[LENGTH] += sqrt(l2);
+      local[CYLINDERS] += 0.25 * MY_PI * D * D * sqrt(l2);
       local[SXX] += d[0] * d[0] / l2;
       local[SYY] += d[1] * d[1] / l2;
       local[SZZ] += d[2] * d[2] / l2;
@@ -97,20 +123,16 @@ void ComputeFiberStats::compute_vector()
   MPI_Allreduce(local, all, NSUMS, MPI_DOUBLE, MPI_SUM, world);
 
   const double nfiber = all[NODES] - all[NSEG];
-  const double D = diameter;
-  vector[RHO] = (0.25 * MY_PI * D * D * all[LENGTH] + nfiber * MY_PI * D * D * D / 6.0) /
-      (domain->xprd * domain->yprd * domain->zprd);
+  vector[RHO] = (all[CYLINDERS] + all[SPHERES]) / (domain->xprd * domain->yprd * domain->zprd);
   vector[NFIBER] = nfiber;
   for (int k = 0; k < 6; k++)
     vector[TXX + k] = all[NSEG] > 0.0 ? 3.0 * all[SXX + k] / all[NSEG] : 0.0;
 
-  // contacts and sticking springs of the last force evaluation, per rank in
-  // the pair's extra vector
-  double counts[2] = {0.0, 0.0}, counts_all[2];
-  if (pair) {
-    counts[0] = pair->pvector[0];
-    if (pair->nextra > 1) counts[1] = pair->pvector[1];
-  }
+  // contacts and sticking springs of the pair's last force evaluation on
+  // this rank
+  double counts[2] = {pair_ncontact ? (double) *pair_ncontact : 0.0,
+                      pair_nstick ? (double) *pair_nstick : 0.0};
+  double counts_all[2];
   MPI_Allreduce(counts, counts_all, 2, MPI_DOUBLE, MPI_SUM, world);
   vector[NCONTACT] = counts_all[0];
   vector[Z] = nfiber > 0.0 ? 2.0 * counts_all[0] / nfiber : 0.0;

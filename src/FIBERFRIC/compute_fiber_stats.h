@@ -24,8 +24,11 @@ class ComputeFiberStats : public Compute {
   void compute_vector() override;
 
  protected:
-  double diameter;
-  class Pair *pair;    // fiber/hertz or fiber/hertz/history, for the contact counts
+  double diameter;       // D as given, 0: the pair style's
+  class Pair *pair;      // fiber/hertz or fiber/hertz/history, if defined
+  double **pair_diam;    // its D per type pair
+  int *pair_ncontact;    // its contacts of the last force evaluation (this rank)
+  int *pair_nstick;      // its sticking springs (friction only)
 };
 
 }    // namespace LAMMPS_NS

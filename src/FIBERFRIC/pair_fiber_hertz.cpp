@@ -772,6 +772,21 @@ double PairFiberHertz::single(int i, int j, int itype, int jtype, double /*rsq*/
   return energy;
 }
 
+/* ----------------------------------------------------------------------
+   per type pair: "d" (D) and "kn"; this rank's contacts of the last force
+   evaluation: "ncontact" (an int)
+------------------------------------------------------------------------- */
+
+void *PairFiberHertz::extract(const char *str, int &dim)
+{
+  dim = 2;
+  if (strcmp(str, "d") == 0) return (void *) diam;
+  if (strcmp(str, "kn") == 0) return (void *) kn;
+  dim = 0;
+  if (strcmp(str, "ncontact") == 0) return (void *) &ncontact;
+  return nullptr;
+}
+
 /* ---------------------------------------------------------------------- */
 
 int PairFiberHertz::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,

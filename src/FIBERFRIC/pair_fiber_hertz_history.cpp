@@ -19,6 +19,7 @@
 #include "modify.h"
 
 #include <cmath>
+#include <cstring>
 #include <string>
 
 using namespace LAMMPS_NS;
@@ -243,6 +244,21 @@ void PairFiberHertzHistory::read_restart(FILE *fp)
         MPI_Bcast(&mu[i][j], 1, MPI_DOUBLE, 0, world);
         MPI_Bcast(&kt_set[i][j], 1, MPI_DOUBLE, 0, world);
       }
+}
+
+/* ----------------------------------------------------------------------
+   per type pair also "gamma" (gamma_S) and "kt" (in use); this rank's
+   sticking springs of the last force evaluation: "nstick" (an int)
+------------------------------------------------------------------------- */
+
+void *PairFiberHertzHistory::extract(const char *str, int &dim)
+{
+  dim = 2;
+  if (strcmp(str, "gamma") == 0) return (void *) mu;
+  if (strcmp(str, "kt") == 0) return (void *) kt;
+  dim = 0;
+  if (strcmp(str, "nstick") == 0) return (void *) &nstick;
+  return PairFiberHertz::extract(str, dim);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -29,6 +29,7 @@ class PairFiberHertzHistory : public PairFiberHertz {
   void read_restart(FILE *) override;
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
+  void *extract(const char *, int &) override;
 #if FIBERFRIC_TYPED_HISTORY_TRANSFER
   void transfer_history(double *, double *, int, int) override;
 #else
