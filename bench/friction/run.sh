@@ -88,9 +88,9 @@ per contact in the pages, plus the per-atom partner arrays used across rebuilds
 (per partner 1 tagint + 12 doubles). LAMMPS's memory line differs by $mdiff MB
 between the two styles (it counts pages in chunks, so it rounds up).
 
-The extra Pair time does not scale with the contacts: the style writes the
-touch flag of every neighbor pair and clears the history slots of every segment
-pair in reach that does not touch, i.e. it streams through all history pages in
-every force evaluation.
+Since the candidate core (pair fiber/hertz chooses the segment pairs within
+D + skin once per neighbor list build), a force evaluation visits only those
+candidates, with or without friction; the history pages are still allocated
+per neighbor pair by fix neigh/history.
 MD
 cat "$here/RESULTS.md"
