@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Physics sanity of the paper's protocol on a small system (CTest "physics"):
 # one compression-release cycle of examples/cycle/in.cycle for gamma_S = 0 and
-# 0.5 (run side by side), then examples/moduli/in.moduli on the friction run's
+# 0.5 (one after the other), then examples/moduli/in.moduli on the friction run's
 # last compression state below Pmax. No python needed (awk).
 #   check_cycle_physics.sh LMP REPO WORKDIR
 # Checks and tolerances (pressures in K_B l0/L^4, Pmax = 140):
@@ -27,17 +27,25 @@ fail=0
 bad() { echo "FAIL: $*"; fail=1; }
 rm -rf "$WORK"; mkdir -p "$WORK"
 box=$(awk -v n="$NF" 'BEGIN{printf "%.6f", 1.6*(n/250)^(1/3)}')
+# a failed run shows its exit code, the end of its log and what it printed
+# (LAMMPS errors from error->one reach only the screen)
+report() {  # what dir
+  echo "FAIL: $1 exited with code $3 (see $2/log.lammps)"
+  echo "--- last lines of $2/log.lammps:"; tail -n 15 "$2/log.lammps" 2>/dev/null
+  echo "--- output of the run:"; tail -n 30 "$2/output" 2>/dev/null
+  fail=1
+}
 run_cycle() {  # gamma dir save
   mkdir -p "$WORK/$2" && cd "$WORK/$2" &&
   "$LMP" -in "$REPO/examples/cycle/in.cycle" -nocite -screen none -log log.lammps \
     -var gamma "$1" -var Nf "$NF" -var box "$box" -var ncycle 1 -var maxiter "$MAXITER" \
     -var Pmax "$PMAX" -var save "$3" -var out cycle.dat \
-    -var tools "$REPO/tools" -var potentials "$REPO/potentials"
+    -var tools "$REPO/tools" -var potentials "$REPO/potentials" > output 2>&1
 }
-( run_cycle 0 g0 0 ) & p0=$!
-( run_cycle 0.5 g05 1 ) & p1=$!
-wait $p0 || bad "in.cycle gamma_S 0 failed (see $WORK/g0/log.lammps)"
-wait $p1 || bad "in.cycle gamma_S 0.5 failed (see $WORK/g05/log.lammps)"
+# one after the other: two MPI singletons started at once are not what a user
+# runs, and each run takes a few seconds
+run_cycle 0 g0 0 || report "in.cycle gamma_S 0" "$WORK/g0" $?
+run_cycle 0.5 g05 1 || report "in.cycle gamma_S 0.5" "$WORK/g05" $?
 [ $fail = 0 ] || exit 1
 
 area() {  # "loop-area compression-work fraction" of the P-rho loop of cycle.dat
@@ -67,8 +75,8 @@ last=$(ls -v "$WORK/g05"/restart.1.* 2>/dev/null | tail -1)
 if [ -z "$last" ]; then bad "no restart written by in.cycle -var save 1"; exit 1; fi
 mkdir -p "$WORK/moduli" && cd "$WORK/moduli" &&
 "$LMP" -in "$REPO/examples/moduli/in.moduli" -nocite -screen none -log log.lammps \
-  -var file "$last" -var maxiter 500 -var potentials "$REPO/potentials" ||
-  { bad "in.moduli failed (see $WORK/moduli/log.lammps)"; exit 1; }
+  -var file "$last" -var maxiter 500 -var potentials "$REPO/potentials" > output 2>&1 ||
+  { report "in.moduli" "$WORK/moduli" $?; exit 1; }
 line=$(grep '^# B ' moduli.dat)
 echo "moduli ($(basename "$last")): $line"
 B=$(echo "$line" | awk '{print $3}')
