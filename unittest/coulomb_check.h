@@ -11,11 +11,10 @@
 
 #include "atom.h"
 #include "fiber_geometry.h"
-#include "fix_neigh_history.h"
+#include "domain.h"
+#include "fix_fiber_springs.h"
 #include "force.h"
 #include "lammps.h"
-#include "neigh_list.h"
-#include "neighbor.h"
 #include "pair_fiber_hertz_history.h"
 
 #include <algorithm>
@@ -28,33 +27,54 @@ namespace FiberTest {
    is cast to a class it is not. */
 struct PairView {
   double **diam, **kn, **kt, **mu;
-  LAMMPS_NS::FixNeighHistory *fix_history;
+  LAMMPS_NS::FixFiberSprings *springs;
   LAMMPS_NS::tagint (*partner_tag)[2];
   int (*partner)[2];
   LAMMPS_NS::PairFiberHertzHistory *pair;
-  int (LAMMPS_NS::PairFiberHertz::*slot_of)(int, int, int, int) const;
-  int slot_index(int i, int k, int j, int l) const { return (pair->*slot_of)(i, k, j, l); }
 };
 
 struct PairPeek : public LAMMPS_NS::PairFiberHertzHistory {
   static PairView view(LAMMPS_NS::Pair *base)
   {
     auto *p = dynamic_cast<LAMMPS_NS::PairFiberHertzHistory *>(base);
-    return {p->*&PairPeek::diam,        p->*&PairPeek::kn,          p->*&PairPeek::kt,
-            p->*&PairPeek::mu,          p->*&PairPeek::fix_history, p->*&PairPeek::partner_tag,
-            p->*&PairPeek::partner,     p,                          &PairPeek::slot_index};
+    return {p->*&PairPeek::diam,        p->*&PairPeek::kn,      p->*&PairPeek::kt,
+            p->*&PairPeek::mu,          p->*&PairPeek::springs, p->*&PairPeek::partner_tag,
+            p->*&PairPeek::partner,     p};
   }
 };
 
 /* independent check of the Coulomb bound on every spring after every force
    evaluation (fix external pf/callback runs after the pair's compute):
-   recomputes F_n and F_t of each sticking slot from the anchors in fix
-   neigh/history and the current positions */
+   recomputes F_n and F_t of each spring alive in that evaluation from its
+   anchors and the current positions, for each overlapping pair of the anchor
+   segments and their neighbours across a joint; the bound must hold for one
+   of them */
 struct CoulombCheck {
   LAMMPS_NS::LAMMPS *lmp;
   long nevals = 0, nsprings = 0, nviolations = 0, nnocontact = 0, nnonfinite = 0;
   double max_ratio = 0.0;    // max |F_t| / (gamma_S F_n)
 };
+
+// the segment (n0,n1) and its neighbours across a joint, as local node pairs
+inline int segments_at(const PairView &v, const LAMMPS_NS::tagint *tag, int n0, int n1,
+                       int out[3][2])
+{
+  const LAMMPS_NS::tagint t0 = tag[n0], t1 = tag[n1];
+  int n = 0;
+  out[n][0] = n0;
+  out[n++][1] = n1;
+  for (int k = 0; k < 2; k++) {
+    if (v.partner_tag[n0][k] && v.partner_tag[n0][k] != t1 && v.partner[n0][k] >= 0) {
+      out[n][0] = v.partner[n0][k];
+      out[n++][1] = n0;
+    }
+    if (v.partner_tag[n1][k] && v.partner_tag[n1][k] != t0 && v.partner[n1][k] >= 0) {
+      out[n][0] = n1;
+      out[n++][1] = v.partner[n1][k];
+    }
+  }
+  return n;
+}
 
 inline void coulomb_callback(void *ptr, LAMMPS_NS::bigint, int nlocal, LAMMPS_NS::tagint *,
                              double **, double **fext)
@@ -62,51 +82,51 @@ inline void coulomb_callback(void *ptr, LAMMPS_NS::bigint, int nlocal, LAMMPS_NS
   auto *chk = (CoulombCheck *) ptr;
   LAMMPS_NS::LAMMPS *lmp = chk->lmp;
   for (int i = 0; i < nlocal; i++) fext[i][0] = fext[i][1] = fext[i][2] = 0.0;
-  const PairView view = PairPeek::view(lmp->force->pair);
-  const PairView *pair = &view;
-  LAMMPS_NS::FixNeighHistory *fh = pair->fix_history;
-  LAMMPS_NS::NeighList *list = view.pair->list;
+  const PairView v = PairPeek::view(lmp->force->pair);
   double **x = lmp->atom->x, **f = lmp->atom->f;
-  const LAMMPS_NS::tagint *tag = lmp->atom->tag;
   const int *type = lmp->atom->type;
   chk->nevals++;
   for (int i = 0; i < nlocal; i++)
     for (int d = 0; d < 3; d++)
       if (!std::isfinite(f[i][d]) || !std::isfinite(x[i][d])) chk->nnonfinite++;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = list->firstneigh[i][jj] & NEIGHMASK;
-      const double *hist = &fh->firstvalue[i][12 * jj];
-      for (int ki = 0; ki < 2; ki++) {
-        if (pair->partner_tag[i][ki] <= tag[i]) continue;
-        for (int kj = 0; kj < 2; kj++) {
-          if (pair->partner_tag[j][kj] <= tag[j]) continue;
-          const double *slot = &hist[3 * pair->slot_index(i, ki, j, kj)];
-          if (slot[0] == 0.0) continue;
-          const int a0 = i, a1 = pair->partner[i][ki], b0 = j, b1 = pair->partner[j][kj];
-          const auto c = FiberGeometry::segment_closest(x[a0], x[a1], x[b0], x[b1]);
-          const int it = type[i], jt = type[j];
-          const double delta = pair->diam[it][jt] - c.dist;
-          if (delta <= 0.0) {
-            chk->nnocontact++;
-            continue;
-          }
-          const double fn = pair->kn[it][jt] * std::pow(delta, 1.5);
-          double sep[3], sn = 0.0, ft2 = 0.0;
-          for (int d = 0; d < 3; d++) {
-            sep[d] = (x[a0][d] + slot[1] * (x[a1][d] - x[a0][d])) -
-                (x[b0][d] + slot[2] * (x[b1][d] - x[b0][d]));
-            sn += sep[d] * c.n[d];
-          }
-          for (int d = 0; d < 3; d++) ft2 += std::pow(pair->kt[it][jt] * (sep[d] - sn * c.n[d]), 2);
-          const double ratio = std::sqrt(ft2) / (pair->mu[it][jt] * fn);
-          chk->nsprings++;
-          chk->max_ratio = std::max(chk->max_ratio, ratio);
-          if (ratio > 1.0 + 1e-12) chk->nviolations++;
+  if (!v.springs) return;
+  for (const auto &e : v.springs->table) {
+    if (e.used != v.springs->evaluation) continue;
+    const FiberContact::Spring &s = e.spring;
+    const int a0 = lmp->atom->map(s.a0);
+    const int a1 = lmp->domain->closest_image(a0, lmp->atom->map(s.a1));
+    const int b0 = lmp->domain->closest_image(a0, lmp->atom->map(s.b0));
+    const int b1 = lmp->domain->closest_image(b0, lmp->atom->map(s.b1));
+    const int it = type[a0], jt = type[b0];
+    int sa[3][2], sb[3][2];
+    const int na = segments_at(v, lmp->atom->tag, a0, a1, sa);
+    const int nb = segments_at(v, lmp->atom->tag, b0, b1, sb);
+    // the smallest ratio over the overlapping pairs there: near a joint two
+    // contacts may share the region, and the spring belongs to one of them
+    double ratio = HUGE_VAL;
+    for (int p = 0; p < na; p++)
+      for (int q = 0; q < nb; q++) {
+        const auto c = FiberGeometry::segment_closest(x[sa[p][0]], x[sa[p][1]], x[sb[q][0]],
+                                                      x[sb[q][1]]);
+        const double delta = v.diam[it][jt] - c.dist;
+        if (delta <= 0.0) continue;
+        const double fn = v.kn[it][jt] * std::pow(delta, 1.5);
+        double sep[3], sn = 0.0, ft2 = 0.0;
+        for (int d = 0; d < 3; d++) {
+          sep[d] =
+              (x[a0][d] + s.s0 * (x[a1][d] - x[a0][d])) - (x[b0][d] + s.t0 * (x[b1][d] - x[b0][d]));
+          sn += sep[d] * c.n[d];
         }
+        for (int d = 0; d < 3; d++) ft2 += std::pow(v.kt[it][jt] * (sep[d] - sn * c.n[d]), 2);
+        ratio = std::min(ratio, std::sqrt(ft2) / (v.mu[it][jt] * fn));
       }
+    if (ratio == HUGE_VAL) {
+      chk->nnocontact++;
+      continue;
     }
+    chk->nsprings++;
+    chk->max_ratio = std::max(chk->max_ratio, ratio);
+    if (ratio > 1.0 + 1e-12) chk->nviolations++;
   }
 }
 

@@ -6,7 +6,7 @@
    the Hertz law (force is minus the derivative of the energy), the Coulomb
    spring (tangential only, holds up to gamma_S F_n and breaks above), the
    contact record's weights (they rebuild the closest points from the
-   nodes) and the spring history layout.
+   nodes) and the spring history (its anchors and the contacts it belongs to).
 ------------------------------------------------------------------------- */
 
 #include "fiber_contact_laws.h"
@@ -90,20 +90,35 @@ TEST(FiberContactLaws, ContactWeightsRebuildClosestPoints)
   EXPECT_DOUBLE_EQ(j.w[3], -c.t);
 }
 
-// a history slot is three doubles: stick flag, then the two anchors; seen
-// from the other segment the anchors swap and the flag stays
+// a spring names its anchor segments and its last holder by node IDs; seen
+// from the other fiber both swap; it belongs to a contact on its own
+// segments or on a neighbour across a joint, on either fiber, in either
+// orientation, and to no contact further away
 TEST(FiberContactLaws, SpringLayout)
 {
-  EXPECT_EQ(SPRING_SIZE, 3);
-  double slot[3] = {1.0, 0.25, 0.7};
-  const Spring &sp = *reinterpret_cast<const Spring *>(slot);
-  EXPECT_EQ(sp.stick, 1.0);
-  EXPECT_EQ(sp.s0, 0.25);
-  EXPECT_EQ(sp.t0, 0.7);
+  EXPECT_EQ(SPRING_SIZE, 10);
+  const Spring sp{3, 4, 11, 12, 0.25, 0.7, 4, 5, 11, 12};
   const Spring w = sp.swapped();
-  EXPECT_EQ(w.stick, 1.0);
+  EXPECT_EQ(w.a0, 11);
+  EXPECT_EQ(w.b1, 4);
   EXPECT_EQ(w.s0, 0.7);
   EXPECT_EQ(w.t0, 0.25);
+  EXPECT_TRUE(w.swapped() == sp);
+  EXPECT_FALSE(w == sp);
+  Spring moved = sp;    // one spring whichever contact holds it
+  moved.h0 = 3;
+  EXPECT_TRUE(moved == sp);
+  EXPECT_EQ(sp.holds(3, 4, 11, 12), 1);     // its own segments
+  EXPECT_EQ(sp.holds(11, 12, 3, 4), -1);    // the same, seen from the other fiber
+  EXPECT_EQ(sp.holds(4, 5, 11, 12), 1);     // across the joint at node 4
+  EXPECT_EQ(sp.holds(2, 3, 10, 11), 1);     // across joints on both fibers
+  EXPECT_EQ(sp.holds(10, 11, 4, 5), -1);
+  EXPECT_EQ(sp.holds(5, 6, 11, 12), 0);     // two joints away
+  EXPECT_EQ(sp.holds(3, 4, 13, 14), 0);
+  EXPECT_EQ(sp.held_by(4, 5, 11, 12), 1);    // its last holder, in either orientation
+  EXPECT_EQ(sp.held_by(11, 12, 4, 5), -1);
+  EXPECT_EQ(sp.held_by(3, 4, 11, 12), 0);
+  EXPECT_EQ(w.held_by(11, 12, 4, 5), 1);
   const Model frictionless{1.0, {10.0}, {0.0, 0.0}}, frictional{1.0, {10.0}, {1.0, 0.5}};
   EXPECT_FALSE(frictionless.frictional());
   EXPECT_TRUE(frictional.frictional());

@@ -31,7 +31,7 @@
 #include "update.h"
 #include "fiber_geometry.h"
 #include "fix_external.h"
-#include "fix_neigh_history.h"
+#include "fiber_compat.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -438,57 +438,75 @@ TEST(PairFiberFriction, HistorySurvivesRebuilds)
 // slot (rj, ri) of the first with the same stick flag and the anchors s, t
 // swapped. Scene: B (one segment, t = 0.25 at the crossing) pressed onto A
 // (s = 0.7), so s != t and a swap shows. Exact copies: equality expected.
+/* ---------------------------------------------------------------------- */
+// The history record of a contact: one spring, anchored at the contact
+// points (s = 0.7 on segment 1-2, t = 0.25 on segment 3-4, exact in binary
+// to 1e-15 of the closest-point solve) and homed at the smaller owner, 1.
+// It survives a neighbor list build (run 0 stores it with the atoms and loads
+// it back) and a restart file, with its anchors unchanged to the last bit.
 namespace {
-// fix neigh/history's partner lists, read through pointers to members
-struct HistoryPeek : public LAMMPS_NS::FixNeighHistory {
-  static constexpr auto npartner_of = &HistoryPeek::npartner;
-  static constexpr auto partner_of = &HistoryPeek::partner;
-  static constexpr auto valuepartner_of = &HistoryPeek::valuepartner;
-};
-}    // namespace
-
-TEST(PairFiberFriction, TransferHistoryKeepsValues)
+std::vector<FiberContact::Spring> alive_springs(Lammps &L)
 {
-  Lammps L(MPI_COMM_SELF);
+  std::vector<FiberContact::Spring> out;
+  const PairView v = PairPeek::view(L.lmp->force->pair);
+  if (!v.springs) return out;
+  for (const auto &e : v.springs->table)
+    if (e.used == v.springs->evaluation) out.push_back(e.spring);
+  return out;
+}
+
+void spring_scene(Lammps &L)
+{
   const Scene S;
   friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f", "fiber/hertz/history segmax 2.5",
                  fmt::format("{} {} 0.5", S.D, S.kn));
   add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
   add_fiber(L, {{0.4, -0.25, 0.9}, {0.4, 0.75, 0.9}}, 2);
-  L.cmd("run 0");    // creates the spring; post_run stores both copies
-  LAMMPS_NS::FixNeighHistory *fix = PairPeek::view(L.lmp->force->pair).fix_history;
-  ASSERT_NE(fix, nullptr);
-  const int *npartner = fix->*HistoryPeek::npartner_of;
-  LAMMPS_NS::tagint **partner = fix->*HistoryPeek::partner_of;
-  double **valuepartner = fix->*HistoryPeek::valuepartner_of;
-  const int nslot = 4, size = 3;
-  int ncompared = 0, nstick = 0;
-  for (int i = 0; i < L.lmp->atom->nlocal; i++)
-    for (int p = 0; p < npartner[i]; p++) {
-      const int j = L.lmp->atom->map(partner[i][p]);
-      ASSERT_GE(j, 0);
-      int q = -1;
-      for (int k = 0; k < npartner[j]; k++)
-        if (partner[j][k] == L.lmp->atom->tag[i]) q = k;
-      ASSERT_GE(q, 0) << "atom " << L.lmp->atom->tag[j] << " has no copy for its partner";
-      const double *hi = valuepartner[i] + nslot * size * p;
-      const double *hj = valuepartner[j] + nslot * size * q;
-      for (int ri = 0; ri < 2; ri++)
-        for (int rj = 0; rj < 2; rj++) {
-          const double *a = &hi[size * (2 * ri + rj)], *b = &hj[size * (2 * rj + ri)];
-          EXPECT_EQ(b[0], a[0]);
-          EXPECT_EQ(b[1], a[2]);
-          EXPECT_EQ(b[2], a[1]);
-          ncompared++;
-          if (a[0] == 1.0) {
-            nstick++;
-            EXPECT_NEAR(std::min(a[1], a[2]), 0.25, 1e-12);
-            EXPECT_NEAR(std::max(a[1], a[2]), 0.7, 1e-12);
-          }
-        }
-    }
-  EXPECT_EQ(nstick, 2);    // the one spring, seen from each of its atoms
-  EXPECT_EQ(ncompared, 8);
+}
+}    // namespace
+
+TEST(PairFiberFriction, SpringKeepsAnchors)
+{
+  Lammps L(MPI_COMM_SELF);
+  spring_scene(L);
+  L.cmd("run 0");
+  std::vector<FiberContact::Spring> s = alive_springs(L);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].a0, 1);
+  EXPECT_EQ(s[0].a1, 2);
+  EXPECT_EQ(s[0].b0, 3);
+  EXPECT_EQ(s[0].b1, 4);
+  EXPECT_NEAR(s[0].s0, 0.7, 1e-15);
+  EXPECT_NEAR(s[0].t0, 0.25, 1e-15);
+  const FiberContact::Spring first = s[0];
+
+  L.cmd("run 0");    // store, exchange, load: the same spring goes on
+  s = alive_springs(L);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_TRUE(s[0] == first);
+
+  const std::string file = "fiberfric_spring_anchors.restart";
+  L.cmd("write_restart " + file);
+  L.cmds({"clear", "read_restart " + file, "run 0"});
+  std::remove(file.c_str());
+  s = alive_springs(L);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_TRUE(s[0] == first) << "anchors after restart " << s[0].s0 << " " << s[0].t0;
+}
+
+// a frictionless scene of the friction style keeps no history fix at all
+TEST(PairFiberFriction, FrictionlessKeepsNoHistory)
+{
+  Lammps L(MPI_COMM_SELF);
+  const Scene S;
+  friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f", "fiber/hertz/history segmax 2.5",
+                 fmt::format("{} {} 0.0", S.D, S.kn));
+  add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
+  add_fiber(L, {{0.4, -0.25, 0.9}, {0.4, 0.75, 0.9}}, 2);
+  L.cmd("run 0");
+  EXPECT_EQ(PairPeek::view(L.lmp->force->pair).springs, nullptr);
+  EXPECT_EQ(FiberLammps::fix_by_id(L.lmp->modify, "FIBER_SPRINGS"), nullptr);
+  EXPECT_EQ(cP(L, 2), 0.0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -531,32 +549,96 @@ TEST(PairFiberFriction, BadInput)
 }
 
 /* ---------------------------------------------------------------------- */
-// A sticking contact close to a joint of the fixed fiber. B (90 degrees)
-// starts 0.02 before the joint at x = 1 of A; T = 0.9 gamma_S F_n with
-// gamma_S = 0.5 stretches the spring by T/k_t = 0.045, which carries the
-// closest point across the joint onto A's next segment.
-// BUG (src/FIBERFRIC/pair_fiber_hertz.cpp compute(), slot handling): the
-// spring belongs to one pair of segments; when the contact passes the
-// joint, the old segment pair is no longer a contact (joint rule), its slot
-// is cleared (as for a lost contact: no break is counted), and the new
-// segment pair starts an unloaded spring. Measured: u = 0.06555 = 0.02 (to
-// the joint) + T/k_t instead of T/k_t = 0.045, c_P[4] = 0, although
-// T < gamma_S F_n; a contact loaded repeatedly near a joint can thus creep
-// without ever reaching the Coulomb threshold, against MODEL.md "Static
-// friction" (the spring joins two material points until |F_t| > gamma_S
-// F_n). A fix must carry the anchor over to the neighbouring
-// segment pair of the same two fibers. Enable when fixed.
-TEST(PairFiberFriction, DISABLED_StickAcrossJoint)
+// Stick across a joint. Fixed fiber A along x, fiber B across it along y at
+// the Hertz height for F_n = 1, pulled by T = 0.9 gamma_S F_n along dir (in
+// the xy plane) through fix aveforce, so that B moves rigidly. The contact
+// starts 0.02 before a joint, on A (at x = 1), on B (at y = 0.02) or on
+// both, and the pull carries it across: the spring keeps its anchors, so B
+// stops at T/k_t = 0.045 from its start along dir, as on a straight fiber
+// (with the spring reset at the joint, as before, B went on to 0.068 on one
+// joint and 0.074 on two). The
+// minimizer stops at |F| < 1e-10, i.e. to 1e-10/k_t in displacement; we
+// allow 1e-6 of T/k_t. No spring may break.
+namespace {
+struct JointCase {
+  bool joint_a, joint_b;
+  Vec3 dir;
+};
+
+void joint_scene(Lammps &L, const JointCase &jc)
 {
-  Lammps L(MPI_COMM_SELF);
-  Scene S;
-  const double gamma = 0.5, fn = 1.0, T = 0.9 * gamma * fn, x0 = 1.0 - 0.02;
+  const Scene S;
+  const double gamma = 0.5, fn = 1.0, h = S.height(fn);
   friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f", "fiber/hertz/history segmax 2.5",
                  fmt::format("{} {} {}", S.D, S.kn, gamma));
+  const double x0 = jc.joint_a ? 1.0 - 0.02 : 0.0, yj = jc.joint_b ? 0.02 : 0.5;
   add_fiber(L, {{-3, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {3, 0, 0}}, 1);
-  add_fiber(L, {{x0, -0.5, S.height(fn)}, {x0, 0.5, S.height(fn)}}, 2);
+  add_fiber(L, {{x0, yj - 1.0, h}, {x0, yj, h}, {x0, yj + 1.0, h}}, 2);
   L.cmds({"group A molecule 1", "group B molecule 2", "fix fixA A setforce 0.0 0.0 0.0"});
-  const double u = pull(L, T, fn, 20000, 1, 1e30);
-  std::printf("[ joint ] u = %.10g, T/k_t = %.10g, breaks %g\n", u, T / S.kt(), cP(L, 4));
+}
+
+// the load on B: per atom a third of T along dir and of -F_n along z
+void load_b(Lammps &L, const JointCase &jc, double T, double fn)
+{
+  L.cmd(fmt::format("fix load B aveforce {:.17g} {:.17g} {:.17g}", T * jc.dir[0] / 3.0,
+                    T * jc.dir[1] / 3.0, -fn / 3.0));
+}
+
+double b_along(Lammps &L, const std::vector<double> &x0, const Vec3 &dir)
+{
+  const Vec3 a = com(x0, 5, 3), b = com(L.gather3("x"), 5, 3);
+  return (b[0] - a[0]) * dir[0] + (b[1] - a[1]) * dir[1];
+}
+
+const double SQ = std::sqrt(0.5);
+const std::vector<std::pair<std::string, JointCase>> JOINT_CASES = {
+    {"joint on A", {true, false, {1.0, 0.0, 0.0}}},
+    {"joint on B", {false, true, {0.0, -1.0, 0.0}}},
+    {"joints on both", {true, true, {SQ, -SQ, 0.0}}}};
+}    // namespace
+
+TEST(PairFiberFriction, StickAcrossJoint)
+{
+  const Scene S;
+  const double T = 0.9 * 0.5 * 1.0;
+  for (const auto &c : JOINT_CASES) {
+    Lammps L(MPI_COMM_SELF);
+    joint_scene(L, c.second);
+    const std::vector<double> x0 = L.gather3("x");
+    load_b(L, c.second, T, 1.0);
+    L.cmd("minimize 0.0 1.0e-10 20000 40000");
+    const double u = b_along(L, x0, c.second.dir);
+    std::printf("[ joint ] %s: u = %.10g, T/k_t = %.10g, breaks %g\n", c.first.c_str(), u,
+                T / S.kt(), cP(L, 4));
+    EXPECT_NEAR(u, T / S.kt(), 1e-6 * T / S.kt()) << c.first;
+    EXPECT_EQ(cP(L, 4), 0.0) << c.first;
+    EXPECT_EQ(cP(L, 2), 1.0) << c.first;
+  }
+}
+
+// the same across a restart: the spring is made at the start (run 0), the
+// run is written and read back, and the pull carries the contact across
+// the joints after the restart
+TEST(PairFiberFriction, StickAcrossJointAfterRestart)
+{
+  const Scene S;
+  const double T = 0.9 * 0.5 * 1.0;
+  const JointCase &jc = JOINT_CASES[2].second;
+  const std::string file = "fiberfric_joint.restart";
+  Lammps L(MPI_COMM_SELF);
+  joint_scene(L, jc);
+  const std::vector<double> x0 = L.gather3("x");
+  L.cmd("run 0");
+  ASSERT_EQ(cP(L, 2), 1.0);
+  L.cmd("write_restart " + file);
+  L.cmds({"clear", "read_restart " + file, "compute P all pair fiber/hertz/history",
+          "thermo_style custom step pe c_P[1] c_P[2] c_P[3] c_P[4]", "min_style fire",
+          "fix fixA A setforce 0.0 0.0 0.0"});
+  std::remove(file.c_str());
+  load_b(L, jc, T, 1.0);
+  L.cmd("minimize 0.0 1.0e-10 20000 40000");
+  const double u = b_along(L, x0, jc.dir);
+  std::printf("[ joint ] after restart: u = %.10g, T/k_t = %.10g\n", u, T / S.kt());
   EXPECT_NEAR(u, T / S.kt(), 1e-6 * T / S.kt());
+  EXPECT_EQ(cP(L, 4), 0.0);
 }

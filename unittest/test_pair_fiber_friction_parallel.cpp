@@ -3,8 +3,9 @@
    This software is distributed under the GNU General Public License.
 
    pair_style fiber/hertz/history: the contact history (friction springs in
-   fix neigh/history) survives atoms migrating between MPI ranks and
-   write_restart/read_restart in the middle of a minimization sequence.
+   fix FIBER_SPRINGS) survives atoms migrating between MPI ranks,
+   write_restart/read_restart in the middle of a minimization sequence and
+   a contact sliding across a joint at a rank boundary.
    Run by CTest serially and under mpirun -np 2; every rank builds a serial
    reference on MPI_COMM_SELF in the same process.
 ------------------------------------------------------------------------- */
@@ -30,7 +31,7 @@ double cP(Lammps &L, int k)
 /* settings a restart file does not keep */
 void non_restart_settings(Lammps &L)
 {
-  L.cmds({"neighbor 0.3 bin", "neigh_modify every 1 delay 0 check yes", "comm_modify cutoff 4.0",
+  L.cmds({"neighbor 0.3 bin", "neigh_modify every 1 delay 0 check no", "comm_modify cutoff 4.0",
           "compute P all pair fiber/hertz/history",
           "thermo_style custom step pe evdwl press pxx pyy pzz pxy pxz pyz c_P[1] c_P[2]",
           "thermo_modify norm no", "min_style fire"});
@@ -93,7 +94,8 @@ std::vector<LAMMPS_NS::tagint> owned(Lammps &L)
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
-// 1 vs N ranks along the same shear/translate/minimize sequence: forces
+// 1 vs N ranks along the same shear/translate/minimize sequence, with a
+// neighbor list build before every force evaluation: forces
 // after each shear step and after each minimization to 1e-10 of the
 // largest force after the shear step, positions to 1e-10 (summation order differs between ranks; fire
 // is deterministic otherwise), same springs and breaks. On 2 ranks atoms
@@ -152,14 +154,14 @@ TEST(PairFiberFrictionParallel, SameAsSerialWithMigration)
 // write_restart after 3 of 6 cycles, read_restart in a new instance,
 // re-issue the non-restart settings, run 0, continue: same forces (1e-10 of the
 // largest), positions (1e-10) and springs as the uninterrupted sequence.
-// The history comes back only from the restart file (fix neigh/history per
+// The history comes back only from the restart file (fix FIBER_SPRINGS per
 // atom data): were it lost, every spring would re-form unloaded and the
 // forces would differ by O(gamma_S F_n).
-// LAMMPS numbers pair styles per process (Pair::instance_total) and the
-// history fix ID carries that number; a fresh lmp process reading the file
-// numbers its first pair style 0 as the writer did. In this test process
-// many pair styles were created before, so the reader's counter is set to
-// the writer's value to emulate the fresh process.
+// LAMMPS numbers pair styles per process (Pair::instance_total); a fresh lmp
+// process reading the file numbers its first pair style 0 as the writer
+// did. In this test process many pair styles were created before, so the
+// reader's counter is set to the writer's value to emulate the fresh
+// process (the history fix ID no longer depends on it: see below).
 namespace {
 void restart_case(bool frictionless_first)
 {
@@ -185,7 +187,7 @@ void restart_case(bool frictionless_first)
   R.cmd("read_restart " + file);
   non_restart_settings(R);
   // the per-atom history waits in the restart data until the pair style
-  // creates its fix neigh/history at the first init; change_box refuses to
+  // creates its fix FIBER_SPRINGS at the first init; change_box refuses to
   // run before that, hence a run 0 (done by the uninterrupted run as well)
   R.run0();
   for (int c = 3; c < 6; c++) cycle(R, c);
@@ -230,4 +232,60 @@ TEST(PairFiberFrictionParallel, RestartMidSequence)
 TEST(PairFiberFrictionParallel, RestartAfterEarlierPairStyle)
 {
   restart_case(true);
+}
+
+/* ---------------------------------------------------------------------- */
+// A contact sliding across a joint that sits on the boundary between the
+// two ranks' sub-domains (processors 2 1 1, boundary at x = 0): fixed fiber
+// A along x with a joint at x = 0, fiber B across it at x = -0.02, pulled
+// along +x by T = 0.9 gamma_S F_n through fix aveforce. The segments before
+// and after the joint are owned by atoms on different ranks (x = -2 and
+// x = 0). With a list build before every evaluation (as in the tests above)
+// the spring crosses with its anchors: B stops at T/k_t = 0.045 (to 1e-6 of
+// it, as in the serial joint tests). With LAMMPS's default build criterion
+// a spring whose contact moves to a pair computed by another rank between
+// two builds is made anew there (doc/pair_fiber_hertz_history.rst); that run
+// is printed, not asserted.
+namespace {
+double joint_at_boundary(bool build_every_step)
+{
+  Lammps L(MPI_COMM_WORLD);
+  const double D = 1.0, kn = 100.0, fn = 1.0, T = 0.45, h = D - std::pow(fn / kn, 2.0 / 3.0);
+  L.cmds({"units lj", "atom_style angle", "atom_modify map array", "boundary f f f",
+          "processors * 1 1",
+          "region box block -10 10 -10 10 -10 10 units box",
+          "create_box 1 box bond/types 1 angle/types 1 extra/bond/per/atom 2 "
+          "extra/angle/per/atom 1 extra/special/per/atom 6",
+          "mass 1 1.0", "bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
+          "special_bonds lj 1 1 1", "pair_style fiber/hertz/history segmax 2.5",
+          fmt::format("pair_coeff 1 1 {} {} 0.5", D, kn),
+          "compute P all pair fiber/hertz/history", "thermo_style custom step pe c_P[2] c_P[4]",
+          "min_style fire", "neighbor 0.3 bin",
+          build_every_step ? "neigh_modify every 1 delay 0 check no"
+                           : "neigh_modify every 1 delay 0 check yes"});
+  add_fiber(L, {{-4, 0, 0}, {-2, 0, 0}, {0, 0, 0}, {2, 0, 0}, {4, 0, 0}}, 1);
+  add_fiber(L, {{-0.02, -0.5, h}, {-0.02, 0.5, h}, {-0.02, 1.5, h}}, 2);
+  L.cmds({"group A molecule 1", "group B molecule 2", "fix fixA A setforce 0.0 0.0 0.0",
+          fmt::format("fix load B aveforce {:.17g} 0.0 {:.17g}", T / 3.0, -fn / 3.0)});
+  const auto x0 = L.gather3("x");
+  L.cmd("minimize 0.0 1.0e-10 20000 40000");
+  const auto x1 = L.gather3("x");
+  double u = 0.0;
+  for (int i = 5; i < 8; i++) u += (x1[3 * i] - x0[3 * i]) / 3.0;
+  return u;
+}
+}    // namespace
+
+TEST(PairFiberFrictionParallel, StickAcrossJointAtRankBoundary)
+{
+  const double kt = 100.0 * std::sqrt(0.01), T = 0.45;
+  const double u = joint_at_boundary(true), u_default = joint_at_boundary(false);
+  int me, np;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &np);
+  if (me == 0)
+    std::printf("[ joint ] %d rank(s): u = %.10g with a build per evaluation, %.10g with "
+                "check yes; T/k_t = %.10g\n",
+                np, u, u_default, T / kt);
+  EXPECT_NEAR(u, T / kt, 1e-6 * T / kt);
 }

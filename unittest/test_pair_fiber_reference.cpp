@@ -15,6 +15,14 @@
    deterministic displacement of every atom (atom-style variables, the same
    on any number of ranks), so the springs carry load.
 
+   The fiber/hertz references were recorded with LAMMPS 29 Sep 2021 by the
+   first contact core. The fiber/hertz/history ones were re-recorded with
+   LAMMPS 4 Feb 2025 when springs became per contact and began to survive
+   joints: of the 467 contacts of the four scenes, 10 changed, each only in
+   F_t, each from 0 (the old core reset its spring when the displacement
+   moved the contact across a joint) to a sticking load; every other column
+   and contact was the same to 1e-12.
+
    Regenerate (only when the physics is meant to change, and say so):
      FIBERFRIC_WRITE_REFERENCE=unittest/reference build/unittest/test_pair_fiber_reference
 ------------------------------------------------------------------------- */

@@ -41,19 +41,25 @@ inline void reverse_comm(LAMMPS_NS::Comm *comm, LAMMPS_NS::Pair *pair)
 #endif
 }
 
-// a newton-on neighbor list for a pair style, with history if asked
-inline void request_newton_list(LAMMPS_NS::Neighbor *neighbor, LAMMPS_NS::Pair *pair, int instance,
-                                bool history)
+// per-atom data of variable size from ghosts to their owners
+inline void reverse_comm_variable(LAMMPS_NS::Comm *comm, LAMMPS_NS::Fix *fix)
+{
+#if FIBERFRIC_COMM_BY_CLASS
+  comm->reverse_comm_variable(fix);
+#else
+  comm->reverse_comm_fix_variable(fix);
+#endif
+}
+
+// a newton-on neighbor list for a pair style
+inline void request_newton_list(LAMMPS_NS::Neighbor *neighbor, LAMMPS_NS::Pair *pair, int instance)
 {
 #if FIBERFRIC_ADD_REQUEST
   (void) instance;
-  neighbor->add_request(pair,
-                        LAMMPS_NS::NeighConst::REQ_NEWTON_ON |
-                            (history ? LAMMPS_NS::NeighConst::REQ_HISTORY : 0));
+  neighbor->add_request(pair, LAMMPS_NS::NeighConst::REQ_NEWTON_ON);
 #else
   const int irequest = neighbor->request(pair, instance);
   neighbor->requests[irequest]->newton = 1;
-  neighbor->requests[irequest]->history = history ? 1 : 0;
 #endif
 }
 

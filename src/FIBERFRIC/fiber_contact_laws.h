@@ -15,6 +15,7 @@
 #include "fiber_geometry.h"
 
 #include <cmath>
+#include <cstdint>
 
 namespace FiberContact {
 
@@ -89,16 +90,49 @@ inline Contact joint_contact(int joint, int q0, int q1, const FiberGeometry::Seg
   return {{joint, joint, q0, q1}, {1.0, 0.0, -(1.0 - c.t), -c.t}, c, delta};
 }
 
-/* The history of one contact's spring, as a history slot holds it. */
+/* The history of a contact: a spring of static friction between two fibers,
+   anchored at parameter s0 of segment (a0,a1) and t0 of segment (b0,b1),
+   and the pair of segments (h0,h1), (h2,h3) whose contact held it last.
+   Segments are named by their nodes' atom IDs (owner, the smaller ID, first),
+   so the anchors stay on the same material points whichever pair of
+   segments holds the contact as it slides across joints. */
 struct Spring {
-  double stick;     // 1 while the spring holds, 0 for none
-  double s0, t0;    // anchors: parameters on the first and on the second segment
+  std::int64_t a0, a1, b0, b1;
+  double s0, t0;
+  std::int64_t h0, h1, h2, h3;
 
-  // seen from the other segment of the pair: same spring, anchors swapped
-  Spring swapped() const { return {stick, t0, s0}; }
+  // the same spring seen from the other fiber
+  Spring swapped() const { return {b0, b1, a0, a1, t0, s0, h2, h3, h0, h1}; }
+  // the spring belongs to the contact of segments (p0,p1) and (q0,q1) if
+  // each anchor segment is that fiber's contact segment or its neighbour at
+  // a joint: in this orientation (1), swapped (-1) or not (0)
+  int holds(std::int64_t p0, std::int64_t p1, std::int64_t q0, std::int64_t q1) const
+  {
+    if (at(a0, a1, p0, p1) && at(b0, b1, q0, q1)) return 1;
+    if (at(b0, b1, p0, p1) && at(a0, a1, q0, q1)) return -1;
+    return 0;
+  }
+  // ... and that contact held it last
+  int held_by(std::int64_t p0, std::int64_t p1, std::int64_t q0, std::int64_t q1) const
+  {
+    if (h0 == p0 && h1 == p1 && h2 == q0 && h3 == q1) return 1;
+    if (h2 == p0 && h3 == p1 && h0 == q0 && h1 == q1) return -1;
+    return 0;
+  }
+  // one spring: the same two material points
+  bool operator==(const Spring &o) const
+  {
+    return a0 == o.a0 && a1 == o.a1 && b0 == o.b0 && b1 == o.b1 && s0 == o.s0 && t0 == o.t0;
+  }
+
+ private:
+  static bool at(std::int64_t n0, std::int64_t n1, std::int64_t p, std::int64_t q)
+  {
+    return n0 == p || n0 == q || n1 == p || n1 == q;
+  }
 };
+static_assert(sizeof(Spring) == 10 * sizeof(double), "a spring packs into 10 doubles");
 constexpr int SPRING_SIZE = sizeof(Spring) / sizeof(double);
-static_assert(sizeof(Spring) == 3 * sizeof(double), "a spring is 3 doubles of history");
 
 }    // namespace FiberContact
 

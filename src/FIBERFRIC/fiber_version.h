@@ -19,11 +19,9 @@
 #endif
 
 // releases that changed the API used here: the comm and neighbor request
-// refactor (24 Mar 2022), fixes and computes by ID (in 15 Sep 2022) and
-// the granular history transfer with atom types (28 Mar 2023)
+// refactor (24 Mar 2022) and fixes and computes by ID (in 15 Sep 2022)
 #define FIBERFRIC_COMM_BY_CLASS (FIBERFRIC_LAMMPS_VERSION >= 20220324)
 #define FIBERFRIC_ADD_REQUEST (FIBERFRIC_LAMMPS_VERSION >= 20220324)
-#define FIBERFRIC_TYPED_HISTORY_TRANSFER (FIBERFRIC_LAMMPS_VERSION >= 20230328)
 #define FIBERFRIC_FIX_BY_ID (FIBERFRIC_LAMMPS_VERSION >= 20220915)
 
 #endif

@@ -21,7 +21,6 @@
 #include "fiber_compat.h"
 #include "fiber_contact_laws.h"
 #include "fiber_geometry.h"
-#include "fix_neigh_history.h"
 #include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
@@ -32,7 +31,6 @@
 
 using namespace LAMMPS_NS;
 using FiberContact::Contact;
-using FiberContact::Spring;
 using FiberGeometry::SegmentPair;
 
 // default segmax, relative to the longest equilibrium bond length
@@ -43,8 +41,7 @@ static constexpr double SEGMAX_MARGIN = 1.2;
 PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
     Pair(lmp), diam(nullptr), kn(nullptr), model(nullptr), segmax(0.0), segmax_user(0),
     partner_tag(nullptr), partner(nullptr), bound(nullptr), nmax_partner(0), ncontact(0),
-    use_history(0), fix_history(nullptr), keep_contacts(0), nrecord(0), records(nullptr),
-    maxrecord(0)
+    keep_contacts(0), nrecord(0), records(nullptr), maxrecord(0)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -99,23 +96,16 @@ void PairFiberHertz::compute(int eflag, int vflag)
     build_partners();
     check_segment_lengths();
     build_candidates();
+    candidates_built();
   }
 
   double **x = atom->x;
   const int *type = atom->type;
-  // contact history (friction) is per owner pair: one slot per pair of
-  // their segments; an owner pair holds history while a spring sticks
-  int **firsttouch = fix_history ? fix_history->firstflag : nullptr;
-  double **firsthistory = fix_history ? fix_history->firstvalue : nullptr;
-  if (firsttouch)
-    for (const Candidate &c : candidates) firsttouch[c.i][c.jj] = 0;
-
   ncontact = 0;
   nrecord = 0;
-  for (const Candidate &cand : candidates) {
+  for (Candidate &cand : candidates) {
     const int i = cand.i, ia = cand.ia, j = cand.j, jb = cand.jb;
     const FiberContact::Model &m = model[type[i]][type[j]];
-    Spring *spring = firsthistory ? springs(firsthistory[i], cand.jj) + cand.slot : nullptr;
     const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
     const double delta = m.diam - c.dist;
     const bool touch = delta > 0.0;
@@ -127,19 +117,12 @@ void PairFiberHertz::compute(int eflag, int vflag)
             FiberContact::joint_contact(jo[k].joint, jo[k].q0, jo[k].q1, jo[k].c, jo[k].delta), m,
             -1.0, eflag);
     }
-    if (!touch || !minimum(i, ia, j, jb, c)) {
-      if (spring) *spring = Spring{};
-      continue;
-    }
+    if (!touch || !minimum(i, ia, j, jb, c)) continue;
     const Contact contact = FiberContact::segment_contact(i, ia, j, jb, c, delta);
     ncontact++;
     const double fn = normal_force(contact, m, 1.0, eflag);
     double ft = 0.0;
-    int stick = 0;
-    if (spring) {
-      stick = tangential(*spring, contact, m, fn, ft);
-      if (stick) firsttouch[i][cand.jj] = 1;
-    }
+    const int stick = tangential(cand, contact, m, fn, ft);
     if (keep_contacts) record(contact, fn, ft, stick);
   }
   pvector[0] = ncontact;
@@ -152,7 +135,7 @@ void PairFiberHertz::compute(int eflag, int vflag)
    next build. LAMMPS rebuilds before any atom (box changes included) has
    moved by half the skin, so no point of a segment moves further and two
    segments approach by less than the skin: pairs apart by D + skin or more
-   now cannot touch until then. The history of the others is cleared.
+   now cannot touch until then.
 ------------------------------------------------------------------------- */
 
 void PairFiberHertz::build_candidates()
@@ -163,10 +146,7 @@ void PairFiberHertz::build_candidates()
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-  int **firsttouch = fix_history ? fix_history->firstflag : nullptr;
-  double **firsthistory = fix_history ? fix_history->firstvalue : nullptr;
   const double skin = neighbor->skin;
-  constexpr int NSLOT = SIZE_HISTORY / FiberContact::SPRING_SIZE;
 
   bound_segments();
   candidates.clear();
@@ -184,26 +164,15 @@ void PairFiberHertz::build_candidates()
       const double *bj = bound[j];
       const double sr = reach + bi[3] + bj[3];
       const double dx = bi[0] - bj[0], dy = bi[1] - bj[1], dz = bi[2] - bj[2];
-      int kept = 0;    // bit per history slot
-      if (bi[3] >= 0.0 && bj[3] >= 0.0 && dx * dx + dy * dy + dz * dz < sr * sr) {
-        for (int ki = 0; ki < 2; ki++) {
-          if (partner_tag[i][ki] <= tag[i]) continue;
-          const int ia = partner[i][ki];
-          for (int kj = 0; kj < 2; kj++) {
-            if (partner_tag[j][kj] <= tag[j]) continue;
-            const int jb = partner[j][kj];
-            if (!within(i, ia, j, jb, reach)) continue;
-            const int slot = slot_index(i, ki, j, kj);
-            candidates.push_back({i, ia, j, jb, jj, slot});
-            kept |= 1 << slot;
-          }
+      if (bi[3] < 0.0 || bj[3] < 0.0 || dx * dx + dy * dy + dz * dz >= sr * sr) continue;
+      for (int ki = 0; ki < 2; ki++) {
+        if (partner_tag[i][ki] <= tag[i]) continue;
+        const int ia = partner[i][ki];
+        for (int kj = 0; kj < 2; kj++) {
+          if (partner_tag[j][kj] <= tag[j]) continue;
+          const int jb = partner[j][kj];
+          if (within(i, ia, j, jb, reach)) candidates.push_back({i, ia, j, jb, -1});
         }
-      }
-      if (firsthistory && firsttouch[i][jj]) {
-        Spring *spring = springs(firsthistory[i], jj);
-        for (int slot = 0; slot < NSLOT; slot++)
-          if (!(kept & (1 << slot))) spring[slot] = Spring{};
-        if (!kept) firsttouch[i][jj] = 0;
       }
     }
   }
@@ -409,23 +378,6 @@ void PairFiberHertz::tally(const Contact &k, double e, const double F[3], const 
   if (vflag_atom)
     for (int n = 0; n < 4; n++)
       for (int d = 0; d < 6; d++) vatom[k.node[n]][d] += 0.5 * std::fabs(k.w[n]) * v[d];
-}
-
-/* ----------------------------------------------------------------------
-   history slot of the segment pair (k-th partner of i, l-th partner of j):
-   an atom's owned segments are ranked by partner tag, so that the slot does
-   not depend on the order of the special list
-------------------------------------------------------------------------- */
-
-int PairFiberHertz::slot_index(int i, int k, int j, int l) const
-{
-  return 2 * owned_rank(i, k) + owned_rank(j, l);
-}
-
-int PairFiberHertz::owned_rank(int i, int k) const
-{
-  const tagint other = partner_tag[i][1 - k];
-  return (other > atom->tag[i] && other < partner_tag[i][k]) ? 1 : 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -647,7 +599,7 @@ void PairFiberHertz::init_style()
 
   check_box();
 
-  FiberLammps::request_newton_list(neighbor, this, instance_me, use_history);
+  FiberLammps::request_newton_list(neighbor, this, instance_me);
 }
 
 /* ---------------------------------------------------------------------- */

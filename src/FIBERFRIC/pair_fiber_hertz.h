@@ -66,13 +66,14 @@ class PairFiberHertz : public Pair {
   bool within(int, int, int, int, double) const;
 
   // segment pairs that can touch before the next neighbor list build: the
-  // owner atoms' local indices, their segments' far nodes, the neighbor
-  // index of j in i's list and the history slot of the segment pair
+  // owner atoms' local indices, their segments' far nodes and the spring
+  // the pair's contact used last (friction; -1 for none)
   struct Candidate {
-    int i, ia, j, jb, jj, slot;
+    int i, ia, j, jb, spring;
   };
   std::vector<Candidate> candidates;
   void build_candidates();
+  virtual void candidates_built() {}
   bool minimum(int, int, int, int, const FiberGeometry::SegmentPair &) const;
   bool polyline_minimum(int, int, double, const double *, const double *) const;
   int beyond(int, int) const;
@@ -88,22 +89,11 @@ class PairFiberHertz : public Pair {
                      JointOverlap[4]) const;
   double normal_force(const FiberContact::Contact &, const FiberContact::Model &, double, int);
   void tally(const FiberContact::Contact &, double, const double[3], const double[3]);
-  int slot_index(int, int, int, int) const;
-  int owned_rank(int, int) const;
 
-  // contact history, used by the friction style: per owner pair, one spring
-  // for each of the up to 2 x 2 pairs of their segments
-  static constexpr int SIZE_HISTORY = 4 * FiberContact::SPRING_SIZE;
-  int use_history;    // 1 if the style keeps contact history
-  class FixNeighHistory *fix_history;
-  static FiberContact::Spring *springs(double *history, int jj)
-  {
-    return reinterpret_cast<FiberContact::Spring *>(history + SIZE_HISTORY * jj);
-  }
-  // tangential force of a touching segment pair with a spring slot, its
-  // magnitude in ft; returns 1 if the spring holds
-  virtual int tangential(FiberContact::Spring &, const FiberContact::Contact &,
-                         const FiberContact::Model &, double, double &ft)
+  // tangential force of the contact of a candidate pair (friction styles),
+  // its magnitude in ft; returns 1 if a spring holds
+  virtual int tangential(Candidate &, const FiberContact::Contact &, const FiberContact::Model &,
+                         double, double &ft)
   {
     ft = 0.0;
     return 0;

@@ -4,16 +4,18 @@
 ------------------------------------------------------------------------- */
 
 // fiber/hertz with static (Coulomb) friction: each contact holds a spring
-// between anchors fixed on the two segments, kept in fix neigh/history.
+// between anchors fixed on the two fibers, kept per contact by the internal
+// fix FIBER_SPRINGS.
 
 #include "pair_fiber_hertz_history.h"
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fiber_compat.h"
 #include "fiber_contact_laws.h"
-#include "fix_neigh_history.h"
+#include "fix_fiber_springs.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -28,7 +30,7 @@ using FiberContact::Spring;
 
 // one fixed ID, as pair granular has, so that read_restart finds the springs
 // whatever pair styles the writing run made before
-static constexpr char HISTORY_ID[] = "NEIGH_HISTORY_FIBER";
+static constexpr char HISTORY_ID[] = "FIBER_SPRINGS";
 
 // default k_t: secant normal stiffness F_n/delta of the Hertz law at 1% overlap
 static constexpr double KT_OVERLAP = 0.01;
@@ -36,21 +38,16 @@ static constexpr double KT_OVERLAP = 0.01;
 /* ---------------------------------------------------------------------- */
 
 PairFiberHertzHistory::PairFiberHertzHistory(LAMMPS *lmp) :
-    PairFiberHertz(lmp), mu(nullptr), kt_set(nullptr), kt(nullptr), fix_dummy(nullptr), nstick(0),
+    PairFiberHertz(lmp), mu(nullptr), kt_set(nullptr), kt(nullptr), springs(nullptr), nstick(0),
     nbreak(0), nbreak_total(0.0), espring(0.0)
 {
-  use_history = 1;
-  nondefault_history_transfer = 1;
-  // a contact's partners are kept at every neighbor rebuild, touching or not
-  beyond_contact = 1;
-
   delete[] pvector;
   nextra = 5;
   pvector = new double[nextra];
   for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
 
-  // placeholder for fix neigh/history so that fixes keep the input's order
-  fix_dummy = modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY");
+  // placeholder for the history fix so that fixes keep the input's order
+  modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -58,7 +55,7 @@ PairFiberHertzHistory::PairFiberHertzHistory(LAMMPS *lmp) :
 PairFiberHertzHistory::~PairFiberHertzHistory()
 {
   if (copymode) return;
-  modify->delete_fix(fix_history ? HISTORY_ID : std::string(HISTORY_ID) + "_DUMMY");
+  modify->delete_fix(springs ? HISTORY_ID : std::string(HISTORY_ID) + "_DUMMY");
   if (allocated) {
     memory->destroy(mu);
     memory->destroy(kt_set);
@@ -72,6 +69,7 @@ void PairFiberHertzHistory::compute(int eflag, int vflag)
 {
   nstick = nbreak = 0;
   espring = 0.0;
+  if (springs) springs->begin_evaluation();
   PairFiberHertz::compute(eflag, vflag);
   nbreak_total += nbreak;
   pvector[1] = nstick;
@@ -80,42 +78,68 @@ void PairFiberHertzHistory::compute(int eflag, int vflag)
   pvector[4] = espring;
 }
 
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertzHistory::candidates_built()
+{
+  if (springs) springs->load();
+}
+
 /* ----------------------------------------------------------------------
-   the spring of a touching segment pair: made at the contact points, then
-   pulled by the separation of its anchors until Coulomb breaks it
+   the spring of a contact: the one its fibers held there in the last force
+   evaluation (anchored on these segments or their neighbours across a
+   joint), else a new one at the contact points; pulled by the separation of
+   its anchors until Coulomb breaks it
 ------------------------------------------------------------------------- */
 
-int PairFiberHertzHistory::tangential(Spring &spring, const Contact &k,
+int PairFiberHertzHistory::tangential(Candidate &cand, const Contact &k,
                                       const FiberContact::Model &m, double fn, double &ftmag)
 {
   ftmag = 0.0;
-  if (!m.frictional()) return 0;
-  if (spring.stick == 0.0) {
+  if (!springs || !m.frictional()) return 0;
+  const tagint *tag = atom->tag;
+  const tagint seg[4] = {tag[k.node[0]], tag[k.node[1]], tag[k.node[2]], tag[k.node[3]]};
+  int orient = 0;
+  const int e = spring_of(cand, seg, k, orient);
+  nstick++;
+  if (e < 0) {
     // new spring at the contact points: no tangential force yet
-    spring = {1.0, k.c.s, k.c.t};
-    nstick++;
+    cand.spring = springs->add(
+        {seg[0], seg[1], seg[2], seg[3], k.c.s, k.c.t, seg[0], seg[1], seg[2], seg[3]});
     return 1;
   }
+  cand.spring = e;
+  FixFiberSprings::Entry &entry = springs->table[e];
+  Spring s = orient > 0 ? entry.spring : entry.spring.swapped();
+  const int a0 = anchor_node(s.a0, k.node[0], k.node[1]),
+            a1 = anchor_node(s.a1, k.node[0], k.node[1]);
+  const int b0 = anchor_node(s.b0, k.node[2], k.node[3]),
+            b1 = anchor_node(s.b1, k.node[2], k.node[3]);
 
-  // the anchors are material points of the two segments
-  const Contact anchors = FiberContact::segment_contact(k.node[0], k.node[1], k.node[2], k.node[3],
-                                                        {spring.s0, spring.t0, 0.0, {}}, k.delta);
+  // the anchors are material points of the two fibers
   double **x = atom->x;
-  const double *a0 = x[k.node[0]], *a1 = x[k.node[1]], *b0 = x[k.node[2]], *b1 = x[k.node[3]];
   double sep[3];
   for (int d = 0; d < 3; d++)
-    sep[d] = (a0[d] + spring.s0 * (a1[d] - a0[d])) - (b0[d] + spring.t0 * (b1[d] - b0[d]));
+    sep[d] = (x[a0][d] + s.s0 * (x[a1][d] - x[a0][d])) - (x[b0][d] + s.t0 * (x[b1][d] - x[b0][d]));
   double ft[3];
   if (!m.spring.force(sep, k.c.n, fn, ft)) {
-    spring = Spring{};
+    entry.used = -1;
+    nstick--;
     nbreak++;
     return 0;
   }
+  entry.used = springs->evaluation;
+  s.h0 = seg[0];
+  s.h1 = seg[1];
+  s.h2 = seg[2];
+  s.h3 = seg[3];
+  entry.spring = orient > 0 ? s : s.swapped();
 
+  const Contact anchors =
+      FiberContact::segment_contact(a0, a1, b0, b1, {s.s0, s.t0, 0.0, {}}, k.delta);
   double **f = atom->f;
   for (int n = 0; n < 4; n++)
     for (int d = 0; d < 3; d++) f[anchors.node[n]][d] += anchors.w[n] * ft[d];
-  nstick++;
   espring += m.spring.energy(ft);
   ftmag = sqrt(FiberGeometry::dot(ft, ft));
   if (evflag) tally(anchors, 0.0, ft, sep);
@@ -123,19 +147,72 @@ int PairFiberHertzHistory::tangential(Spring &spring, const Contact &k,
 }
 
 /* ----------------------------------------------------------------------
-   history of pair (i,j) seen from j: segment slots and anchors swapped
+   the spring of the contact k of segments seg, usable in this evaluation,
+   and its orientation: the one this contact held last, else one anchored
+   at these segments or their neighbours across a joint whose last holder
+   is no contact any more (the contact slid onto these segments); -1 for
+   none
 ------------------------------------------------------------------------- */
 
-#if FIBERFRIC_TYPED_HISTORY_TRANSFER
-void PairFiberHertzHistory::transfer_history(double *source, double *target, int, int)
-#else
-void PairFiberHertzHistory::transfer_history(double *source, double *target)
-#endif
+int PairFiberHertzHistory::spring_of(Candidate &cand, const tagint seg[4], const Contact &k,
+                                     int &orient)
 {
-  const Spring *from = springs(source, 0);
-  Spring *to = springs(target, 0);
-  for (int ri = 0; ri < 2; ri++)
-    for (int rj = 0; rj < 2; rj++) to[2 * rj + ri] = from[2 * ri + rj].swapped();
+  const int cached = cand.spring;
+  if (cached >= 0 && springs->usable(cached) &&
+      (orient = springs->table[cached].spring.held_by(seg[0], seg[1], seg[2], seg[3])))
+    return cached;
+  const std::vector<int> *near[2] = {springs->near(seg[0]), springs->near(seg[1])};
+  for (const std::vector<int> *list : near)
+    if (list)
+      for (const int e : *list)
+        if (springs->usable(e) &&
+            (orient = springs->table[e].spring.held_by(seg[0], seg[1], seg[2], seg[3])))
+          return e;
+  for (const std::vector<int> *list : near)
+    if (list)
+      for (const int e : *list) {
+        if (!springs->usable(e)) continue;
+        const Spring &s = springs->table[e].spring;
+        orient = s.holds(seg[0], seg[1], seg[2], seg[3]);
+        if (orient && !holder_touches(orient > 0 ? s : s.swapped(), k)) return e;
+      }
+  orient = 0;
+  return -1;
+}
+
+/* ----------------------------------------------------------------------
+   the segment pair that held spring s (oriented as contact k) is still a
+   contact: overlapping, at a local minimum of the polylines' distance
+------------------------------------------------------------------------- */
+
+bool PairFiberHertzHistory::holder_touches(const Spring &s, const Contact &k) const
+{
+  const int h0 = domain->closest_image(k.node[0], atom->map(s.h0));
+  const int h1 = domain->closest_image(k.node[0], atom->map(s.h1));
+  const int h2 = domain->closest_image(k.node[2], atom->map(s.h2));
+  const int h3 = domain->closest_image(k.node[2], atom->map(s.h3));
+  if (h0 < 0 || h1 < 0 || h2 < 0 || h3 < 0) return false;
+  double **x = atom->x;
+  const FiberGeometry::SegmentPair c = FiberGeometry::segment_closest(x[h0], x[h1], x[h2], x[h3]);
+  return c.dist < model[atom->type[h0]][atom->type[h2]].diam && minimum(h0, h1, h2, h3, c);
+}
+
+/* ----------------------------------------------------------------------
+   local index of anchor node t of a spring at the contact segment (n0,n1):
+   one of its nodes or a bond partner of one
+------------------------------------------------------------------------- */
+
+int PairFiberHertzHistory::anchor_node(tagint t, int n0, int n1) const
+{
+  const tagint *tag = atom->tag;
+  if (t == tag[n0]) return n0;
+  if (t == tag[n1]) return n1;
+  for (const int n : {n0, n1})
+    for (int k = 0; k < 2; k++)
+      if (partner_tag[n][k] == t) return partner_atom(n, k);
+  error->one(FLERR,
+             "Pair fiber/hertz/history: anchor node {} of a spring is not next to its contact", t);
+  return -1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -184,19 +261,22 @@ void PairFiberHertzHistory::init_style()
 {
   if (!force->newton_pair)
     error->all(FLERR,
-               "Pair style fiber/hertz/history needs newton_pair on: fix neigh/history keeps "
-               "the contact springs of newton-on pairs");
+               "Pair style fiber/hertz/history needs newton_pair on (newton off is supported by "
+               "fiber/hertz)");
   PairFiberHertz::init_style();
 
-  // on first init, fix neigh/history replaces the placeholder
+  // the history fix replaces the placeholder on the first init with friction:
+  // a frictionless scene keeps and communicates none
   const std::string id = HISTORY_ID;
-  if (!fix_history) {
-    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
-        id + "_DUMMY", id + " all NEIGH_HISTORY " + std::to_string(SIZE_HISTORY), 1));
-    fix_history->pair = this;
+  bool frictional = false;
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      if (setflag[i][j] && mu[i][j] > 0.0) frictional = true;
+  if (!springs && frictional) modify->replace_fix(id + "_DUMMY", id + " all FIBER_SPRINGS", 1);
+  if (springs || frictional) {
+    springs = dynamic_cast<FixFiberSprings *>(FiberLammps::fix_by_id(modify, id));
+    if (!springs) error->all(FLERR, "Pair fiber/hertz/history: could not find fix {}", id);
   }
-  fix_history = dynamic_cast<FixNeighHistory *>(FiberLammps::fix_by_id(modify, id));
-  if (!fix_history) error->all(FLERR, "Pair fiber/hertz/history: could not find fix {}", id);
 }
 
 /* ---------------------------------------------------------------------- */

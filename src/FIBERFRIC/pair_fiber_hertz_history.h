@@ -12,7 +12,6 @@ PairStyle(fiber/hertz/history,PairFiberHertzHistory);
 #ifndef LMP_PAIR_FIBER_HERTZ_HISTORY_H
 #define LMP_PAIR_FIBER_HERTZ_HISTORY_H
 
-#include "fiber_version.h"
 #include "pair_fiber_hertz.h"
 
 namespace LAMMPS_NS {
@@ -30,25 +29,24 @@ class PairFiberHertzHistory : public PairFiberHertz {
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
   void *extract(const char *, int &) override;
-#if FIBERFRIC_TYPED_HISTORY_TRANSFER
-  void transfer_history(double *, double *, int, int) override;
-#else
-  void transfer_history(double *, double *) override;
-#endif
 
  protected:
-  double **mu;        // static friction coefficient gamma_S
-  double **kt_set;    // tangential stiffness as given; 0 = default from k_n
-  double **kt;        // tangential stiffness in use
-  class Fix *fix_dummy;
+  double **mu;                       // static friction coefficient gamma_S
+  double **kt_set;                   // tangential stiffness as given; 0 = default from k_n
+  double **kt;                       // tangential stiffness in use
+  class FixFiberSprings *springs;    // the contact history; none without friction
 
   int nstick, nbreak;     // this force evaluation, this rank
   double nbreak_total;    // since the pair style was defined
   double espring;         // energy stored in the springs
 
   void allocate() override;
-  int tangential(FiberContact::Spring &, const FiberContact::Contact &, const FiberContact::Model &,
-                 double, double &) override;
+  void candidates_built() override;
+  int tangential(Candidate &, const FiberContact::Contact &, const FiberContact::Model &, double,
+                 double &) override;
+  int anchor_node(tagint, int, int) const;
+  int spring_of(Candidate &, const tagint[4], const FiberContact::Contact &, int &);
+  bool holder_touches(const FiberContact::Spring &, const FiberContact::Contact &) const;
 };
 
 }    // namespace LAMMPS_NS

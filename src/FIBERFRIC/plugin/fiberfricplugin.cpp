@@ -13,6 +13,7 @@
 #include "compute_fiber_contacts.h"
 #include "compute_fiber_stats.h"
 #include "fix_fiber_affine.h"
+#include "fix_fiber_springs.h"
 #include "pair_fiber_hertz.h"
 #include "pair_fiber_hertz_history.h"
 
@@ -61,6 +62,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (void *) &create<PairFiberHertzHistory, Pair>, lmp, handle, reg);
   add("fix", "fiber/affine", "FIBERFRIC rigid affine moves of fibers",
       (void *) &create_with_args<FixFiberAffine, Fix>, lmp, handle, reg, true);
+  add("fix", "FIBER_SPRINGS", "FIBERFRIC contact history (internal, made by fiber/hertz/history)",
+      (void *) &create_with_args<FixFiberSprings, Fix>, lmp, handle, reg, true);
   add("compute", "fiber/stats", "FIBERFRIC fiber assembly observables",
       (void *) &create_with_args<ComputeFiberStats, Compute>, lmp, handle, reg, true);
   add("compute", "fiber/contacts", "FIBERFRIC per-contact output",

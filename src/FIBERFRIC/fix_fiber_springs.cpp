@@ -1,0 +1,295 @@
+/* ----------------------------------------------------------------------
+   FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
+   This software is distributed under the GNU General Public License.
+------------------------------------------------------------------------- */
+
+// The contact history of pair fiber/hertz/history: one record per sticking
+// spring, not per neighbor pair. Between two neighbor list builds each rank
+// keeps the springs its contacts may use in a table; at a build the springs
+// alive in the last force evaluation go to the owner of their home atom (the
+// smaller owner ID of the two anchor segments), travel with it through
+// exchanges and restart files, and are copied to its ghosts so that the rank
+// computing a contact finds the spring whichever segments hold it.
+
+#include "fix_fiber_springs.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fiber_compat.h"
+#include "memory.h"
+
+#include <algorithm>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using FiberContact::Spring;
+using FiberContact::SPRING_SIZE;
+
+/* ---------------------------------------------------------------------- */
+
+FixFiberSprings::FixFiberSprings(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), evaluation(0)
+{
+  if (narg != 3) error->all(FLERR, "Illegal fix FIBER_SPRINGS command: it takes no arguments");
+  restart_peratom = 1;
+  create_attribute = 1;
+  maxexchange_dynamic = 1;
+  maxexchange = 1;
+  FixFiberSprings::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixFiberSprings::~FixFiberSprings()
+{
+  if (copymode) return;
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixFiberSprings::setmask()
+{
+  return PRE_EXCHANGE | MIN_PRE_EXCHANGE | POST_RUN;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixFiberSprings::pre_exchange()
+{
+  store();
+}
+
+void FixFiberSprings::min_pre_exchange()
+{
+  store();
+}
+
+// between runs the springs live with the atoms (restart files, atom changes)
+void FixFiberSprings::post_run()
+{
+  store();
+}
+
+/* ----------------------------------------------------------------------
+   before atoms migrate: every spring alive in the last force evaluation to
+   its home atom, ghosts' to their owners; the table stays valid until the
+   next build (a run with "pre no" goes on with it)
+------------------------------------------------------------------------- */
+
+void FixFiberSprings::store()
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) home[i].clear();
+  for (const Entry &e : table) {
+    if (e.used != evaluation) continue;
+    const int i = atom->map(e.spring.a0);
+    if (i < 0)
+      error->one(FLERR, "Fix FIBER_SPRINGS: home atom {} of a spring is not on this rank",
+                 (tagint) e.spring.a0);
+    if (std::find(home[i].begin(), home[i].end(), e.spring) == home[i].end())
+      home[i].push_back(e.spring);
+  }
+  FiberLammps::reverse_comm_variable(comm, this);
+
+  size_t most = 0;
+  for (int i = 0; i < nlocal; i++) most = std::max(most, home[i].size());
+  maxexchange = std::max(maxexchange, 1 + SPRING_SIZE * static_cast<int>(most));
+}
+
+/* ----------------------------------------------------------------------
+   after a neighbor list build: the springs of owned atoms and copies of
+   the ghosts' (one image each), all usable in the coming evaluation
+------------------------------------------------------------------------- */
+
+void FixFiberSprings::load()
+{
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  int most = 0;
+  for (int i = 0; i < nlocal; i++) most = std::max(most, static_cast<int>(home[i].size()));
+  int mostall;
+  MPI_Allreduce(&most, &mostall, 1, MPI_INT, MPI_MAX, world);
+  for (int i = nlocal; i < nall; i++) home[i].clear();
+  if (mostall > 0) {
+    // forward_comm_array sizes its buffers for any width
+    const int width = 1 + SPRING_SIZE * mostall;
+    std::vector<double> flat(static_cast<size_t>(nall) * width);
+    std::vector<double *> rows(nall);
+    for (int i = 0; i < nall; i++) rows[i] = &flat[static_cast<size_t>(i) * width];
+    for (int i = 0; i < nlocal; i++) pack(home[i], rows[i]);
+    comm->forward_comm_array(width, rows.data());
+    for (int i = nlocal; i < nall; i++) unpack(rows[i], home[i], false);
+  }
+
+  table.clear();
+  by_node.clear();
+  const tagint *tag = atom->tag;
+  for (int i = 0; i < nall; i++) {
+    if (home[i].empty() || (i >= nlocal && atom->map(tag[i]) != i)) continue;
+    for (const Spring &s : home[i]) {
+      table.push_back({s, evaluation - 1});
+      index(static_cast<int>(table.size()) - 1);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixFiberSprings::index(int e)
+{
+  const Spring &s = table[e].spring;
+  for (const tagint node : {(tagint) s.a0, (tagint) s.a1, (tagint) s.b0, (tagint) s.b1})
+    by_node[node].push_back(e);
+}
+
+/* ----------------------------------------------------------------------
+   a new spring, used in this evaluation; its home is the smaller owner
+------------------------------------------------------------------------- */
+
+int FixFiberSprings::add(const Spring &s)
+{
+  table.push_back({s.a0 < s.b0 ? s : s.swapped(), evaluation});
+  const int e = static_cast<int>(table.size()) - 1;
+  index(e);
+  return e;
+}
+
+/* ---------------------------------------------------------------------- */
+
+bigint FixFiberSprings::alive() const
+{
+  return std::count_if(table.begin(), table.end(), [this](const Entry &e) {
+    return e.used == evaluation;
+  });
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixFiberSprings::pack(const std::vector<Spring> &list, double *buf) const
+{
+  buf[0] = static_cast<double>(list.size());
+  if (!list.empty()) memcpy(&buf[1], list.data(), list.size() * sizeof(Spring));
+  return 1 + SPRING_SIZE * static_cast<int>(list.size());
+}
+
+// merge: add the springs not in the list yet (copies from several ranks)
+int FixFiberSprings::unpack(const double *buf, std::vector<Spring> &list, bool merge) const
+{
+  const int n = static_cast<int>(buf[0]);
+  if (!merge) list.clear();
+  for (int k = 0; k < n; k++) {
+    Spring s;
+    memcpy(&s, &buf[1 + SPRING_SIZE * k], sizeof(Spring));
+    if (!merge || std::find(list.begin(), list.end(), s) == list.end()) list.push_back(s);
+  }
+  return 1 + SPRING_SIZE * n;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixFiberSprings::grow_arrays(int nmax)
+{
+  home.resize(nmax);
+}
+
+void FixFiberSprings::copy_arrays(int i, int j, int /*delflag*/)
+{
+  home[j] = home[i];
+}
+
+void FixFiberSprings::set_arrays(int i)
+{
+  home[i].clear();
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixFiberSprings::pack_exchange(int i, double *buf)
+{
+  return pack(home[i], buf);
+}
+
+int FixFiberSprings::unpack_exchange(int nlocal, double *buf)
+{
+  const int m = unpack(buf, home[nlocal], false);
+  maxexchange = std::max(maxexchange, m);
+  return m;
+}
+
+/* ----------------------------------------------------------------------
+   restart: the first value is the number of values of this fix
+------------------------------------------------------------------------- */
+
+int FixFiberSprings::pack_restart(int i, double *buf)
+{
+  const int m = pack(home[i], &buf[1]);
+  buf[0] = 1 + m;
+  return 1 + m;
+}
+
+void FixFiberSprings::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  maxexchange = std::max(maxexchange, unpack(&extra[nlocal][m + 1], home[nlocal], false));
+}
+
+int FixFiberSprings::size_restart(int nlocal)
+{
+  return 2 + SPRING_SIZE * static_cast<int>(home[nlocal].size());
+}
+
+int FixFiberSprings::maxsize_restart()
+{
+  int most = 0;
+  for (int i = 0; i < atom->nlocal; i++) most = std::max(most, size_restart(i));
+  int mostall;
+  MPI_Allreduce(&most, &mostall, 1, MPI_INT, MPI_MAX, world);
+  return mostall;
+}
+
+/* ----------------------------------------------------------------------
+   ghosts' springs to their owners, as many as each ghost holds
+------------------------------------------------------------------------- */
+
+int FixFiberSprings::pack_reverse_comm_size(int n, int first)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) m += 1 + SPRING_SIZE * static_cast<int>(home[i].size());
+  return m;
+}
+
+int FixFiberSprings::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    m += pack(home[i], &buf[m]);
+    home[i].clear();
+  }
+  return m;
+}
+
+void FixFiberSprings::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) m += unpack(&buf[m], home[list[k]], true);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixFiberSprings::memory_usage()
+{
+  double bytes = (double) table.capacity() * sizeof(Entry);
+  bytes += (double) home.capacity() * sizeof(std::vector<Spring>);
+  for (const auto &list : home) bytes += (double) list.capacity() * sizeof(Spring);
+  bytes += (double) by_node.size() * (sizeof(tagint) + sizeof(std::vector<int>) + 4 * sizeof(int));
+  return bytes;
+}
