@@ -95,16 +95,10 @@ Motion moved(const std::string &scene, const std::string &pair_style, const std:
 // Forces per step equal to 1e-10 of the largest force: the runs differ only
 // in the order of the sums (neighbor lists built at other times); a missed
 // or spurious contact changes a force by about k_n delta^3/2, far above.
-// With friction on several ranks the springs are not compared: a spring
-// whose contact slides onto a segment pair computed by another rank between
-// two builds is made anew there (doc/pair_fiber_hertz_history.rst), so the
-// runs that build less often lose some loads; that deviation is printed.
-// Friction with one rank, and the contacts (normal forces, gamma_S = 0) on
-// any number, must agree.
+// With friction, the springs whose contacts slide onto segment pairs that
+// another rank computes between two builds must be handed on as serially.
 TEST(PairFiberCandidates, NoContactMissedBetweenRebuilds)
 {
-  int np;
-  MPI_Comm_size(MPI_COMM_WORLD, &np);
   const std::vector<std::array<std::string, 2>> styles = {
       {"fiber/hertz segmax 2.0", "0.6 100.0"},
       {"fiber/hertz/history segmax 2.0", "0.6 100.0 0.0"},
@@ -112,7 +106,6 @@ TEST(PairFiberCandidates, NoContactMissedBetweenRebuilds)
   for (const std::string scene : {"bent", "tilted"})
     for (const auto &st : styles) {
       const std::string what = scene + " " + st[0] + " " + st[1];
-      const bool springs_across_ranks = np > 1 && st[1] == "0.6 100.0 0.5";
       const Motion kept = moved(scene, st[0], st[1], "every 1 delay 0 check yes");
       const Motion every = moved(scene, st[0], st[1], "every 1 delay 0 check no");
       const Motion seventh = moved(scene, st[0], st[1], "every 7 delay 0 check no");
@@ -128,7 +121,7 @@ TEST(PairFiberCandidates, NoContactMissedBetweenRebuilds)
         worst = std::max(worst, max_abs_diff(kept.f[s], every.f[s]));
         worst = std::max(worst, max_abs_diff(seventh.f[s], every.f[s]));
       }
-      if (!springs_across_ranks) EXPECT_LE(worst, 1e-10 * fscale) << what;
+      EXPECT_LE(worst, 1e-10 * fscale) << what;
       // not vacuous: the contact network changed during the motion
       EXPECT_NE(kept.ncontact_first, kept.ncontact_last) << what;
       EXPECT_EQ(kept.ncontact_last, every.ncontact_last) << what;

@@ -31,7 +31,7 @@ double cP(Lammps &L, int k)
 /* settings a restart file does not keep */
 void non_restart_settings(Lammps &L)
 {
-  L.cmds({"neighbor 0.3 bin", "neigh_modify every 1 delay 0 check no", "comm_modify cutoff 4.0",
+  L.cmds({"neighbor 0.3 bin", "neigh_modify every 1 delay 0 check yes", "comm_modify cutoff 4.0",
           "compute P all pair fiber/hertz/history",
           "thermo_style custom step pe evdwl press pxx pyy pzz pxy pxz pyz c_P[1] c_P[2]",
           "thermo_modify norm no", "min_style fire"});
@@ -94,8 +94,7 @@ std::vector<LAMMPS_NS::tagint> owned(Lammps &L)
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
-// 1 vs N ranks along the same shear/translate/minimize sequence, with a
-// neighbor list build before every force evaluation: forces
+// 1 vs N ranks along the same shear/translate/minimize sequence: forces
 // after each shear step and after each minimization to 1e-10 of the
 // largest force after the shear step, positions to 1e-10 (summation order differs between ranks; fire
 // is deterministic otherwise), same springs and breaks. On 2 ranks atoms
@@ -240,12 +239,11 @@ TEST(PairFiberFrictionParallel, RestartAfterEarlierPairStyle)
 // A along x with a joint at x = 0, fiber B across it at x = -0.02, pulled
 // along +x by T = 0.9 gamma_S F_n through fix aveforce. The segments before
 // and after the joint are owned by atoms on different ranks (x = -2 and
-// x = 0). With a list build before every evaluation (as in the tests above)
-// the spring crosses with its anchors: B stops at T/k_t = 0.045 (to 1e-6 of
-// it, as in the serial joint tests). With LAMMPS's default build criterion
-// a spring whose contact moves to a pair computed by another rank between
-// two builds is made anew there (doc/pair_fiber_hertz_history.rst); that run
-// is printed, not asserted.
+// x = 0). The spring crosses with its anchors, whether the neighbor lists
+// are built before every evaluation (the spring reaches the other rank with
+// the atoms) or only as LAMMPS's criterion asks (it is handed on at the end
+// of the evaluation in which its contact moved): B stops at T/k_t = 0.045,
+// to 1e-6 of it as in the serial joint tests.
 namespace {
 double joint_at_boundary(bool build_every_step)
 {
@@ -288,4 +286,5 @@ TEST(PairFiberFrictionParallel, StickAcrossJointAtRankBoundary)
                 "check yes; T/k_t = %.10g\n",
                 np, u, u_default, T / kt);
   EXPECT_NEAR(u, T / kt, 1e-6 * T / kt);
+  EXPECT_NEAR(u_default, T / kt, 1e-6 * T / kt);
 }

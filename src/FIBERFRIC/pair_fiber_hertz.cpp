@@ -125,6 +125,7 @@ void PairFiberHertz::compute(int eflag, int vflag)
     const int stick = tangential(cand, contact, m, fn, ft);
     if (keep_contacts) record(contact, fn, ft, stick);
   }
+  contacts_done();
   pvector[0] = ncontact;
 
   if (!force->newton) comm_ghost_forces();

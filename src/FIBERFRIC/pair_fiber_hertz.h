@@ -74,6 +74,7 @@ class PairFiberHertz : public Pair {
   std::vector<Candidate> candidates;
   void build_candidates();
   virtual void candidates_built() {}
+  virtual void contacts_done() {}
   bool minimum(int, int, int, int, const FiberGeometry::SegmentPair &) const;
   bool polyline_minimum(int, int, double, const double *, const double *) const;
   int beyond(int, int) const;

@@ -20,6 +20,7 @@
 #include "memory.h"
 #include "modify.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -88,8 +89,9 @@ void PairFiberHertzHistory::candidates_built()
 /* ----------------------------------------------------------------------
    the spring of a contact: the one its fibers held there in the last force
    evaluation (anchored on these segments or their neighbours across a
-   joint), else a new one at the contact points; pulled by the separation of
-   its anchors until Coulomb breaks it
+   joint). A contact without one on this rank waits for the end of the
+   evaluation (contacts_done), when the springs other ranks let go of are
+   known.
 ------------------------------------------------------------------------- */
 
 int PairFiberHertzHistory::tangential(Candidate &cand, const Contact &k,
@@ -100,39 +102,48 @@ int PairFiberHertzHistory::tangential(Candidate &cand, const Contact &k,
   const tagint *tag = atom->tag;
   const tagint seg[4] = {tag[k.node[0]], tag[k.node[1]], tag[k.node[2]], tag[k.node[3]]};
   int orient = 0;
-  const int e = spring_of(cand, seg, k, orient);
-  nstick++;
+  const int e = spring_of(cand, seg, orient);
   if (e < 0) {
-    // new spring at the contact points: no tangential force yet
-    cand.spring = springs->add(
-        {seg[0], seg[1], seg[2], seg[3], k.c.s, k.c.t, seg[0], seg[1], seg[2], seg[3]});
-    return 1;
+    pending.push_back(
+        {k, fn, &m, static_cast<int>(&cand - candidates.data()), keep_contacts ? nrecord : -1});
+    return 0;
   }
   cand.spring = e;
+  return pull(e, orient, k, m, fn, ftmag);
+}
+
+/* ----------------------------------------------------------------------
+   spring e (orientation orient) pulled by the separation of its anchors,
+   material points of the two fibers, across contact k; it holds (returns 1,
+   its force applied) until Coulomb breaks it
+------------------------------------------------------------------------- */
+
+int PairFiberHertzHistory::pull(int e, int orient, const Contact &k, const FiberContact::Model &m,
+                                double fn, double &ftmag)
+{
   FixFiberSprings::Entry &entry = springs->table[e];
   Spring s = orient > 0 ? entry.spring : entry.spring.swapped();
   const int a0 = anchor_node(s.a0, k.node[0], k.node[1]),
             a1 = anchor_node(s.a1, k.node[0], k.node[1]);
   const int b0 = anchor_node(s.b0, k.node[2], k.node[3]),
             b1 = anchor_node(s.b1, k.node[2], k.node[3]);
-
-  // the anchors are material points of the two fibers
   double **x = atom->x;
   double sep[3];
   for (int d = 0; d < 3; d++)
     sep[d] = (x[a0][d] + s.s0 * (x[a1][d] - x[a0][d])) - (x[b0][d] + s.t0 * (x[b1][d] - x[b0][d]));
   double ft[3];
+  entry.mine = true;
   if (!m.spring.force(sep, k.c.n, fn, ft)) {
     entry.used = -1;
-    nstick--;
     nbreak++;
     return 0;
   }
   entry.used = springs->evaluation;
-  s.h0 = seg[0];
-  s.h1 = seg[1];
-  s.h2 = seg[2];
-  s.h3 = seg[3];
+  const tagint *tag = atom->tag;
+  s.h0 = tag[k.node[0]];
+  s.h1 = tag[k.node[1]];
+  s.h2 = tag[k.node[2]];
+  s.h3 = tag[k.node[3]];
   entry.spring = orient > 0 ? s : s.swapped();
 
   const Contact anchors =
@@ -140,6 +151,7 @@ int PairFiberHertzHistory::tangential(Candidate &cand, const Contact &k,
   double **f = atom->f;
   for (int n = 0; n < 4; n++)
     for (int d = 0; d < 3; d++) f[anchors.node[n]][d] += anchors.w[n] * ft[d];
+  nstick++;
   espring += m.spring.energy(ft);
   ftmag = sqrt(FiberGeometry::dot(ft, ft));
   if (evflag) tally(anchors, 0.0, ft, sep);
@@ -147,54 +159,211 @@ int PairFiberHertzHistory::tangential(Candidate &cand, const Contact &k,
 }
 
 /* ----------------------------------------------------------------------
-   the spring of the contact k of segments seg, usable in this evaluation,
-   and its orientation: the one this contact held last, else one anchored
-   at these segments or their neighbours across a joint whose last holder
-   is no contact any more (the contact slid onto these segments); -1 for
-   none
+   after the loop over candidates: the contacts that did not find the spring
+   they held (new contacts, and contacts that slid across a joint onto other
+   segments) and the springs whose last holder is no contact any more meet,
+   over all ranks. Each such spring goes to the contact it belongs to
+   (Spring::holds) with the smallest tangential anchor separation; the
+   same rule on every rank, so the result does not depend on which rank
+   computes which contact. The others make new springs at their contact
+   points; springs no contact takes are gone (separation).
 ------------------------------------------------------------------------- */
 
-int PairFiberHertzHistory::spring_of(Candidate &cand, const tagint seg[4], const Contact &k,
-                                     int &orient)
+void PairFiberHertzHistory::contacts_done()
+{
+  if (!springs) return;
+  // this evaluation did not use them: alive in the last one (or loaded at
+  // this build), their holder no contact now; each spring once
+  std::vector<Spring> released;
+  for (const FixFiberSprings::Entry &e : springs->table)
+    if (e.used == springs->evaluation - 1 && !holder_touches(e.spring) &&
+        std::find(released.begin(), released.end(), e.spring) == released.end())
+      released.push_back(e.spring);
+  int local[2] = {pending.empty() ? 0 : 1, released.empty() ? 0 : 1}, global[2];
+  MPI_Allreduce(local, global, 2, MPI_INT, MPI_MAX, world);
+
+  std::vector<int> given(pending.size(), -1);    // index into let_go per pending contact
+  std::vector<Spring> let_go;
+  const tagint *tag = atom->tag;
+  if (global[0] && global[1]) {
+    std::vector<Spring> all;
+    gather(released, all);
+    for (const Spring &s : all)
+      if (std::find(let_go.begin(), let_go.end(), s) == let_go.end()) let_go.push_back(s);
+
+    // claims: (separation, spring, contact's segment IDs, rank, pending index)
+    constexpr int NCLAIM = 8;
+    std::vector<double> mine;
+    for (size_t p = 0; p < pending.size(); p++) {
+      const Contact &k = pending[p].contact;
+      const tagint seg[4] = {tag[k.node[0]], tag[k.node[1]], tag[k.node[2]], tag[k.node[3]]};
+      for (size_t r = 0; r < let_go.size(); r++) {
+        const int orient = let_go[r].holds(seg[0], seg[1], seg[2], seg[3]);
+        if (!orient) continue;
+        const double claim[NCLAIM] = {separation(orient > 0 ? let_go[r] : let_go[r].swapped(), k),
+                                      (double) r,
+                                      (double) seg[0],
+                                      (double) seg[1],
+                                      (double) seg[2],
+                                      (double) seg[3],
+                                      (double) comm->me,
+                                      (double) p};
+        mine.insert(mine.end(), claim, claim + NCLAIM);
+      }
+    }
+    std::vector<double> claims;
+    gather_values(mine, claims);
+    std::vector<const double *> order;
+    for (size_t c = 0; c < claims.size(); c += NCLAIM) order.push_back(&claims[c]);
+    std::sort(order.begin(), order.end(), [](const double *a, const double *b) {
+      return std::lexicographical_compare(a, a + 6, b, b + 6);
+    });
+    std::vector<char> spring_taken(let_go.size(), 0);
+    std::vector<std::pair<int, int>> contact_served;    // (rank, pending index)
+    for (const double *c : order) {
+      const int r = static_cast<int>(c[1]);
+      const std::pair<int, int> who(static_cast<int>(c[6]), static_cast<int>(c[7]));
+      if (spring_taken[r] ||
+          std::find(contact_served.begin(), contact_served.end(), who) != contact_served.end())
+        continue;
+      spring_taken[r] = 1;
+      contact_served.push_back(who);
+      if (who.first == comm->me) given[who.second] = r;
+    }
+  }
+
+  for (size_t p = 0; p < pending.size(); p++) {
+    const Pending &pc = pending[p];
+    const Contact &k = pc.contact;
+    const tagint seg[4] = {tag[k.node[0]], tag[k.node[1]], tag[k.node[2]], tag[k.node[3]]};
+    Candidate &cand = candidates[pc.candidate];
+    double ft = 0.0;
+    int stick = 1;
+    if (given[p] >= 0) {
+      const int e = springs->add(let_go[given[p]]);
+      cand.spring = e;
+      stick = pull(e, springs->table[e].spring.holds(seg[0], seg[1], seg[2], seg[3]), k, *pc.model,
+                   pc.fn, ft);
+    } else {
+      // new spring at the contact points: no tangential force yet
+      cand.spring = springs->add(
+          {seg[0], seg[1], seg[2], seg[3], k.c.s, k.c.t, seg[0], seg[1], seg[2], seg[3]});
+      nstick++;
+    }
+    if (pc.record >= 0) {
+      records[pc.record][C_FT] = ft;
+      records[pc.record][C_STICK] = stick;
+    }
+  }
+  pending.clear();
+}
+
+/* ----------------------------------------------------------------------
+   tangential separation of the anchors of spring s (oriented as contact k)
+   across k
+------------------------------------------------------------------------- */
+
+double PairFiberHertzHistory::separation(const Spring &s, const Contact &k) const
+{
+  const int a0 = anchor_node(s.a0, k.node[0], k.node[1]),
+            a1 = anchor_node(s.a1, k.node[0], k.node[1]);
+  const int b0 = anchor_node(s.b0, k.node[2], k.node[3]),
+            b1 = anchor_node(s.b1, k.node[2], k.node[3]);
+  double **x = atom->x;
+  double sep[3], sn = 0.0;
+  for (int d = 0; d < 3; d++) {
+    sep[d] = (x[a0][d] + s.s0 * (x[a1][d] - x[a0][d])) - (x[b0][d] + s.t0 * (x[b1][d] - x[b0][d]));
+    sn += sep[d] * k.c.n[d];
+  }
+  double t2 = 0.0;
+  for (int d = 0; d < 3; d++) t2 += (sep[d] - sn * k.c.n[d]) * (sep[d] - sn * k.c.n[d]);
+  return sqrt(t2);
+}
+
+/* ----------------------------------------------------------------------
+   the values (springs) of all ranks in one list, in rank order
+------------------------------------------------------------------------- */
+
+void PairFiberHertzHistory::gather_values(const std::vector<double> &mine,
+                                          std::vector<double> &all) const
+{
+  const int n = static_cast<int>(mine.size());
+  std::vector<int> counts(comm->nprocs), displs(comm->nprocs);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  int total = 0;
+  for (int p = 0; p < comm->nprocs; p++) {
+    displs[p] = total;
+    total += counts[p];
+  }
+  all.resize(total);
+  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+                 world);
+}
+
+void PairFiberHertzHistory::gather(const std::vector<Spring> &mine, std::vector<Spring> &all) const
+{
+  std::vector<double> send(mine.size() * FiberContact::SPRING_SIZE), recv;
+  if (!mine.empty()) memcpy(send.data(), mine.data(), send.size() * sizeof(double));
+  gather_values(send, recv);
+  all.resize(recv.size() / FiberContact::SPRING_SIZE);
+  if (!all.empty()) memcpy(all.data(), recv.data(), recv.size() * sizeof(double));
+}
+
+/* ----------------------------------------------------------------------
+   the spring that the contact of segments seg held in the last force
+   evaluation, usable in this one, and its orientation; -1 for none
+------------------------------------------------------------------------- */
+
+int PairFiberHertzHistory::spring_of(const Candidate &cand, const tagint seg[4], int &orient) const
 {
   const int cached = cand.spring;
   if (cached >= 0 && springs->usable(cached) &&
       (orient = springs->table[cached].spring.held_by(seg[0], seg[1], seg[2], seg[3])))
     return cached;
-  const std::vector<int> *near[2] = {springs->near(seg[0]), springs->near(seg[1])};
-  for (const std::vector<int> *list : near)
+  for (const tagint node : {seg[0], seg[1]}) {
+    const std::vector<int> *list = springs->near(node);
     if (list)
       for (const int e : *list)
         if (springs->usable(e) &&
             (orient = springs->table[e].spring.held_by(seg[0], seg[1], seg[2], seg[3])))
           return e;
-  for (const std::vector<int> *list : near)
-    if (list)
-      for (const int e : *list) {
-        if (!springs->usable(e)) continue;
-        const Spring &s = springs->table[e].spring;
-        orient = s.holds(seg[0], seg[1], seg[2], seg[3]);
-        if (orient && !holder_touches(orient > 0 ? s : s.swapped(), k)) return e;
-      }
+  }
   orient = 0;
   return -1;
 }
 
 /* ----------------------------------------------------------------------
-   the segment pair that held spring s (oriented as contact k) is still a
-   contact: overlapping, at a local minimum of the polylines' distance
+   the segment pair that held spring s is still a contact: overlapping, at
+   a local minimum of the polylines' distance. A rank without the nodes
+   that decide it (the pair at the edge of its ghosts) answers true: it
+   computes no contact there and leaves the spring to the rank that does.
 ------------------------------------------------------------------------- */
 
-bool PairFiberHertzHistory::holder_touches(const Spring &s, const Contact &k) const
+bool PairFiberHertzHistory::holder_touches(const Spring &s) const
 {
-  const int h0 = domain->closest_image(k.node[0], atom->map(s.h0));
-  const int h1 = domain->closest_image(k.node[0], atom->map(s.h1));
-  const int h2 = domain->closest_image(k.node[2], atom->map(s.h2));
-  const int h3 = domain->closest_image(k.node[2], atom->map(s.h3));
-  if (h0 < 0 || h1 < 0 || h2 < 0 || h3 < 0) return false;
+  const int h0 = atom->map(s.h0);
+  const int h1 = domain->closest_image(h0, atom->map(s.h1));
+  const int h2 = domain->closest_image(h0, atom->map(s.h2));
+  const int h3 = domain->closest_image(h2, atom->map(s.h3));
+  if (h0 < 0 || h1 < 0 || h2 < 0 || h3 < 0) return true;
   double **x = atom->x;
   const FiberGeometry::SegmentPair c = FiberGeometry::segment_closest(x[h0], x[h1], x[h2], x[h3]);
-  return c.dist < model[atom->type[h0]][atom->type[h2]].diam && minimum(h0, h1, h2, h3, c);
+  if (c.dist >= model[atom->type[h0]][atom->type[h2]].diam) return false;
+  if (!next_known(h0, h1, c.s) || !next_known(h2, h3, c.t)) return true;
+  return minimum(h0, h1, h2, h3, c);
+}
+
+/* ----------------------------------------------------------------------
+   the node beyond the joint that a closest point at parameter s of segment
+   (n0,n1) sits on is here (or there is none): the joint rule can be applied
+------------------------------------------------------------------------- */
+
+bool PairFiberHertzHistory::next_known(int n0, int n1, double s) const
+{
+  if (s > 0.0 && s < 1.0) return true;
+  const int joint = (s == 0.0) ? n0 : n1, far = (s == 0.0) ? n1 : n0;
+  const int k = beyond(joint, far);
+  return partner_tag[joint][k] == 0 || partner[joint][k] >= 0;
 }
 
 /* ----------------------------------------------------------------------

@@ -14,6 +14,8 @@ PairStyle(fiber/hertz/history,PairFiberHertzHistory);
 
 #include "pair_fiber_hertz.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class PairFiberHertzHistory : public PairFiberHertz {
@@ -44,9 +46,25 @@ class PairFiberHertzHistory : public PairFiberHertz {
   void candidates_built() override;
   int tangential(Candidate &, const FiberContact::Contact &, const FiberContact::Model &, double,
                  double &) override;
+  void contacts_done() override;
+  int pull(int, int, const FiberContact::Contact &, const FiberContact::Model &, double, double &);
+  double separation(const FiberContact::Spring &, const FiberContact::Contact &) const;
+  void gather_values(const std::vector<double> &, std::vector<double> &) const;
+  void gather(const std::vector<FiberContact::Spring> &, std::vector<FiberContact::Spring> &) const;
+
+  // a contact that found no spring on this rank during the loop: its
+  // candidate, the record kept for compute fiber/contacts (-1 for none)
+  struct Pending {
+    FiberContact::Contact contact;
+    double fn;
+    const FiberContact::Model *model;
+    int candidate, record;
+  };
+  std::vector<Pending> pending;
   int anchor_node(tagint, int, int) const;
-  int spring_of(Candidate &, const tagint[4], const FiberContact::Contact &, int &);
-  bool holder_touches(const FiberContact::Spring &, const FiberContact::Contact &) const;
+  int spring_of(const Candidate &, const tagint[4], int &) const;
+  bool holder_touches(const FiberContact::Spring &) const;
+  bool next_known(int, int, double) const;
 };
 
 }    // namespace LAMMPS_NS
