@@ -50,13 +50,12 @@ mh=$(mem log.hertz); mf=$(mem log.history)
 nn=$(nneigh log.history); nc=$(ncontact log.history)
 natoms=$(awk '/ atoms$/ {print $1; exit}' data.relaxed)
 lmpver=$(head -1 log.hertz)
-read -r per_h per_f ratio bytes_pair bytes_contact mdiff < <($PY - "$th" "$tf" "$NSTEP" "$nn" "$nc" "$mh" "$mf" <<'PY'
+read -r per_h per_f ratio mdiff bytes_contact < <($PY - "$th" "$tf" "$NSTEP" "$nc" "$mh" "$mf" <<'PY'
 import sys
-th, tf, n, nn, nc, mh, mf = map(float, sys.argv[1:])
+th, tf, n, nc, mh, mf = map(float, sys.argv[1:])
 per_h, per_f = 1e6 * th / n, 1e6 * tf / n
-bytes_pair = 12 * 8 + 4          # fix neigh/history: 12 doubles + 1 int per neighbor pair
-print("%.1f %.1f %.2f %d %.0f %.2f" % (per_h, per_f, per_f / per_h, bytes_pair,
-      bytes_pair * nn / max(nc, 1), mf - mh))
+print("%.1f %.1f %.2f %.3f %.0f" % (per_h, per_f, per_f / per_h, mf - mh,
+      1e6 * (mf - mh) / max(nc, 1)))
 PY
 )
 
@@ -80,17 +79,15 @@ Both styles use D = 1, k_n = 1000; the history style gamma_S = 0.5, default k_t.
 
 Timings from the "Pair" line of LAMMPS's timing breakdown divided by $NSTEP.
 
-Memory per contact: fix neigh/history keeps $bytes_pair bytes (12 doubles: 4 segment-pair
-slots x {sticking flag, s0, t0}, and 1 int touch flag) for every pair in the neighbor list,
-touching or not (analytic, from the style's SIZE_HISTORY = 12). The list has $nn pairs
-for $nc contacts (cutoff D + 2 segmax is much larger than D), i.e. $bytes_contact bytes
-per contact in the pages, plus the per-atom partner arrays used across rebuilds
-(per partner 1 tagint + 12 doubles). LAMMPS's memory line differs by $mdiff MB
-between the two styles (it counts pages in chunks, so it rounds up).
+Memory of the contact history: LAMMPS's memory line differs by $mdiff MB between
+the two styles, for $nc contacts: $bytes_contact bytes per contact (the line has
+a resolution of a few kB). The history is kept per spring by the internal fix
+FIBER_SPRINGS: a record of 10 values (80 bytes: the anchor segments' node IDs,
+s0, t0 and the last holder's node IDs) in the table of the rank that uses it,
+indexed by its 4 anchor nodes, and with its home atom at neighbor list builds;
+nothing is kept per neighbor pair ($nn pairs in the list).
 
-Since the candidate core (pair fiber/hertz chooses the segment pairs within
-D + skin once per neighbor list build), a force evaluation visits only those
-candidates, with or without friction; the history pages are still allocated
-per neighbor pair by fix neigh/history.
+A force evaluation visits only the candidate segment pairs chosen at the
+last neighbor list build (D + skin), with or without friction.
 MD
 cat "$here/RESULTS.md"

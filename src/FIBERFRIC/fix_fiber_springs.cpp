@@ -134,7 +134,7 @@ void FixFiberSprings::load()
   for (int i = 0; i < nall; i++) {
     if (home[i].empty() || (i >= nlocal && atom->map(tag[i]) != i)) continue;
     for (const Spring &s : home[i]) {
-      table.push_back({s, evaluation - 1, false});
+      table.push_back({s, evaluation - 1});
       index(static_cast<int>(table.size()) - 1);
     }
   }
@@ -155,7 +155,7 @@ void FixFiberSprings::index(int e)
 
 int FixFiberSprings::add(const Spring &s)
 {
-  table.push_back({s.a0 < s.b0 ? s : s.swapped(), evaluation, true});
+  table.push_back({s.a0 < s.b0 ? s : s.swapped(), evaluation});
   const int e = static_cast<int>(table.size()) - 1;
   index(e);
   return e;

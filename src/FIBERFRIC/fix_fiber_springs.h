@@ -44,12 +44,11 @@ class FixFiberSprings : public Fix {
   void unpack_reverse_comm(int, int *, double *) override;
 
   // this rank's springs between two neighbor list builds, each with the
-  // force evaluation that last used it (a spring is alive while every
-  // evaluation uses it) and whether this rank used it since the build
+  // force evaluation that last used it; a spring is alive while every
+  // evaluation uses it
   struct Entry {
     FiberContact::Spring spring;
     bigint used;
-    bool mine;
   };
   std::vector<Entry> table;
   bigint evaluation;

@@ -132,7 +132,6 @@ int PairFiberHertzHistory::pull(int e, int orient, const Contact &k, const Fiber
   for (int d = 0; d < 3; d++)
     sep[d] = (x[a0][d] + s.s0 * (x[a1][d] - x[a0][d])) - (x[b0][d] + s.t0 * (x[b1][d] - x[b0][d]));
   double ft[3];
-  entry.mine = true;
   if (!m.spring.force(sep, k.c.n, fn, ft)) {
     entry.used = -1;
     nbreak++;
