@@ -5,7 +5,7 @@
 # LAMMPS's lj/cut (melt, same build) at similar atom counts.
 # Writes bench/scaling/results.tsv; bench/scaling/report.py makes the table.
 #
-#   bench/scaling/run.sh        (env: SIZES="250 1000 4000 25000", NPS="1 2",
+#   bench/scaling/run.sh        (env: SIZES="250 1000 4000 25000 100000", NPS="1 2",
 #                                STYLES="hertz history", OUT=bench/scaling/results.tsv,
 #                                LJ=1: also lj/cut)
 #
@@ -19,7 +19,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 . "$root/tools/common.sh"
-SIZES=${SIZES:-"250 1000 4000 25000"}
+SIZES=${SIZES:-"250 1000 4000 25000 100000"}
 NPS=${NPS:-"1 2"}
 STYLES=${STYLES:-"hertz history"}
 L0=4.75

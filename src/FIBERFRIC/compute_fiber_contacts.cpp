@@ -11,6 +11,7 @@
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "pair.h"
 #include "pair_fiber_hertz.h"
 #include "update.h"
 
@@ -42,10 +43,12 @@ ComputeFiberContacts::~ComputeFiberContacts()
 
 void ComputeFiberContacts::init()
 {
-  pair = dynamic_cast<PairFiberHertz *>(force->pair_match("^fiber/hertz", 0));
-  if (!pair)
+  pair = force->pair_match("^fiber/hertz", 0);
+  int dim;
+  int *keep = pair ? (int *) pair->extract("keep_contacts", dim) : nullptr;
+  if (!keep)
     error->all(FLERR, "Compute fiber/contacts needs pair style fiber/hertz or fiber/hertz/history");
-  pair->keep_contacts = 1;
+  *keep = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -53,13 +56,15 @@ void ComputeFiberContacts::init()
 void ComputeFiberContacts::compute_local()
 {
   invoked_local = update->ntimestep;
-  const int n = pair->nrecord;
+  int dim;
+  const int n = *(int *) pair->extract("nrecord", dim);
+  const auto *rows = (const double *) pair->extract("records", dim);
   if (n > nmax) {
     nmax = n;
     memory->destroy(array_local);
     memory->create(array_local, nmax, PairFiberHertz::C_NVALUES, "fiber/contacts:array_local");
   }
-  if (n) memcpy(&array_local[0][0], &pair->records[0][0], sizeof(double) * n * size_local_cols);
+  if (n) memcpy(&array_local[0][0], rows, sizeof(double) * n * size_local_cols);
   size_local_rows = n;
 }
 

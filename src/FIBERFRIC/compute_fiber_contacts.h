@@ -25,7 +25,7 @@ class ComputeFiberContacts : public Compute {
   double memory_usage() override;
 
  protected:
-  class PairFiberHertz *pair;
+  class Pair *pair;
   int nmax;
 };
 

@@ -116,16 +116,29 @@ void FixFiberSprings::load()
   for (int i = 0; i < nlocal; i++) most = std::max(most, static_cast<int>(home[i].size()));
   int mostall;
   MPI_Allreduce(&most, &mostall, 1, MPI_INT, MPI_MAX, world);
+  // one spring per atom and round: LAMMPS's buffers grow to the width of a
+  // forward_comm_array, so the width stays one record whatever the counts.
+  // On one rank ghosts are periodic images of owned atoms: no copies needed.
   for (int i = nlocal; i < nall; i++) home[i].clear();
-  if (mostall > 0) {
-    // forward_comm_array sizes its buffers for any width
-    const int width = 1 + SPRING_SIZE * mostall;
-    std::vector<double> flat(static_cast<size_t>(nall) * width);
-    std::vector<double *> rows(nall);
-    for (int i = 0; i < nall; i++) rows[i] = &flat[static_cast<size_t>(i) * width];
-    for (int i = 0; i < nlocal; i++) pack(home[i], rows[i]);
-    comm->forward_comm_array(width, rows.data());
-    for (int i = nlocal; i < nall; i++) unpack(rows[i], home[i], false);
+  constexpr int WIDTH = 1 + SPRING_SIZE;
+  std::vector<double> flat;
+  std::vector<double *> rows;
+  for (int round = 0; comm->nprocs > 1 && round < mostall; round++) {
+    flat.assign(static_cast<size_t>(nall) * WIDTH, 0.0);
+    rows.resize(nall);
+    for (int i = 0; i < nall; i++) rows[i] = &flat[static_cast<size_t>(i) * WIDTH];
+    for (int i = 0; i < nlocal; i++)
+      if (round < static_cast<int>(home[i].size())) {
+        rows[i][0] = 1.0;
+        memcpy(&rows[i][1], &home[i][round], sizeof(Spring));
+      }
+    comm->forward_comm_array(WIDTH, rows.data());
+    for (int i = nlocal; i < nall; i++)
+      if (rows[i][0] == 1.0) {
+        Spring sp;
+        memcpy(&sp, &rows[i][1], sizeof(Spring));
+        home[i].push_back(sp);
+      }
   }
 
   table.clear();

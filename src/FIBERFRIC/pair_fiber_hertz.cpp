@@ -727,7 +727,9 @@ double PairFiberHertz::single(int i, int j, int itype, int jtype, double /*rsq*/
 
 /* ----------------------------------------------------------------------
    per type pair: "d" (D) and "kn"; this rank's contacts of the last force
-   evaluation: "ncontact" (an int)
+   evaluation: "ncontact" (an int); the contact records for compute
+   fiber/contacts: "keep_contacts" (an int, set to 1 to keep them),
+   "nrecord" (an int) and "records" (nrecord rows of C_NVALUES doubles)
 ------------------------------------------------------------------------- */
 
 void *PairFiberHertz::extract(const char *str, int &dim)
@@ -737,6 +739,9 @@ void *PairFiberHertz::extract(const char *str, int &dim)
   if (strcmp(str, "kn") == 0) return (void *) kn;
   dim = 0;
   if (strcmp(str, "ncontact") == 0) return (void *) &ncontact;
+  if (strcmp(str, "keep_contacts") == 0) return (void *) &keep_contacts;
+  if (strcmp(str, "nrecord") == 0) return (void *) &nrecord;
+  if (strcmp(str, "records") == 0) return (void *) records;
   return nullptr;
 }
 

@@ -101,13 +101,13 @@ class PairFiberHertz : public Pair {
   }
 
  public:
-  // per-contact record for compute fiber/contacts, kept only when asked for
+  // columns of the per-contact records for compute fiber/contacts (extract)
   enum { C_ID0, C_ID1, C_ID2, C_ID3, C_S, C_T, C_OVERLAP, C_FN, C_FT, C_STICK, C_NVALUES };
-  int keep_contacts;
-  int nrecord;
-  double (*records)[C_NVALUES];
 
  protected:
+  int keep_contacts;    // records are kept only when asked for
+  int nrecord;
+  double (*records)[C_NVALUES];
   int maxrecord;
   void record(const FiberContact::Contact &, double, double, int);
   void comm_ghost_forces();

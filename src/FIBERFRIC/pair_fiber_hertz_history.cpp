@@ -341,10 +341,12 @@ int PairFiberHertzHistory::spring_of(const Candidate &cand, const tagint seg[4],
 bool PairFiberHertzHistory::holder_touches(const Spring &s) const
 {
   const int h0 = atom->map(s.h0);
+  if (h0 < 0) return true;
   const int h1 = domain->closest_image(h0, atom->map(s.h1));
   const int h2 = domain->closest_image(h0, atom->map(s.h2));
+  if (h1 < 0 || h2 < 0) return true;
   const int h3 = domain->closest_image(h2, atom->map(s.h3));
-  if (h0 < 0 || h1 < 0 || h2 < 0 || h3 < 0) return true;
+  if (h3 < 0) return true;
   double **x = atom->x;
   const FiberGeometry::SegmentPair c = FiberGeometry::segment_closest(x[h0], x[h1], x[h2], x[h3]);
   if (c.dist >= model[atom->type[h0]][atom->type[h2]].diam) return false;
