@@ -127,6 +127,11 @@ int PairFiberHertzHistory::pull(int e, int orient, const Contact &k, const Fiber
             a1 = anchor_node(s.a1, k.node[0], k.node[1]);
   const int b0 = anchor_node(s.b0, k.node[2], k.node[3]),
             b1 = anchor_node(s.b1, k.node[2], k.node[3]);
+  if (a0 < 0 || a1 < 0 || b0 < 0 || b1 < 0)
+    error->one(FLERR,
+               "Pair fiber/hertz/history: an anchor node of the spring at atoms {} {} is not a "
+               "ghost atom; segments may be longer than segmax",
+               (tagint) s.a0, (tagint) s.b0);
   double **x = atom->x;
   double sep[3];
   for (int d = 0; d < 3; d++)
@@ -199,7 +204,9 @@ void PairFiberHertzHistory::contacts_done()
       for (size_t r = 0; r < let_go.size(); r++) {
         const int orient = let_go[r].holds(seg[0], seg[1], seg[2], seg[3]);
         if (!orient) continue;
-        const double claim[NCLAIM] = {separation(orient > 0 ? let_go[r] : let_go[r].swapped(), k),
+        const double sep = separation(orient > 0 ? let_go[r] : let_go[r].swapped(), k);
+        if (sep < 0.0) continue;    // its anchors are not here
+        const double claim[NCLAIM] = {sep,
                                       (double) r,
                                       (double) seg[0],
                                       (double) seg[1],
@@ -259,7 +266,7 @@ void PairFiberHertzHistory::contacts_done()
 
 /* ----------------------------------------------------------------------
    tangential separation of the anchors of spring s (oriented as contact k)
-   across k
+   across k; -1 if an anchor node is not on this rank
 ------------------------------------------------------------------------- */
 
 double PairFiberHertzHistory::separation(const Spring &s, const Contact &k) const
@@ -268,6 +275,7 @@ double PairFiberHertzHistory::separation(const Spring &s, const Contact &k) cons
             a1 = anchor_node(s.a1, k.node[0], k.node[1]);
   const int b0 = anchor_node(s.b0, k.node[2], k.node[3]),
             b1 = anchor_node(s.b1, k.node[2], k.node[3]);
+  if (a0 < 0 || a1 < 0 || b0 < 0 || b1 < 0) return -1.0;
   double **x = atom->x;
   double sep[3], sn = 0.0;
   for (int d = 0; d < 3; d++) {
@@ -369,7 +377,7 @@ bool PairFiberHertzHistory::next_known(int n0, int n1, double s) const
 
 /* ----------------------------------------------------------------------
    local index of anchor node t of a spring at the contact segment (n0,n1):
-   one of its nodes or a bond partner of one
+   one of its nodes or a bond partner of one; -1 if not here
 ------------------------------------------------------------------------- */
 
 int PairFiberHertzHistory::anchor_node(tagint t, int n0, int n1) const
@@ -379,9 +387,7 @@ int PairFiberHertzHistory::anchor_node(tagint t, int n0, int n1) const
   if (t == tag[n1]) return n1;
   for (const int n : {n0, n1})
     for (int k = 0; k < 2; k++)
-      if (partner_tag[n][k] == t) return partner_atom(n, k);
-  error->one(FLERR,
-             "Pair fiber/hertz/history: anchor node {} of a spring is not next to its contact", t);
+      if (partner_tag[n][k] == t) return partner[n][k];
   return -1;
 }
 
