@@ -121,12 +121,13 @@ void FixFiberSprings::load()
   // On one rank ghosts are periodic images of owned atoms: no copies needed.
   for (int i = nlocal; i < nall; i++) home[i].clear();
   constexpr int WIDTH = 1 + SPRING_SIZE;
-  std::vector<double> flat;
-  std::vector<double *> rows;
-  for (int round = 0; comm->nprocs > 1 && round < mostall; round++) {
-    flat.assign(static_cast<size_t>(nall) * WIDTH, 0.0);
-    rows.resize(nall);
-    for (int i = 0; i < nall; i++) rows[i] = &flat[static_cast<size_t>(i) * WIDTH];
+  const int rounds = comm->nprocs > 1 ? mostall : 0;
+  std::vector<double> flat(rounds ? static_cast<size_t>(nall) * WIDTH : 0);
+  std::vector<double *> rows(rounds ? nall : 0);
+  for (int i = 0; i < static_cast<int>(rows.size()); i++)
+    rows[i] = &flat[static_cast<size_t>(i) * WIDTH];
+  for (int round = 0; round < rounds; round++) {
+    std::fill(flat.begin(), flat.end(), 0.0);
     for (int i = 0; i < nlocal; i++)
       if (round < static_cast<int>(home[i].size())) {
         rows[i][0] = 1.0;

@@ -87,11 +87,10 @@ void PairFiberHertzHistory::candidates_built()
 }
 
 /* ----------------------------------------------------------------------
-   the spring of a contact: the one its fibers held there in the last force
-   evaluation (anchored on these segments or their neighbours across a
-   joint). A contact without one on this rank waits for the end of the
-   evaluation (contacts_done), when the springs other ranks let go of are
-   known.
+   the spring of a contact: the one this pair of segments held in the last
+   force evaluation. A contact without one waits for the end of the
+   evaluation (contacts_done), when the springs let go of on every rank
+   are known.
 ------------------------------------------------------------------------- */
 
 int PairFiberHertzHistory::tangential(Candidate &cand, const Contact &k,
@@ -123,19 +122,13 @@ int PairFiberHertzHistory::pull(int e, int orient, const Contact &k, const Fiber
 {
   FixFiberSprings::Entry &entry = springs->table[e];
   Spring s = orient > 0 ? entry.spring : entry.spring.swapped();
-  const int a0 = anchor_node(s.a0, k.node[0], k.node[1]),
-            a1 = anchor_node(s.a1, k.node[0], k.node[1]);
-  const int b0 = anchor_node(s.b0, k.node[2], k.node[3]),
-            b1 = anchor_node(s.b1, k.node[2], k.node[3]);
-  if (a0 < 0 || a1 < 0 || b0 < 0 || b1 < 0)
+  int node[4];
+  double sep[3];
+  if (!anchors_at(s, k, node, sep))
     error->one(FLERR,
                "Pair fiber/hertz/history: an anchor node of the spring at atoms {} {} is not a "
                "ghost atom; segments may be longer than segmax",
                (tagint) s.a0, (tagint) s.b0);
-  double **x = atom->x;
-  double sep[3];
-  for (int d = 0; d < 3; d++)
-    sep[d] = (x[a0][d] + s.s0 * (x[a1][d] - x[a0][d])) - (x[b0][d] + s.t0 * (x[b1][d] - x[b0][d]));
   double ft[3];
   if (!m.spring.force(sep, k.c.n, fn, ft)) {
     entry.used = -1;
@@ -150,8 +143,8 @@ int PairFiberHertzHistory::pull(int e, int orient, const Contact &k, const Fiber
   s.h3 = tag[k.node[3]];
   entry.spring = orient > 0 ? s : s.swapped();
 
-  const Contact anchors =
-      FiberContact::segment_contact(a0, a1, b0, b1, {s.s0, s.t0, 0.0, {}}, k.delta);
+  const Contact anchors = FiberContact::segment_contact(node[0], node[1], node[2], node[3],
+                                                        {s.s0, s.t0, 0.0, {}}, k.delta);
   double **f = atom->f;
   for (int n = 0; n < 4; n++)
     for (int d = 0; d < 3; d++) f[anchors.node[n]][d] += anchors.w[n] * ft[d];
@@ -271,17 +264,10 @@ void PairFiberHertzHistory::contacts_done()
 
 double PairFiberHertzHistory::separation(const Spring &s, const Contact &k) const
 {
-  const int a0 = anchor_node(s.a0, k.node[0], k.node[1]),
-            a1 = anchor_node(s.a1, k.node[0], k.node[1]);
-  const int b0 = anchor_node(s.b0, k.node[2], k.node[3]),
-            b1 = anchor_node(s.b1, k.node[2], k.node[3]);
-  if (a0 < 0 || a1 < 0 || b0 < 0 || b1 < 0) return -1.0;
-  double **x = atom->x;
-  double sep[3], sn = 0.0;
-  for (int d = 0; d < 3; d++) {
-    sep[d] = (x[a0][d] + s.s0 * (x[a1][d] - x[a0][d])) - (x[b0][d] + s.t0 * (x[b1][d] - x[b0][d]));
-    sn += sep[d] * k.c.n[d];
-  }
+  int node[4];
+  double sep[3];
+  if (!anchors_at(s, k, node, sep)) return -1.0;
+  const double sn = FiberGeometry::dot(sep, k.c.n);
   double t2 = 0.0;
   for (int d = 0; d < 3; d++) t2 += (sep[d] - sn * k.c.n[d]) * (sep[d] - sn * k.c.n[d]);
   return sqrt(t2);
@@ -389,6 +375,26 @@ int PairFiberHertzHistory::anchor_node(tagint t, int n0, int n1) const
     for (int k = 0; k < 2; k++)
       if (partner_tag[n][k] == t) return partner[n][k];
   return -1;
+}
+
+/* ----------------------------------------------------------------------
+   local indices of the anchor segments' nodes of spring s (oriented as
+   contact k) and the separation of its anchors; false if a node is not here
+------------------------------------------------------------------------- */
+
+bool PairFiberHertzHistory::anchors_at(const Spring &s, const Contact &k, int node[4],
+                                       double sep[3]) const
+{
+  node[0] = anchor_node(s.a0, k.node[0], k.node[1]);
+  node[1] = anchor_node(s.a1, k.node[0], k.node[1]);
+  node[2] = anchor_node(s.b0, k.node[2], k.node[3]);
+  node[3] = anchor_node(s.b1, k.node[2], k.node[3]);
+  if (node[0] < 0 || node[1] < 0 || node[2] < 0 || node[3] < 0) return false;
+  double **x = atom->x;
+  const double *a0 = x[node[0]], *a1 = x[node[1]], *b0 = x[node[2]], *b1 = x[node[3]];
+  for (int d = 0; d < 3; d++)
+    sep[d] = (a0[d] + s.s0 * (a1[d] - a0[d])) - (b0[d] + s.t0 * (b1[d] - b0[d]));
+  return true;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -62,6 +62,8 @@ class PairFiberHertzHistory : public PairFiberHertz {
   };
   std::vector<Pending> pending;
   int anchor_node(tagint, int, int) const;
+  bool anchors_at(const FiberContact::Spring &, const FiberContact::Contact &, int[4],
+                  double[3]) const;
   int spring_of(const Candidate &, const tagint[4], int &) const;
   bool holder_touches(const FiberContact::Spring &) const;
   bool next_known(int, int, double) const;
