@@ -417,6 +417,54 @@ TEST(PairFiberHertz, NearJointFiniteDifference)
   std::printf("  near-joint contacts: max |F + dE/dx| = %.3g\n", worst);
 }
 
+// Two bent fibers whose joints face each other, the arms of each bending
+// towards the other fiber (A: apex up at the origin, arms down to
+// (+-1, 0, -0.3); B: bottom at height -0.35, arms up to (+-0.2, +-1, -0.05),
+// D = 0.5): up to four contacts, saddles on both fibers' joints and a
+// maximum of the distance where the joints face. B is moved rigidly across A
+// along four directions in the xy plane, steps of h = 1e-3: the energy is
+// continuous, |dE| <= 1.05 h max |F_B| (1.05: the force's change over a
+// step). Counting a saddle twice, or dropping the maximum, changes the
+// energy by 2/5 k_n delta^2.5 at the transition (delta ~ 0.15: 0.35, 40
+// times the bound).
+TEST(PairFiberHertz, FacingJointsContinuous)
+{
+  const double D = 0.5, kn = 100.0, h = 1e-3;
+  Lammps L(MPI_COMM_SELF);
+  hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 1.5);
+  add_fiber(L, {{-1, 0, -0.3}, {0, 0, 0}, {1, 0, -0.3}}, 1);
+  const int b = add_fiber(L, {{-0.2, -1, -0.05}, {0, 0, -0.35}, {0.2, 1, -0.05}}, 2);
+  const std::vector<double> x0 = L.gather3("x");
+  double worst = 0.0;
+  int maxcontacts = 0;
+  for (double ang : {0.0, 0.5, 1.0, 2.0}) {
+    const double ux = std::cos(ang), uy = std::sin(ang);
+    double eprev = 0.0, fprev = 0.0;
+    for (int k = 0; k <= 500; k++) {
+      const double t = -0.25 + k * h;
+      std::vector<double> x = x0;
+      for (int n = b - 1; n < b + 2; n++) {
+        x[3 * n] += t * ux;
+        x[3 * n + 1] += t * uy;
+      }
+      L.scatter_x(x);
+      const Eval r = evaluate(L);
+      const Vec3 fb = sum_force(r.f, b, 3);
+      const double fnorm = std::sqrt(fb[0] * fb[0] + fb[1] * fb[1] + fb[2] * fb[2]);
+      maxcontacts = std::max(maxcontacts, (int) r.ncontact);
+      if (k > 0) {
+        const double bound = 1.05 * h * std::max({fnorm, fprev, 1e-12});
+        worst = std::max(worst, std::fabs(r.e - eprev) / bound);
+        EXPECT_LE(std::fabs(r.e - eprev), bound) << "direction " << ang << " step " << k;
+      }
+      eprev = r.e;
+      fprev = fnorm;
+    }
+  }
+  EXPECT_GE(maxcontacts, 2);
+  std::printf("  facing joints: max |dE| / bound = %.3g, up to %d contacts\n", worst, maxcontacts);
+}
+
 // Newton's third law on the dense periodic assembly: total force zero to
 // 1e-12 of the sum of |F| (rounding of hundreds of contributions).
 TEST(PairFiberHertz, TotalForceZero)

@@ -110,12 +110,12 @@ void PairFiberHertz::compute(int eflag, int vflag)
     const double delta = m.diam - c.dist;
     const bool touch = delta > 0.0;
     if (touch) {
-      JointOverlap jo[4];
+      JointOverlap jo[8];
       const int njo = joint_overlaps(i, ia, j, jb, c, m.diam, jo);
       for (int k = 0; k < njo; k++)
         normal_force(
             FiberContact::joint_contact(jo[k].joint, jo[k].q0, jo[k].q1, jo[k].c, jo[k].delta), m,
-            -1.0, eflag);
+            jo[k].sign, eflag);
     }
     if (!touch || !minimum(i, ia, j, jb, c)) continue;
     const Contact contact = FiberContact::segment_contact(i, ia, j, jb, c, delta);
@@ -263,21 +263,26 @@ int PairFiberHertz::partner_atom(int joint, int k) const
 }
 
 /* ----------------------------------------------------------------------
-   joints of the overlapping segments (a0,a1), (b0,b1) where the distance to
-   the other segment has a local maximum inside the overlap (a barrier
-   between two contacts, one on each segment at the joint). Both contacts
-   push, so the joint's own overlap with the other segment is taken off once
-   (inclusion-exclusion): when one contact slides into the joint and ends
-   there, its overlap equals the joint's, and the force stays continuous.
-   Each joint is corrected by the segment that owns it (polyline_minimum's
-   rule), against the other fiber's segment nearest to it.
+   the critical points of the distance between the two fiber polylines,
+   other than contacts (its minima), that sit on joints of the overlapping
+   segments (a0,a1), (b0,b1): saddles, where a joint is a local maximum of
+   the distance along its fiber and its nearest point on the other fiber a
+   local minimum along that one, and maxima, where two joints face each
+   other and each is a maximum along its fiber. The energy is that of the
+   contacts minus the saddles plus the maxima, each of its own overlap
+   (inclusion-exclusion over the overlap region): critical points appear and
+   vanish in pairs of equal overlap (a contact sliding into a joint meets a
+   saddle there, a saddle reaching a facing joint meets a maximum), so energy
+   and force stay continuous. Each term is taken by one candidate pair: a
+   saddle by the segment that owns its joint, against the segment of the
+   other fiber that holds its nearest point (polyline_minimum's rule); a
+   maximum by the two segments that own its joints.
 ------------------------------------------------------------------------- */
 
 int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const SegmentPair &c, double d,
-                                   JointOverlap out[4]) const
+                                   JointOverlap out[8]) const
 {
   double **x = atom->x;
-  const tagint *tag = atom->tag;
   const int seg[2][2] = {{a0, a1}, {b0, b1}};
   const double par[2] = {c.s, c.t};
   int n = 0;
@@ -286,16 +291,14 @@ int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const Segment
     for (int e = 0; e < 2; e++) {
       // the closest point of this segment must be away from the joint
       if (par[side] == static_cast<double>(e)) continue;
-      const int joint = seg[side][e], far = seg[side][1 - e];
-      const int k = beyond(joint, far);
-      const tagint next = partner_tag[joint][k];
-      if (next == 0 || next < tag[far]) continue;    // free end, or owned by the other segment
+      const int joint = seg[side][e];
+      if (!owned_joint(joint, seg[side][1 - e])) continue;
       JointOverlap &jo = out[n];
       jo.c = FiberGeometry::segment_closest(x[joint], x[joint], x[q0], x[q1]);
       jo.delta = d - jo.c.dist;
       if (jo.delta <= 0.0) continue;
       // ... and so must the closest point of the segment on the joint's other side
-      const int m = partner_atom(joint, k);
+      const int m = partner_atom(joint, beyond(joint, seg[side][1 - e]));
       if (FiberGeometry::segment_closest(x[m], x[joint], x[q0], x[q1]).s == 1.0) continue;
       // the joint's overlap with the other fiber is taken off once: at the
       // segment of that fiber that holds the joint's nearest point
@@ -303,10 +306,53 @@ int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const Segment
       jo.joint = joint;
       jo.q0 = q0;
       jo.q1 = q1;
+      jo.sign = -1.0;
+      n++;
+    }
+  }
+  for (int ea = 0; ea < 2; ea++) {
+    const int ja = seg[0][ea], fa = seg[0][1 - ea];
+    if (!owned_joint(ja, fa)) continue;
+    for (int eb = 0; eb < 2; eb++) {
+      const int jb = seg[1][eb], fb = seg[1][1 - eb];
+      if (!owned_joint(jb, fb)) continue;
+      JointOverlap &jo = out[n];
+      jo.c = FiberGeometry::segment_closest(x[ja], x[ja], x[jb], x[jb]);
+      jo.delta = d - jo.c.dist;
+      if (jo.delta <= 0.0 || !peak(ja, fa, x[jb]) || !peak(jb, fb, x[ja])) continue;
+      jo.joint = ja;
+      jo.q0 = jo.q1 = jb;
+      jo.sign = 1.0;
       n++;
     }
   }
   return n;
+}
+
+/* ----------------------------------------------------------------------
+   node joint of segment (joint, far) is a joint, not a free fiber end, and
+   this segment owns it (polyline_minimum's rule)
+------------------------------------------------------------------------- */
+
+bool PairFiberHertz::owned_joint(int joint, int far) const
+{
+  const tagint next = partner_tag[joint][beyond(joint, far)];
+  return next != 0 && next > atom->tag[far];
+}
+
+/* ----------------------------------------------------------------------
+   the distance to point p falls away from the joint along both segments at
+   it: their closest points to p are off the joint (the test
+   polyline_minimum makes, so that a maximum and the saddle it meets at a
+   joint vanish in the same configuration)
+------------------------------------------------------------------------- */
+
+bool PairFiberHertz::peak(int joint, int far, const double *p) const
+{
+  double **x = atom->x;
+  const int other = partner_atom(joint, beyond(joint, far));
+  return FiberGeometry::segment_closest(x[far], x[joint], p, p).s != 1.0 &&
+      FiberGeometry::segment_closest(x[other], x[joint], p, p).s != 1.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -716,9 +762,10 @@ double PairFiberHertz::single(int i, int j, int itype, int jtype, double /*rsq*/
       const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
       const double delta = m.diam - c.dist;
       const FiberContact::Hertz &law = m.normal;
-      JointOverlap jo[4];
+      JointOverlap jo[8];
       const int njo = joint_overlaps(i, ia, j, jb, c, m.diam, jo);
-      for (int k = 0; k < njo; k++) energy -= law.energy(jo[k].delta, law.force(jo[k].delta));
+      for (int k = 0; k < njo; k++)
+        energy += jo[k].sign * law.energy(jo[k].delta, law.force(jo[k].delta));
       if (minimum(i, ia, j, jb, c)) energy += law.energy(delta, law.force(delta));
     }
   }

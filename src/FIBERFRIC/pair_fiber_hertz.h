@@ -79,15 +79,18 @@ class PairFiberHertz : public Pair {
   bool polyline_minimum(int, int, double, const double *, const double *) const;
   int beyond(int, int) const;
   int partner_atom(int, int) const;
-  // a joint's overlap with the other segment of a pair: the node, the other
-  // segment, their closest points (s = 0 on the joint) and the overlap
+  // a saddle (sign -1) or maximum (sign +1) of the distance between two
+  // fibers at a joint: the node, the other segment (q0 = q1: a facing
+  // joint), their closest points (s = 0 on the joint) and the overlap
   struct JointOverlap {
     int joint, q0, q1;
     FiberGeometry::SegmentPair c;
-    double delta;
+    double delta, sign;
   };
   int joint_overlaps(int, int, int, int, const FiberGeometry::SegmentPair &, double,
-                     JointOverlap[4]) const;
+                     JointOverlap[8]) const;
+  bool owned_joint(int, int) const;
+  bool peak(int, int, const double *) const;
   double normal_force(const FiberContact::Contact &, const FiberContact::Model &, double, int);
   void tally(const FiberContact::Contact &, double, const double[3], const double[3]);
 
