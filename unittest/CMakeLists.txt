@@ -111,11 +111,12 @@ set_tests_properties(lmp.in.stretch mpi2.lmp.in.stretch PROPERTIES TIMEOUT 60 LA
 set_tests_properties(mpi2.lmp.in.stretch PROPERTIES PROCESSORS 2)
 
 # physics sanity of the paper's protocol on 40 fibers (examples/cycle and
-# examples/moduli): jamming, monotonic P, hysteresis with friction, B > 0
+# examples/moduli): converged states, jamming, monotonic P, hysteresis with
+# friction, the unconverged flag, B > 0
 add_test(NAME physics.cycle_moduli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/physics/check_cycle_physics.sh
                  $<TARGET_FILE:lmp> ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/physics_cycle)
-set_tests_properties(physics.cycle_moduli PROPERTIES TIMEOUT 400 PROCESSORS 2 LABELS physics)
+set_tests_properties(physics.cycle_moduli PROPERTIES TIMEOUT 600 PROCESSORS 2 LABELS physics)
 
 # the make route (tools/install-into-lammps.sh, Install.sh, make yes-fiberfric)
 # on a copy of this build's LAMMPS tree: version header, compiles, uninstall

@@ -37,7 +37,9 @@ TEST(ComputeFiberStats, IsotropicTextureWithinThreeStandardErrors)
   const double L0 = 60.0;
   {
     std::ofstream out(file);
-    out << "random segments\n\n" << 2 * N << " atoms\n" << N << " bonds\n1 atom types\n1 bond types\n"
+    out << "random segments\n\n"
+        << 2 * N << " atoms\n"
+        << N << " bonds\n1 atom types\n1 bond types\n"
         << "1 angle types\n\n0 " << L0 << " xlo xhi\n0 " << L0 << " ylo yhi\n0 " << L0
         << " zlo zhi\n\nMasses\n\n1 1.0\n\nAtoms # angle\n\n";
     out.precision(17);
@@ -119,9 +121,8 @@ TEST(ComputeFiberStats, ContactsAndZWithPairFiberHertz)
   Lammps L(MPI_COMM_SELF);
   fiber_box(L, {0, 0, 0}, {12, 12, 12}, "p p p");
   L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
-          "special_bonds lj 1 1 1", "pair_style fiber/hertz segmax 2.0",
-          "pair_coeff 1 1 0.5 100.0", "compute s all fiber/stats 0.5",
-          "thermo_modify norm no"});
+          "special_bonds lj 1 1 1", "pair_style fiber/hertz segmax 2.0", "pair_coeff 1 1 0.5 100.0",
+          "compute s all fiber/stats 0.5", "thermo_modify norm no"});
   add_fiber(L, {{4, 5, 5}, {6, 5, 5}, {8, 5, 5}}, 1);          // along x
   add_fiber(L, {{5, 4, 5.4}, {5, 6, 5.4}, {5, 8, 5.4}}, 2);    // along y, crosses at (5,5)
   add_fiber(L, {{1, 10, 1}, {1, 10, 3}}, 3);                   // alone
@@ -149,13 +150,38 @@ TEST(ComputeFiberStats, BadInput)
   }
   Lammps L(MPI_COMM_SELF);
   fiber_box(L, {0, 0, 0}, {5, 5, 5}, "p p p");
-  EXPECT_THAT(L.error_of("compute s all fiber/stats 0.5 1"), HasSubstr("at most 1 argument"));
+  EXPECT_THAT(L.error_of("compute s all fiber/stats 0.5 1"), HasSubstr("unknown keyword 1"));
+  EXPECT_THAT(L.error_of("compute s all fiber/stats 0.5 fmin"), HasSubstr("fmin needs a value"));
+  EXPECT_THAT(L.error_of("compute s all fiber/stats fmin -1"), HasSubstr("must be >= 0"));
   EXPECT_THAT(L.error_of("compute s all fiber/stats -1"), HasSubstr("must be > 0"));
   // without D and without a fiber pair style there is no diameter
   L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1"});
   add_fiber(L, {{1, 1, 1}, {2, 1, 1}}, 1);
   L.cmds({"compute s all fiber/stats", "thermo_style custom step c_s[1]"});
   EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("needs the fiber diameter D"));
+  L.cmds({"uncompute s", "compute s all fiber/stats 0.5 fmin 1e-8"});
+  EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("fmin needs pair style"));
+}
+
+/* the contact scene above with fmin: the crossing's overlap 0.1 carries
+   F_n = k_n 0.1^1.5 = 3.1623 (k_n = 100), so it counts for fmin 3.1 and not
+   for fmin 3.2 (the bounds are 2% either side of F_n, far above rounding);
+   fmin 0 counts every overlap */
+TEST(ComputeFiberStats, FminCountsForceBearingContacts)
+{
+  for (const double fmin : {0.0, 3.1, 3.2}) {
+    Lammps L(MPI_COMM_SELF);
+    fiber_box(L, {0, 0, 0}, {12, 12, 12}, "p p p");
+    L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
+            "special_bonds lj 1 1 1", "pair_style fiber/hertz segmax 2.0",
+            "pair_coeff 1 1 0.5 100.0", fmt::format("compute s all fiber/stats 0.5 fmin {}", fmin),
+            "thermo_modify norm no"});
+    add_fiber(L, {{4, 5, 5}, {6, 5, 5}, {8, 5, 5}}, 1);
+    add_fiber(L, {{5, 4, 5.4}, {5, 6, 5.4}, {5, 8, 5.4}}, 2);
+    const auto v = stats(L);
+    EXPECT_EQ(v[2], fmin < 3.16 ? 1.0 : 0.0) << "fmin " << fmin;
+    EXPECT_NEAR(v[3], fmin < 3.16 ? 1.0 : 0.0, 1e-15) << "fmin " << fmin;
+  }
 }
 
 /* without D the compute takes each node's D from the pair style (through
@@ -193,8 +219,8 @@ TEST(ComputeFiberStats, DiameterFromPairStyle)
   C.cmds({"set atom 4*5 type 2", "pair_style fiber/hertz segmax 2.0", "pair_coeff 1 1 0.5 100.0",
           "pair_coeff 2 2 0.3 100.0", "compute s all fiber/stats", "thermo_modify norm no"});
   const auto c = stats(C);
-  const double rho = (PI * 0.25 / 4 * 4.0 + PI * 0.125 / 6 + PI * 0.09 / 4 * 2.0 +
-                      PI * 0.027 / 6) / (12.0 * 12.0 * 12.0);
+  const double rho = (PI * 0.25 / 4 * 4.0 + PI * 0.125 / 6 + PI * 0.09 / 4 * 2.0 + PI * 0.027 / 6) /
+      (12.0 * 12.0 * 12.0);
   EXPECT_NEAR(c[0], rho, 1e-14 * rho);
 }
 
@@ -212,4 +238,3 @@ TEST(ComputeFiberStats, PartialGroupCountsOnlyInnerSegments)
   EXPECT_EQ(v[1], 1.0);
   EXPECT_NEAR(v[0], (PI * 0.01 / 4 * 2.0 + PI * 0.001 / 6) / 1000.0, 1e-15);
 }
-

@@ -20,28 +20,31 @@
        the stick flag and swaps the anchors
      - bad input errors
    The minimizer is always min_style fire (no line search: every force
-   evaluation is at an accepted point, so the history is well defined).
+   evaluation is at an accepted point, so the history is well defined);
+   MinimizersAndSpringHistory checks that, and the warning for cg.
 ------------------------------------------------------------------------- */
 
 #include "coulomb_check.h"
 #include "lammps_fixture.h"
 
 #include "domain.h"
-#include "min.h"
-#include "update.h"
+#include "fiber_compat.h"
 #include "fiber_geometry.h"
 #include "fix_external.h"
-#include "fiber_compat.h"
+#include "min.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair_fiber_hertz_history.h"
+#include "update.h"
+
+#include <cstdio>
+#include <fstream>
 
 using namespace FiberTest;
 using ::testing::HasSubstr;
 
 namespace {
-
 
 /* box, zero bond/angle styles (bond equilibrium 1), special_bonds lj 1 1 1,
    pair style and coefficients, compute P = pair diagnostics */
@@ -69,8 +72,8 @@ void friction_setup(Lammps &L, const Vec3 &lo, const Vec3 &hi, const std::string
 /* element k (1-based) of the global vector of compute P */
 double cP(Lammps &L, int k)
 {
-  auto *v = (double *) lammps_extract_compute(L.lmp, (char *) "P", LMP_STYLE_GLOBAL,
-                                              LMP_TYPE_VECTOR);
+  auto *v =
+      (double *) lammps_extract_compute(L.lmp, (char *) "P", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR);
   return v ? v[k - 1] : -1.0;
 }
 
@@ -303,8 +306,7 @@ TEST(PairFiberFriction, Objectivity)
 // relaxed by fire after each step.
 namespace {
 constexpr double BOX = 6.0;
-void dense_scene(Lammps &L, const std::string &style, const std::string &coeff,
-                 int nfiber = 40)
+void dense_scene(Lammps &L, const std::string &style, const std::string &coeff, int nfiber = 40)
 {
   friction_setup(L, {0, 0, 0}, {BOX, BOX, BOX}, "p p p", style, coeff, true);
   L.cmd("change_box all triclinic");
@@ -320,7 +322,6 @@ void shear_cycle(Lammps &L, int iter)
   L.cmd(fmt::format("change_box all xy delta {:.17g} remap units box", 0.02 * BOX));
   L.cmd(fmt::format("minimize 0.0 1.0e-8 {} {}", iter, 2 * iter));
 }
-
 
 }    // namespace
 
@@ -510,6 +511,36 @@ TEST(PairFiberFriction, FrictionlessKeepsNoHistory)
 }
 
 /* ---------------------------------------------------------------------- */
+// Friction on a quasi-static path: fire evaluates forces only at the steps
+// of its path (force evaluations = iterations + 1 for the setup, none at a
+// discarded trial position), and a line-search minimizer, whose trial
+// evaluations would move springs, is warned about in the log.
+TEST(PairFiberFriction, MinimizersAndSpringHistory)
+{
+  const std::string log = "fiberfric_minimizers.log";
+  for (const std::string style : {"fire", "cg"}) {
+    Lammps L(MPI_COMM_SELF);
+    const Scene S;
+    friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f", "fiber/hertz/history segmax 2.5",
+                   fmt::format("{} {} 0.5", S.D, S.kn));
+    add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
+    add_fiber(L, {{0.4, -0.25, 0.9}, {0.4, 0.75, 0.9}}, 2);
+    L.cmds({"log " + log, "min_style " + style, "minimize 0 1e-12 200 1000", "log none"});
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const bool warned = text.find("evaluates trial positions") != std::string::npos;
+    const auto *min = L.lmp->update->minimize;
+    if (style == "fire") {
+      EXPECT_FALSE(warned);
+      EXPECT_EQ(min->neval, min->niter + 1);
+    } else {
+      EXPECT_TRUE(warned);
+    }
+    std::remove(log.c_str());
+  }
+}
+
+/* ---------------------------------------------------------------------- */
 // Bad input: each error names the problem.
 TEST(PairFiberFriction, BadInput)
 {
@@ -521,14 +552,17 @@ TEST(PairFiberFriction, BadInput)
   {
     Lammps L(MPI_COMM_SELF);
     fresh(L);
-    EXPECT_THAT(L.error_of("pair_coeff 1 1 1.0 100.0 -0.1"), HasSubstr("gamma_S = -0.1 must be >= 0"));
+    EXPECT_THAT(L.error_of("pair_coeff 1 1 1.0 100.0 -0.1"),
+                HasSubstr("gamma_S = -0.1 must be >= 0"));
     EXPECT_THAT(L.error_of("pair_coeff 1 1 1.0 100.0 0.5 0"), HasSubstr("k_t = 0 must be > 0"));
     EXPECT_THAT(L.error_of("pair_coeff 1 1 1.0 100.0 0.5 -2"), HasSubstr("k_t = -2 must be > 0"));
     EXPECT_THAT(L.error_of("pair_coeff 1 1 1.0 100.0"), HasSubstr("need 5 or 6 arguments"));
     EXPECT_THAT(L.error_of("pair_coeff 1 1 1.0 100.0 0.5 10 3"),
                 HasSubstr("need 5 or 6 arguments"));
-    EXPECT_THAT(L.error_of("pair_coeff 1 1 -1.0 100.0 0.5"), HasSubstr("diameter D = -1 must be > 0"));
-    EXPECT_THAT(L.error_of("pair_style fiber/hertz/history segmax"), HasSubstr("segmax needs a value"));
+    EXPECT_THAT(L.error_of("pair_coeff 1 1 -1.0 100.0 0.5"),
+                HasSubstr("diameter D = -1 must be > 0"));
+    EXPECT_THAT(L.error_of("pair_style fiber/hertz/history segmax"),
+                HasSubstr("segmax needs a value"));
   }
   {
     Lammps L(MPI_COMM_SELF);

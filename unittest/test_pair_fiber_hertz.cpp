@@ -26,10 +26,8 @@ void hertz_setup(Lammps &L, const Vec3 &lo, const Vec3 &hi, const std::string &p
 {
   fiber_box(L, lo, hi, periodicity);
   L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
-          "special_bonds lj 1 1 1",
-          fmt::format("pair_style fiber/hertz segmax {:.17g}", segmax),
-          fmt::format("pair_coeff 1 1 {:.17g} {:.17g}", D, kn),
-          "compute p all pair fiber/hertz",
+          "special_bonds lj 1 1 1", fmt::format("pair_style fiber/hertz segmax {:.17g}", segmax),
+          fmt::format("pair_coeff 1 1 {:.17g} {:.17g}", D, kn), "compute p all pair fiber/hertz",
           "thermo_style custom step pe evdwl press pxx pyy pzz pxy pxz pyz c_p[1] vol",
           "thermo_modify norm no"});
 }
@@ -189,13 +187,12 @@ TEST(PairFiberHertz, SlidingFlatness)
           L.scatter_x(x);
           const Eval r = evaluate(L);
           const Vec3 fa = sum_force(r.f, 1, 5), fb = sum_force(r.f, 6, 5);
-          const double err = std::max({std::fabs(fb[2] - F), std::fabs(fa[2] + F),
-                                       std::fabs(fa[0]), std::fabs(fa[1]), std::fabs(fb[0]),
-                                       std::fabs(fb[1])}) /
+          const double err = std::max({std::fabs(fb[2] - F), std::fabs(fa[2] + F), std::fabs(fa[0]),
+                                       std::fabs(fa[1]), std::fabs(fb[0]), std::fabs(fb[1])}) /
               F;
           worst = std::max(worst, err);
-          EXPECT_LT(err, 1e-10) << "phi " << phideg << " X " << X << " kc " << kc << " Fz "
-                                << fb[2] << " vs " << F;
+          EXPECT_LT(err, 1e-10) << "phi " << phideg << " X " << X << " kc " << kc << " Fz " << fb[2]
+                                << " vs " << F;
           EXPECT_EQ(r.ncontact, 1.0) << "phi " << phideg << " X " << X << " kc " << kc;
           EXPECT_NEAR(r.e, 0.4 * F * (D - d), 1e-10 * F * (D - d));
         }
@@ -273,7 +270,8 @@ TEST(PairFiberHertz, SlideIntoBentJointContinuous)
     const Eval r = evaluate(L);
     const double fx = sum_force(r.f, b, 2)[0];
     if (k > 0) {
-      maxjump = std::max(maxjump, std::fabs(r.e - e0) / (1.01 * std::max(std::fabs(fx), std::fabs(f0)) * h));
+      maxjump = std::max(maxjump,
+                         std::fabs(r.e - e0) / (1.01 * std::max(std::fabs(fx), std::fabs(f0)) * h));
       maxdf = std::max(maxdf, std::fabs(fx - f0));
     }
     if (k == 0) ncontact_before = (int) r.ncontact;
@@ -316,8 +314,7 @@ TEST(PairFiberHertz, ForcesAreMinusEnergyGradient)
   Lammps L(MPI_COMM_SELF);
   dense_assembly(L, 11);
   const Eval r0 = evaluate(L);
-  std::printf("  dense assembly: %d atoms, %g contacts, E = %.6g\n", L.natoms(), r0.ncontact,
-              r0.e);
+  std::printf("  dense assembly: %d atoms, %g contacts, E = %.6g\n", L.natoms(), r0.ncontact, r0.e);
   ASSERT_GE(r0.ncontact, 200.0);
   double fmax = 0.0;
   for (double v : r0.f) fmax = std::max(fmax, std::fabs(v));
@@ -376,7 +373,7 @@ TEST(PairFiberHertz, NearJointFiniteDifference)
   }
   double worst = 0.0;
   const std::vector<double> offsets = {-0.1, -0.08, -0.074, -0.06, -1e-2, -1e-3, -1e-7, 0.0,
-                                      1e-7,  1e-3,  1e-2,   0.06,  0.074, 0.08,  0.1};
+                                       1e-7, 1e-3,  1e-2,   0.06,  0.074, 0.08,  0.1};
   for (int order = 0; order < 2; order++) {
     double eprev = -1, oprev = 0, fmaxprev = 0;
     for (double off : offsets) {
@@ -674,8 +671,8 @@ TEST(PairFiberHertzErrorsStyle, AtomStyleAtomicAndNoBondStyle)
   {
     Lammps L(MPI_COMM_SELF);
     fiber_box(L, {0, 0, 0}, {10, 10, 10}, "p p p");
-    L.cmds({"special_bonds lj 1 1 1", "pair_style fiber/hertz segmax 1.5",
-            "pair_coeff 1 1 0.5 10"});
+    L.cmds(
+        {"special_bonds lj 1 1 1", "pair_style fiber/hertz segmax 1.5", "pair_coeff 1 1 0.5 10"});
     L.cmd("create_atoms 1 single 1 1 1 units box");
     EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("needs a bond style"));
   }

@@ -15,9 +15,11 @@
 #include "force.h"
 #include "math_const.h"
 #include "pair.h"
+#include "pair_fiber_hertz.h"
 #include "update.h"
 
 #include <cmath>
+#include <cstring>
 
 using namespace LAMMPS_NS;
 using MathConst::MY_PI;
@@ -27,15 +29,22 @@ enum { RHO, NFIBER, NCONTACT, Z, NSTICK, TXX, TYY, TZZ, TXY, TXZ, TYZ, NVALUES }
 /* ---------------------------------------------------------------------- */
 
 ComputeFiberStats::ComputeFiberStats(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), diameter(0.0), pair(nullptr), pair_diam(nullptr),
+    Compute(lmp, narg, arg), diameter(0.0), fmin(0.0), pair(nullptr), pair_diam(nullptr),
     pair_ncontact(nullptr), pair_nstick(nullptr)
 {
-  if (narg > 4)
-    error->all(FLERR, "Compute fiber/stats takes at most 1 argument (fiber diameter D), got {}",
-               narg - 3);
-  if (narg == 4) {
-    diameter = utils::numeric(FLERR, arg[3], false, lmp);
+  int iarg = 3;
+  if (iarg < narg && strcmp(arg[iarg], "fmin") != 0) {
+    diameter = utils::numeric(FLERR, arg[iarg], false, lmp);
     if (diameter <= 0.0) error->all(FLERR, "Compute fiber/stats: D = {} must be > 0", diameter);
+    iarg++;
+  }
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "fmin") != 0)
+      error->all(FLERR, "Compute fiber/stats: unknown keyword {} (allowed: fmin)", arg[iarg]);
+    if (iarg + 2 > narg) error->all(FLERR, "Compute fiber/stats: fmin needs a value");
+    fmin = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (fmin < 0.0) error->all(FLERR, "Compute fiber/stats: fmin = {} must be >= 0", fmin);
+    iarg += 2;
   }
   if (atom->molecular != Atom::MOLECULAR)
     error->all(FLERR, "Compute fiber/stats needs an atom style with bonds (fiber segments)");
@@ -61,11 +70,16 @@ void ComputeFiberStats::init()
   pair = force->pair_match("^fiber/hertz", 0);
   pair_diam = nullptr;
   pair_ncontact = pair_nstick = nullptr;
+  if (fmin > 0.0 && !pair)
+    error->all(FLERR,
+               "Compute fiber/stats fmin needs pair style fiber/hertz or fiber/hertz/history");
   if (pair) {
     int dim;
     pair_diam = (double **) pair->extract("d", dim);
     pair_ncontact = (int *) pair->extract("ncontact", dim);
     pair_nstick = (int *) pair->extract("nstick", dim);
+    // contacts are told apart by their force from the pair's contact records
+    if (fmin > 0.0) *(int *) pair->extract("keep_contacts", dim) = 1;
   }
   if (diameter == 0.0 && !pair_diam)
     error->all(FLERR,
@@ -129,9 +143,20 @@ void ComputeFiberStats::compute_vector()
     vector[TXX + k] = all[NSEG] > 0.0 ? 3.0 * all[SXX + k] / all[NSEG] : 0.0;
 
   // contacts and sticking springs of the pair's last force evaluation on
-  // this rank
+  // this rank; with fmin, only contacts whose normal force exceeds it
   double counts[2] = {pair_ncontact ? (double) *pair_ncontact : 0.0,
                       pair_nstick ? (double) *pair_nstick : 0.0};
+  if (fmin > 0.0) {
+    int dim;
+    const int n = *(int *) pair->extract("nrecord", dim);
+    const auto *rows = (const double(*)[PairFiberHertz::C_NVALUES]) pair->extract("records", dim);
+    counts[0] = counts[1] = 0.0;
+    for (int k = 0; k < n; k++)
+      if (rows[k][PairFiberHertz::C_FN] > fmin) {
+        counts[0] += 1.0;
+        counts[1] += rows[k][PairFiberHertz::C_STICK];
+      }
+  }
   double counts_all[2];
   MPI_Allreduce(counts, counts_all, 2, MPI_DOUBLE, MPI_SUM, world);
   vector[NCONTACT] = counts_all[0];

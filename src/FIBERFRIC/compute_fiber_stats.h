@@ -25,6 +25,7 @@ class ComputeFiberStats : public Compute {
 
  protected:
   double diameter;       // D as given, 0: the pair style's
+  double fmin;           // contacts count if their normal force exceeds this
   class Pair *pair;      // fiber/hertz or fiber/hertz/history, if defined
   double **pair_diam;    // its D per type pair
   int *pair_ncontact;    // its contacts of the last force evaluation (this rank)

@@ -19,6 +19,7 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "update.h"
 
 #include <algorithm>
 #include <cmath>
@@ -458,6 +459,19 @@ void PairFiberHertzHistory::init_style()
   if (springs || frictional) {
     springs = dynamic_cast<FixFiberSprings *>(FiberLammps::fix_by_id(modify, id));
     if (!springs) error->all(FLERR, "Pair fiber/hertz/history: could not find fix {}", id);
+  }
+
+  // every force evaluation moves the springs (slip, new contacts), so the
+  // trial positions a line search evaluates and discards would leave their
+  // traces in the history: with friction each evaluation must be a step
+  if (frictional && update->whichflag == 2 && comm->me == 0) {
+    const char *style = update->minimize_style;
+    if (strcmp(style, "cg") == 0 || strcmp(style, "sd") == 0 || strcmp(style, "hftn") == 0)
+      error->warning(FLERR,
+                     "Pair fiber/hertz/history: min_style {} evaluates trial positions (line "
+                     "search) that move friction springs; use min_style fire or quickmin, whose "
+                     "every force evaluation is a step of the relaxation path",
+                     style);
   }
 }
 

@@ -5,10 +5,16 @@
 # last compression state below Pmax. No python needed (awk).
 #   check_cycle_physics.sh LMP REPO WORKDIR
 # Checks and tolerances (pressures in K_B l0/L^4, Pmax = 140):
-#   start below jamming: P(first state) < PSTART (3, about 2% of Pmax) and
-#       z(first state) < ZSTART (5; the relaxed random placement keeps a few
-#       contacts with tiny residual overlaps at ftol 1e-4)
-#   jamming transition: P goes from < PSTART to > Pmax within the compression
+#   converged: in the frictionless run every state meets in.cycle's
+#       convergence criterion (column converged = 1, "unconverged 0")
+#   start below jamming (frictionless): P(first state) < PSTART = 1e-3 (the
+#       criterion below jamming) and no force-bearing contact (column
+#       contacts = 0: no contact carries more than ftol)
+#   jammed states (frictionless, P > PJAM): largest residual force below
+#       FRATIO = 1e-2 of the mean contact force (measured: at most 5e-3)
+#   jamming transition: P goes from < 1e-3 to > Pmax within the compression
+#       (frictionless; the friction run starts with contacts that fire
+#       leaves unconverged below jamming, so it is held to P < 3 and z < 5)
 #   monotonic above jamming: for successive compression states with
 #       P > PJAM (5), P_{k+1} >= (1 - DROP) P_k with DROP = 0.15 (minimizer
 #       noise of unconverged states at maxiter)
@@ -18,11 +24,14 @@
 #       compared: friction jams earlier, so its loop spans a smaller rho range
 #       and its raw area can be the smaller one; frictionless loops are not
 #       closed either, since release keeps the fibers fixed.)
+#   unconverged flag: with maxiter 20 (ncheck 20, Pmax 1) states are flagged
+#       (RESULT line, WARNING lines, converged = 0 in cycle.dat)
 #   moduli: B > 0
 set -u
 LMP=$1; REPO=$2; WORK=$3
-NF=${NF:-40}; MAXITER=${MAXITER:-500}
-PSTART=3; ZSTART=5; PJAM=5; DROP=0.15; PMAX=140
+NF=${NF:-40}; MAXITER=${MAXITER:-10000}; NCHECK=${NCHECK:-500}
+PSTART=1e-3; PJAM=5; DROP=0.15; PMAX=140; FRATIO=1e-2
+PSTART_FRICTION=3; ZSTART_FRICTION=5
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
 rm -rf "$WORK"; mkdir -p "$WORK"
@@ -35,18 +44,38 @@ report() {  # what dir
   echo "--- output of the run:"; tail -n 30 "$2/output" 2>/dev/null
   fail=1
 }
-run_cycle() {  # gamma dir save
+run_cycle() {  # gamma dir save [maxiter ncheck Pmax]
   mkdir -p "$WORK/$2" && cd "$WORK/$2" &&
   "$LMP" -in "$REPO/examples/cycle/in.cycle" -nocite -screen none -log log.lammps \
-    -var gamma "$1" -var Nf "$NF" -var box "$box" -var ncycle 1 -var maxiter "$MAXITER" \
-    -var Pmax "$PMAX" -var save "$3" -var out cycle.dat \
+    -var gamma "$1" -var Nf "$NF" -var box "$box" -var ncycle 1 -var maxiter "${4:-$MAXITER}" \
+    -var ncheck "${5:-$NCHECK}" -var Pmax "${6:-$PMAX}" -var save "$3" -var out cycle.dat \
     -var tools "$REPO/tools" -var potentials "$REPO/potentials" > output 2>&1
 }
 # one after the other: two MPI singletons started at once are not what a user
 # runs, and each run takes a few seconds
 run_cycle 0 g0 0 || report "in.cycle gamma_S 0" "$WORK/g0" $?
-run_cycle 0.5 g05 1 || report "in.cycle gamma_S 0.5" "$WORK/g05" $?
+run_cycle 0.5 g05 1 2000 || report "in.cycle gamma_S 0.5" "$WORK/g05" $?
+# too few iterations: the states are flagged, not silently kept
+run_cycle 0 short 0 20 20 1 || report "in.cycle maxiter 20" "$WORK/short" $?
 [ $fail = 0 ] || exit 1
+
+unconv() { sed -n 's/^RESULT states \([0-9]*\) unconverged \([0-9]*\).*/\2 \1/p' "$1/log.lammps"; }
+read u n < <(unconv "$WORK/g0")
+echo "g0: $u of $n states unconverged"
+[ "${u:-1}" = 0 ] || bad "g0: $u of $n states not converged"
+awk '!/^#/ && $14 != 1 {b=1} END{exit b}' "$WORK/g0/cycle.dat" || bad "g0: a state with converged = 0"
+read P0 c0 < <(awk '!/^#/ && $2==1 {print $5, $11; exit}' "$WORK/g0/cycle.dat")
+echo "g0 first state: P $P0, force-bearing contacts $c0"
+awk -v p="$P0" -v t=$PSTART 'BEGIN{exit !(p < t)}' || bad "g0: P at start $P0 >= $PSTART"
+[ "$c0" = 0 ] || bad "g0: $c0 force-bearing contacts at start"
+worstf=$(awk -v pj=$PJAM '!/^#/ && $5>pj {if($15>w)w=$15} END{printf "%.3g", w+0}' "$WORK/g0/cycle.dat")
+echo "g0: largest residual force / mean contact force above P = $PJAM: $worstf"
+awk -v w="$worstf" -v t=$FRATIO 'BEGIN{exit !(w < t)}' || bad "g0: residual force $worstf >= $FRATIO of the mean contact force"
+read u n < <(unconv "$WORK/short")
+echo "maxiter 20: $u of $n states flagged unconverged"
+[ "${u:-0}" -gt 0 ] || bad "maxiter 20: no state flagged unconverged"
+grep -q "^WARNING: state .* not converged" "$WORK/short/log.lammps" || bad "maxiter 20: no warning in the log"
+awk '!/^#/ && $14 == 0 {b=1} END{exit !b}' "$WORK/short/cycle.dat" || bad "maxiter 20: no state with converged = 0"
 
 area() {  # "loop-area compression-work fraction" of the P-rho loop of cycle.dat
   awk '!/^#/{n++; x[n]=$3; y[n]=$5; ph[n]=$2} END{a=0; w=0; for(i=1;i<=n;i++){j=i%n+1; a+=x[i]*y[j]-x[j]*y[i]
@@ -58,8 +87,10 @@ for g in g0 g05; do
   read P0 z0 < <(awk '!/^#/ && $2==1 {print $5, $4; exit}' "$f")
   Pm=$(awk '!/^#/ && $2==1 {if($5>m)m=$5} END{print m+0}' "$f")
   echo "$g: first state rho $(awk '!/^#/{print $3; exit}' "$f") P $P0 z $z0; largest compression P $Pm"
-  awk -v p="$P0" -v t=$PSTART 'BEGIN{exit !(p < t)}' || bad "$g: P at start $P0 >= $PSTART"
-  awk -v z="$z0" -v t=$ZSTART 'BEGIN{exit !(z < t)}' || bad "$g: z at start $z0 >= $ZSTART"
+  if [ $g = g05 ]; then
+    awk -v p="$P0" -v t=$PSTART_FRICTION 'BEGIN{exit !(p < t)}' || bad "$g: P at start $P0 >= $PSTART_FRICTION"
+    awk -v z="$z0" -v t=$ZSTART_FRICTION 'BEGIN{exit !(z < t)}' || bad "$g: z at start $z0 >= $ZSTART_FRICTION"
+  fi
   awk -v p="$Pm" -v t=$PMAX 'BEGIN{exit !(p > t)}' || bad "$g: no jamming transition: P never exceeds $PMAX"
   worst=$(awk -v pj=$PJAM '!/^#/ && $2==1 && $5>pj {if(prev>0){d=(prev-$5)/prev; if(d>w)w=d} prev=$5}
                END{printf "%.4f", w+0}' "$f")
