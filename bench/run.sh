@@ -1,5 +1,6 @@
 #!/bin/bash
-# Every benchmark of doc/performance.md, one after the other, then the report:
+# Every benchmark of doc/performance.md, one after the other, then the report
+# (and bench/relax, which writes doc/relaxation.md itself):
 #   bench/run.sh                 (25 min on 2 idle cores; env: LMP=build/lmp,
 #                                 SKIP="beads scaling": reuse those results as they are)
 # Each part writes its results next to its script (bench/<part>/*.tsv);
@@ -20,7 +21,7 @@ record_time() {
   { grep -v "^$1	" "$f" || true; echo -e "$1\t$2"; } > "$f.tmp"
   mv "$f.tmp" "$f"
 }
-for part in bending tradeoff friction beads scaling; do
+for part in bending tradeoff friction beads scaling relax; do
   case " ${SKIP:-} " in *" $part "*) echo "== $part: skipped"; continue;; esac
   echo "== $part ($(date -u +%H:%M:%S))"
   t0=$(date +%s)

@@ -5,7 +5,7 @@ present, moduli written by examples/moduli/in.moduli.
 
   py=$(tools/find-python.sh)
   $py tools/analyze_cycle.py sweep [--cycle N] [--pth 1.0] [--figures doc/figures]
-                                   [--md results_table.md]
+                                   [--md results_table.md] [--lammps result.lmp]
 
 Arguments are cycle.dat files or folders searched recursively for cycle.dat
 (and moduli*.dat: the gamma_S of a moduli file is read from its folder name
@@ -14,7 +14,7 @@ Arguments are cycle.dat files or folders searched recursively for cycle.dat
 Per run, on the measured cycle (the last one unless --cycle):
   rho_C  jamming density: where P first exceeds --pth on compression
          (linear interpolation between the two bracketing states)
-  N_C    z at rho_C (same interpolation)
+  N_C    z of the first state with P > pth (z jumps there in converged runs)
   alpha  slope of log P against log(rho - rho_C) over the compression
          states with P > pth (least squares, with its standard error)
   A_P, A_z  hysteresis: area enclosed by the P-rho and z-rho loops
@@ -84,11 +84,16 @@ def analyse_run(path, cyc, pth):
     c = int(d[:, 0].max()) if cyc is None else cyc
     dc = d[d[:, 0] == c]
     comp, rel = dc[dc[:, 1] == 1], dc[dc[:, 1] == -1]
+    # a later cycle starts where the release before it ended (no contact
+    # left, P < Pmin): that state opens its compression, so that rho_C is
+    # bracketed even when the first compression step already jams
+    before = d[(d[:, 0] == c - 1) & (d[:, 1] == -1)]
+    if len(before):
+        comp = np.vstack([before[-1:], comp])
     rho, z, P = comp[:, 2], comp[:, 3], comp[:, 4]
     rhoC, i = interp_cross(rho, P, pth)
-    NC = float("nan")
-    if i is not None:
-        NC = z[0] if i == 0 else z[i - 1] + (rhoC - rho[i - 1]) / (rho[i] - rho[i - 1]) * (z[i] - z[i - 1])
+    # the contacts jump at jamming: N_C is z of the first jammed state
+    NC = z[i] if i is not None else float("nan")
     m = P > pth
     alpha, dalpha, pref = loglog_fit(rho[m] - rhoC, P[m])
     # 3-parameter fit P = A (rho - rho_C)^alpha over P > pth: scan rho_C below
@@ -162,6 +167,10 @@ def main():
                          "pressure of unconverged minimizations below jamming)")
     ap.add_argument("--figures", default=None, help="folder for PNG figures")
     ap.add_argument("--md", default=None, help="write the table as markdown here")
+    ap.add_argument("--lammps", default=None,
+                    help="write the first run's rho_C, N_C and alpha as LAMMPS variables "
+                         "(rhoC, NC, alpha, rhoCfit, alphafit) to this file, for in.cycle to "
+                         "include; its own run is still going, so its log is not checked")
     a = ap.parse_args()
 
     files, mfiles = [], []
@@ -181,7 +190,8 @@ def main():
                     print("# skipped (run not finished): %s" % f)
                     return False
         return True
-    files = [f for f in files if finished(f)]
+    if not a.lammps:
+        files = [f for f in files if finished(f)]
     runs = [analyse_run(f, a.cycle, a.pth) for f in files]
     mods = [m for m in (read_moduli(f) for f in mfiles) if m is not None]
     gammas = sorted(set(r["gamma"] for r in runs))
@@ -244,6 +254,12 @@ def main():
     if a.md:
         with open(a.md, "w") as f:
             f.write(text + "\n")
+    if a.lammps:
+        r = runs[0]
+        with open(a.lammps, "w") as f:
+            for name, v in (("rhoC", r["rhoC"]), ("NC", r["NC"]), ("alpha", r["alpha"]),
+                            ("rhoCfit", r["rhoCf"]), ("alphafit", r["alphaf"])):
+                f.write("variable %s string %.4g\n" % (name, v))
 
     if a.figures:
         os.makedirs(a.figures, exist_ok=True)

@@ -2,8 +2,8 @@
 # Friction sweep of the compression-release protocol (examples/cycle/in.cycle):
 # every gamma_S x seed is one independent lmp run, JOBS of them at a time.
 #
-#   tools/sweep.sh                                  (10 runs of 40 fibers, 2 cycles, maxiter 3000)
-#   NCYCLE=1 MAXITER=1000 tools/sweep.sh            (took 17 min on the 2 shared cores, doc/results.md)
+#   tools/sweep.sh                                  (10 runs of 40 fibers, 2 cycles, in.cycle's relaxation)
+#   NCYCLE=1 MAXITER=1000 FTOL=1e-4 tools/sweep.sh  (doc/results.md's runs: 17 min, states not converged)
 #   GAMMAS="0 0.5" SEEDS="1 2 3" NF=100 NCYCLE=2 tools/sweep.sh
 #
 # Output: $OUT/<gamma>_<seed>/cycle.dat (+ log.lammps, and restart.<seed>.<k>
@@ -27,8 +27,8 @@ NCYCLE=${NCYCLE:-2}
 DVV=${DVV:-0.03}
 PMAX=${PMAX:-140}
 PMIN=${PMIN:-1e-5}
-FTOL=${FTOL:-1e-4}
-MAXITER=${MAXITER:-3000}
+FTOL=${FTOL:-1e-8}
+MAXITER=${MAXITER:-5000}
 JOBS=${JOBS:-2}
 NP=${NP:-1}
 SAVE=${SAVE:-0}
@@ -63,7 +63,8 @@ one() {
        -var gamma "$g" -var seed "$s" -var Nf "$NF" -var N "$N" -var aspect "$ASPECT" \
        -var box "$BOX" -var ncycle "$NCYCLE" -var dvv "$DVV" -var Pmax "$PMAX" \
        -var Pmin "$PMIN" -var ftol "$FTOL" -var maxiter "$MAXITER" -var save "$SAVE" \
-       -var out cycle.dat -var tools "$repo/tools" -var potentials "$repo/potentials"; then
+       -var out cycle.dat -var analyze no -var images no \
+       -var tools "$repo/tools" -var potentials "$repo/potentials"; then
     touch DONE
     n=$(grep -vc '^#' cycle.dat || true)
     echo "[$i/$total] gamma $g seed $s: finished in $(( $(date +%s) - t0 )) s, $n states"

@@ -16,10 +16,10 @@ namespace FiberTest {
 inline std::vector<double> stats(Lammps &L)
 {
   L.cmd("thermo_style custom step pe c_s[1] c_s[2] c_s[3] c_s[4] c_s[5] c_s[6] c_s[7] c_s[8] "
-        "c_s[9] c_s[10] c_s[11]");
+        "c_s[9] c_s[10] c_s[11] c_s[12]");
   L.run0();
-  std::vector<double> v(11);
-  for (int k = 0; k < 11; k++) v[k] = L.compute_vector("s", k);
+  std::vector<double> v(12);
+  for (int k = 0; k < 12; k++) v[k] = L.compute_vector("s", k);
   return v;
 }
 

@@ -9,6 +9,7 @@
 
 #include "compute_fiber_stats_helper.h"
 
+#include <cmath>
 #include <fstream>
 
 using namespace FiberTest;
@@ -166,7 +167,9 @@ TEST(ComputeFiberStats, BadInput)
 /* the contact scene above with fmin: the crossing's overlap 0.1 carries
    F_n = k_n 0.1^1.5 = 3.1623 (k_n = 100), so it counts for fmin 3.1 and not
    for fmin 3.2 (the bounds are 2% either side of F_n, far above rounding);
-   fmin 0 counts every overlap */
+   fmin 0 counts every overlap. Element 12, the mean normal force of the
+   counted contacts (with fmin > 0), is F_n to 1e-12 (a few operations), 0
+   when none counts or without fmin */
 TEST(ComputeFiberStats, FminCountsForceBearingContacts)
 {
   for (const double fmin : {0.0, 3.1, 3.2}) {
@@ -181,6 +184,8 @@ TEST(ComputeFiberStats, FminCountsForceBearingContacts)
     const auto v = stats(L);
     EXPECT_EQ(v[2], fmin < 3.16 ? 1.0 : 0.0) << "fmin " << fmin;
     EXPECT_NEAR(v[3], fmin < 3.16 ? 1.0 : 0.0, 1e-15) << "fmin " << fmin;
+    const double fn = (fmin > 0.0 && fmin < 3.16) ? 100.0 * std::pow(0.1, 1.5) : 0.0;
+    EXPECT_NEAR(v[11], fn, 1e-12 * 3.2) << "fmin " << fmin;
   }
 }
 

@@ -87,6 +87,10 @@ ld=$(load)
 "$lmp" -in "$here/in.relax.fiber" -log log.relax.fiber -screen none "${pv[@]}" -var DATA start.data \
   -var ftol $FTOL -var maxiter 20000
 runs+=("fiber/hertz (segments)|fire|-|log.relax.fiber|$ld")
+ld=$(load)
+"$lmp" -in "$here/in.relax.fiber" -log log.relax.fiber.cg -screen none "${pv[@]}" -var DATA start.data \
+  -var ftol $FTOL -var maxiter 20000 -var min cg
+runs+=("fiber/hertz (segments)|cg line forcezero|-|log.relax.fiber.cg|$ld")
 # bead chains: damped dynamics (critical damping, 0.3x and 3x of it at D/2)
 # and fire, step caps 100000 (md) and 50000 (fire) iterations
 for s in 0.5 1.0; do

@@ -24,7 +24,7 @@
 using namespace LAMMPS_NS;
 using MathConst::MY_PI;
 
-enum { RHO, NFIBER, NCONTACT, Z, NSTICK, TXX, TYY, TZZ, TXY, TXZ, TYZ, NVALUES };
+enum { RHO, NFIBER, NCONTACT, Z, NSTICK, TXX, TYY, TZZ, TXY, TXZ, TYZ, FNMEAN, NVALUES };
 
 /* ---------------------------------------------------------------------- */
 
@@ -144,8 +144,8 @@ void ComputeFiberStats::compute_vector()
 
   // contacts and sticking springs of the pair's last force evaluation on
   // this rank; with fmin, only contacts whose normal force exceeds it
-  double counts[2] = {pair_ncontact ? (double) *pair_ncontact : 0.0,
-                      pair_nstick ? (double) *pair_nstick : 0.0};
+  double counts[3] = {pair_ncontact ? (double) *pair_ncontact : 0.0,
+                      pair_nstick ? (double) *pair_nstick : 0.0, 0.0};
   if (fmin > 0.0) {
     int dim;
     const int n = *(int *) pair->extract("nrecord", dim);
@@ -155,11 +155,13 @@ void ComputeFiberStats::compute_vector()
       if (rows[k][PairFiberHertz::C_FN] > fmin) {
         counts[0] += 1.0;
         counts[1] += rows[k][PairFiberHertz::C_STICK];
+        counts[2] += rows[k][PairFiberHertz::C_FN];
       }
   }
-  double counts_all[2];
-  MPI_Allreduce(counts, counts_all, 2, MPI_DOUBLE, MPI_SUM, world);
+  double counts_all[3];
+  MPI_Allreduce(counts, counts_all, 3, MPI_DOUBLE, MPI_SUM, world);
   vector[NCONTACT] = counts_all[0];
   vector[Z] = nfiber > 0.0 ? 2.0 * counts_all[0] / nfiber : 0.0;
   vector[NSTICK] = counts_all[1];
+  vector[FNMEAN] = counts_all[0] > 0.0 ? counts_all[2] / counts_all[0] : 0.0;
 }

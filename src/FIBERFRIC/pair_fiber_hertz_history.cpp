@@ -24,7 +24,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <set>
 #include <string>
+#include <tuple>
+#include <unordered_map>
 
 using namespace LAMMPS_NS;
 using FiberContact::Contact;
@@ -174,9 +177,9 @@ void PairFiberHertzHistory::contacts_done()
   // this build), their holder no contact now; each spring once
   std::vector<Spring> released;
   for (const FixFiberSprings::Entry &e : springs->table)
-    if (e.used == springs->evaluation - 1 && !holder_touches(e.spring) &&
-        std::find(released.begin(), released.end(), e.spring) == released.end())
+    if (e.used == springs->evaluation - 1 && !holder_touches(e.spring))
       released.push_back(e.spring);
+  unique_springs(released);
   int local[2] = {pending.empty() ? 0 : 1, released.empty() ? 0 : 1}, global[2];
   MPI_Allreduce(local, global, 2, MPI_INT, MPI_MAX, world);
 
@@ -184,18 +187,31 @@ void PairFiberHertzHistory::contacts_done()
   std::vector<Spring> let_go;
   const tagint *tag = atom->tag;
   if (global[0] && global[1]) {
-    std::vector<Spring> all;
-    gather(released, all);
-    for (const Spring &s : all)
-      if (std::find(let_go.begin(), let_go.end(), s) == let_go.end()) let_go.push_back(s);
+    gather(released, let_go);
+    unique_springs(let_go);    // in the same order on every rank
+
+    // a spring that holds a contact has an anchor node on one of the
+    // contact's segments (the same segment, or its neighbour at the joint)
+    std::unordered_multimap<tagint, int> by_node;
+    for (size_t r = 0; r < let_go.size(); r++)
+      for (const tagint n : {let_go[r].a0, let_go[r].a1, let_go[r].b0, let_go[r].b1})
+        by_node.emplace(n, static_cast<int>(r));
 
     // claims: (separation, spring, contact's segment IDs, rank, pending index)
     constexpr int NCLAIM = 8;
     std::vector<double> mine;
+    std::vector<int> near;
     for (size_t p = 0; p < pending.size(); p++) {
       const Contact &k = pending[p].contact;
       const tagint seg[4] = {tag[k.node[0]], tag[k.node[1]], tag[k.node[2]], tag[k.node[3]]};
-      for (size_t r = 0; r < let_go.size(); r++) {
+      near.clear();
+      for (const tagint n : seg) {
+        const auto range = by_node.equal_range(n);
+        for (auto it = range.first; it != range.second; ++it) near.push_back(it->second);
+      }
+      std::sort(near.begin(), near.end());
+      near.erase(std::unique(near.begin(), near.end()), near.end());
+      for (const int r : near) {
         const int orient = let_go[r].holds(seg[0], seg[1], seg[2], seg[3]);
         if (!orient) continue;
         const double sep = separation(orient > 0 ? let_go[r] : let_go[r].swapped(), k);
@@ -219,15 +235,12 @@ void PairFiberHertzHistory::contacts_done()
       return std::lexicographical_compare(a, a + 6, b, b + 6);
     });
     std::vector<char> spring_taken(let_go.size(), 0);
-    std::vector<std::pair<int, int>> contact_served;    // (rank, pending index)
+    std::set<std::pair<int, int>> contact_served;    // (rank, pending index)
     for (const double *c : order) {
       const int r = static_cast<int>(c[1]);
       const std::pair<int, int> who(static_cast<int>(c[6]), static_cast<int>(c[7]));
-      if (spring_taken[r] ||
-          std::find(contact_served.begin(), contact_served.end(), who) != contact_served.end())
-        continue;
+      if (spring_taken[r] || !contact_served.insert(who).second) continue;
       spring_taken[r] = 1;
-      contact_served.push_back(who);
       if (who.first == comm->me) given[who.second] = r;
     }
   }
@@ -256,6 +269,21 @@ void PairFiberHertzHistory::contacts_done()
     }
   }
   pending.clear();
+}
+
+/* ----------------------------------------------------------------------
+   each spring once (equal anchors), sorted by its anchors
+------------------------------------------------------------------------- */
+
+void PairFiberHertzHistory::unique_springs(std::vector<Spring> &v)
+{
+  const auto key = [](const Spring &x) {
+    return std::tie(x.a0, x.a1, x.b0, x.b1, x.s0, x.t0);
+  };
+  std::sort(v.begin(), v.end(), [&](const Spring &x, const Spring &y) {
+    return key(x) < key(y);
+  });
+  v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
 /* ----------------------------------------------------------------------

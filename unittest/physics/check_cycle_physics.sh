@@ -49,6 +49,7 @@ run_cycle() {  # gamma dir save [maxiter ncheck Pmax]
   "$LMP" -in "$REPO/examples/cycle/in.cycle" -nocite -screen none -log log.lammps \
     -var gamma "$1" -var Nf "$NF" -var box "$box" -var ncycle 1 -var maxiter "${4:-$MAXITER}" \
     -var ncheck "${5:-$NCHECK}" -var Pmax "${6:-$PMAX}" -var save "$3" -var out cycle.dat \
+    -var analyze no -var images no \
     -var tools "$REPO/tools" -var potentials "$REPO/potentials" > output 2>&1
 }
 # one after the other: two MPI singletons started at once are not what a user

@@ -1,0 +1,48 @@
+#!/usr/bin/env python3
+"""Write doc/relaxation.md from bench/relax/results.tsv and threshold.tsv
+(bench/relax/run.sh). The prose around the tables is kept in
+relaxation_text.md (sections between the generated tables)."""
+import csv
+import os
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.dirname(os.path.dirname(here))
+
+
+def rows(name):
+    with open(os.path.join(here, name)) as f:
+        return list(csv.DictReader(f, delimiter='\t'))
+
+
+def methods_table(res):
+    out = ['| state | gamma_S | method | stop | evaluations | time (s) | P start | P | P, 4x longer | '
+           'max force / mean contact force |',
+           '|---|---|---|---|---|---|---|---|---|---|']
+    for r in res:
+        fb = float(r['fbar'])
+        ratio = float(r['fmax']) / fb if fb > 0 else float('nan')
+        name = r['state'] + {'none': '', 'compress': ' compressed', 'release': ' released'}[r['step']]
+        out.append('| %s | %s | %s | %s | %s | %.2f | %.4g | %.4g | %.4g | %.2g |' %
+                   (name, r['gamma'], r['method'], r['stop'], r['evaluations'], float(r['cpu_s']),
+                    float(r['P_start']), float(r['P']), float(r['P_ref']), ratio))
+    return '\n'.join(out)
+
+
+def threshold_table(thr):
+    keys = ['z_all', 'z_1e-10', 'z_1e-9', 'z_1e-8', 'z_1e-7', 'z_1e-6', 'z_1e-5']
+    out = ['| state | rho | P | ' + ' | '.join(k.replace('z_', 'z, fmin ').replace('fmin all', 'every overlap') for k in keys) + ' |',
+           '|---' * (3 + len(keys)) + '|']
+    for r in thr:
+        out.append('| c%s | %s | %s | %s |' % (r['state'], r['rho'], r['P'], ' | '.join(r[k] for k in keys)))
+    return '\n'.join(out)
+
+
+res = rows('results.tsv')
+thr = rows('threshold.tsv')
+text = open(os.path.join(here, 'relaxation_text.md')).read()
+text = text.replace('@LAMMPS@', res[0]['lammps'] if res else '?')
+text = text.replace('@METHODS@', methods_table(res))
+text = text.replace('@THRESHOLD@', threshold_table(thr))
+with open(os.path.join(root, 'doc', 'relaxation.md'), 'w') as f:
+    f.write(text)
+print('wrote doc/relaxation.md')
