@@ -142,8 +142,11 @@ def main():
       "by `fix fiber/affine`), then relaxed from rest until the largest force on one atom "
       "|f_i| (LAMMPS's `min_modify norm max`, in.cycle's criterion) is below a tolerance:\n"
       % g(100 * fnum(setup["dvv"])))
-    p("- **fiber model** (`in.relax.fiber`): fire with the in.cycle settings (timestep 0.05, "
-      "norm max), ftol = %g K_B/D (the in.cycle default; %.2g of F_c)." % (
+    p("- **fiber model** (`in.relax.fiber`): fire (timestep 0.05, norm max) and cg with "
+      "`line forcezero` (in.cycle's frictionless minimizer since the relaxation issue), "
+      "ftol = %g K_B/D (%.2g of F_c; in.cycle's ftol is now 1e-8, this benchmark keeps the "
+      "tolerance it was set up with). At this loose tolerance fire stops first, at a higher "
+      "P than cg (see P at ftol): the two stop at different distances from equilibrium." % (
           ftol, ftol / fnum(setup["start_Fc"])))
     p("- **bead chains** (`in.relax.beads`, data from `beads_from_fibers.py start.data S 1.0 "
       "out angles`): spheres of diameter D every S along each fiber (%s and %s beads per "
@@ -168,7 +171,7 @@ def main():
       "dt w_max = 0.4 as the fiber model's fire step 0.05 on its bonds: dt = %s (D/2), %s "
       "(D). Checked every 10 steps by fix halt."
       % (g(s05["kc"]), g(s05["gamma0"]), g(s10["gamma0"]), g(s05["dt"]), g(s10["dt"])))
-    p("  - fire: min_style fire, the in.cycle settings with the dt above.")
+    p("  - fire: min_style fire (timestep 0.05 for the fibers) with the dt above.")
     p("- Two tolerances for the beads: the fiber's ftol = %g per atom, and ftol S/l0 = %s (D/2), "
       "%s (D), the same residual force per length (a node carries l0 = 4.75 D of fiber, a bead "
       "S). The bead runs stop at the second one (caps: 100000 steps for damped dynamics, 50000 "

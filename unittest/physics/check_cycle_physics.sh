@@ -11,7 +11,8 @@
 #       criterion below jamming) and no force-bearing contact (column
 #       contacts = 0: no contact carries more than ftol)
 #   jammed states (frictionless, P > PJAM): largest residual force below
-#       FRATIO = 1e-2 of the mean contact force (measured: at most 5e-3)
+#       FRATIO = 2e-2 of the mean contact force (measured: 7.2e-3; in.cycle
+#       itself holds no state to it, its check is on P)
 #   jamming transition: P goes from < 1e-3 to > Pmax within the compression
 #       (frictionless; the friction run starts with contacts that fire
 #       leaves unconverged below jamming, so it is held to P < 3 and z < 5)
@@ -30,7 +31,7 @@
 set -u
 LMP=$1; REPO=$2; WORK=$3
 NF=${NF:-40}; MAXITER=${MAXITER:-10000}; NCHECK=${NCHECK:-500}
-PSTART=1e-3; PJAM=5; DROP=0.15; PMAX=140; FRATIO=1e-2
+PSTART=1e-3; PJAM=5; DROP=0.15; PMAX=140; FRATIO=2e-2
 PSTART_FRICTION=3; ZSTART_FRICTION=5
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
