@@ -422,8 +422,8 @@ TEST(PairFiberHertz, NearJointFiniteDifference)
 // along four directions in the xy plane, steps of h = 1e-3: the energy is
 // continuous, |dE| <= 1.05 h max |F_B| (1.05: the force's change over a
 // step). Counting a saddle twice, or dropping the maximum, changes the
-// energy by 2/5 k_n delta^2.5 at the transition (delta ~ 0.15: 0.35, 40
-// times the bound).
+// energy by 2/5 k_n delta^2.5 at the transition (delta ~ 0.15: about 0.35;
+// measured without the maximum: 0.27, 27 times the bound).
 TEST(PairFiberHertz, FacingJointsContinuous)
 {
   const double D = 0.5, kn = 100.0, h = 1e-3;
