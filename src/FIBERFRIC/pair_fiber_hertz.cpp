@@ -234,8 +234,19 @@ bool PairFiberHertz::polyline_minimum(int n0, int n1, double s, const double *q0
   const tagint next = partner_tag[joint][k];
   if (next == 0) return true;    // free fiber end
   if (next < tag[far]) return false;
+  return closest_at_joint(partner_atom(joint, k), joint, q0, q1);
+}
+
+/* ----------------------------------------------------------------------
+   the closest point of segment (arm, joint) to segment (q0,q1) is the
+   joint: the one test behind the joint rule, the saddles and the maxima,
+   so that they change in the same configuration
+------------------------------------------------------------------------- */
+
+bool PairFiberHertz::closest_at_joint(int arm, int joint, const double *q0, const double *q1) const
+{
   double **x = atom->x;
-  return FiberGeometry::segment_closest(x[partner_atom(joint, k)], x[joint], q0, q1).s == 1.0;
+  return FiberGeometry::segment_closest(x[arm], x[joint], q0, q1).s == 1.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -299,7 +310,7 @@ int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const Segment
       if (jo.delta <= 0.0) continue;
       // ... and so must the closest point of the segment on the joint's other side
       const int m = partner_atom(joint, beyond(joint, seg[side][1 - e]));
-      if (FiberGeometry::segment_closest(x[m], x[joint], x[q0], x[q1]).s == 1.0) continue;
+      if (closest_at_joint(m, joint, x[q0], x[q1])) continue;
       // the joint's overlap with the other fiber is taken off once: at the
       // segment of that fiber that holds the joint's nearest point
       if (!polyline_minimum(q0, q1, jo.c.t, x[joint], x[joint])) continue;
@@ -342,17 +353,13 @@ bool PairFiberHertz::owned_joint(int joint, int far) const
 
 /* ----------------------------------------------------------------------
    the distance to point p falls away from the joint along both segments at
-   it: their closest points to p are off the joint (the test
-   polyline_minimum makes, so that a maximum and the saddle it meets at a
-   joint vanish in the same configuration)
+   it: their closest points to p are off the joint
 ------------------------------------------------------------------------- */
 
 bool PairFiberHertz::peak(int joint, int far, const double *p) const
 {
-  double **x = atom->x;
   const int other = partner_atom(joint, beyond(joint, far));
-  return FiberGeometry::segment_closest(x[far], x[joint], p, p).s != 1.0 &&
-      FiberGeometry::segment_closest(x[other], x[joint], p, p).s != 1.0;
+  return !closest_at_joint(far, joint, p, p) && !closest_at_joint(other, joint, p, p);
 }
 
 /* ----------------------------------------------------------------------

@@ -91,6 +91,7 @@ class PairFiberHertz : public Pair {
                      JointOverlap[8]) const;
   bool owned_joint(int, int) const;
   bool peak(int, int, const double *) const;
+  bool closest_at_joint(int, int, const double *, const double *) const;
   double normal_force(const FiberContact::Contact &, const FiberContact::Model &, double, int);
   void tally(const FiberContact::Contact &, double, const double[3], const double[3]);
 
