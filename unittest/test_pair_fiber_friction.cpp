@@ -456,11 +456,12 @@ std::vector<FiberContact::Spring> alive_springs(Lammps &L)
   return out;
 }
 
-void spring_scene(Lammps &L)
+// two single-segment fibers crossing with an overlap, friction gamma_S
+void spring_scene(Lammps &L, double gamma = 0.5)
 {
   const Scene S;
   friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f", "fiber/hertz/history segmax 2.5",
-                 fmt::format("{} {} 0.5", S.D, S.kn));
+                 fmt::format("{} {} {}", S.D, S.kn, gamma));
   add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
   add_fiber(L, {{0.4, -0.25, 0.9}, {0.4, 0.75, 0.9}}, 2);
 }
@@ -499,11 +500,7 @@ TEST(PairFiberFriction, SpringKeepsAnchors)
 TEST(PairFiberFriction, FrictionlessKeepsNoHistory)
 {
   Lammps L(MPI_COMM_SELF);
-  const Scene S;
-  friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f", "fiber/hertz/history segmax 2.5",
-                 fmt::format("{} {} 0.0", S.D, S.kn));
-  add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
-  add_fiber(L, {{0.4, -0.25, 0.9}, {0.4, 0.75, 0.9}}, 2);
+  spring_scene(L, 0.0);
   L.cmd("run 0");
   EXPECT_EQ(PairPeek::view(L.lmp->force->pair).springs, nullptr);
   EXPECT_EQ(FiberLammps::fix_by_id(L.lmp->modify, "FIBER_SPRINGS"), nullptr);
@@ -520,11 +517,7 @@ TEST(PairFiberFriction, MinimizersAndSpringHistory)
   const std::string log = "fiberfric_minimizers.log";
   for (const std::string style : {"fire", "cg"}) {
     Lammps L(MPI_COMM_SELF);
-    const Scene S;
-    friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f", "fiber/hertz/history segmax 2.5",
-                   fmt::format("{} {} 0.5", S.D, S.kn));
-    add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
-    add_fiber(L, {{0.4, -0.25, 0.9}, {0.4, 0.75, 0.9}}, 2);
+    spring_scene(L);
     L.cmds({"log " + log, "min_style " + style, "minimize 0 1e-12 200 1000", "log none"});
     std::ifstream in(log);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
