@@ -13,9 +13,9 @@
 #
 # Environment (defaults in brackets):
 #   GAMMAS ["0 0.1 0.2 0.5 0.8"]  SEEDS ["1 2"]   NF [40]  BOX [auto: initial rho 0.118]
-#   NCYCLE [2]  DVV [0.03]  PMAX [140]  PMIN [1e-5]  FTOL [1e-4]  MAXITER [3000]
+#   NCYCLE [2]  DVV [0.03]  PMAX [140]  PMIN [1e-5]  FTOL [1e-8]  MAXITER [5000]
 #   N [4]  ASPECT [20]  JOBS [2]  NP [1: MPI ranks per run]  SAVE [0]
-#   OUT [sweep]  LMP [build/lmp]
+#   OUT [sweep]  LMP [build/lmp]  EXTRA [: more lmp arguments, e.g. "-var kn 200.5"]
 set -eu
 repo=$(cd "$(dirname "$0")/.." && pwd)
 GAMMAS=${GAMMAS:-"0 0.1 0.2 0.5 0.8"}
@@ -34,6 +34,7 @@ NP=${NP:-1}
 SAVE=${SAVE:-0}
 OUT=${OUT:-sweep}
 LMP=${LMP:-$repo/build/lmp}
+EXTRA=${EXTRA:-}
 [ -x "$LMP" ] || { echo "sweep.sh: no lmp at $LMP (build first)" >&2; exit 1; }
 # box side (units of L+D) giving the paper's initial volume fraction 0.118:
 # the paper's 250 fibers in 1.6 (L+D) cubed, i.e. side = 1.6 (Nf/250)^(1/3)
@@ -48,7 +49,7 @@ for s in $SEEDS; do for g in $GAMMAS; do runs+=("$g $s"); done; done
 total=${#runs[@]}
 echo "sweep: $total runs (gamma_S: $GAMMAS; seeds: $SEEDS), Nf $NF box $BOX ncycle $NCYCLE," \
      "$JOBS at a time, $NP rank(s) each -> $OUT"
-export repo LMP NF N ASPECT NCYCLE DVV PMAX PMIN FTOL MAXITER NP SAVE OUT BOX total
+export repo LMP NF N ASPECT NCYCLE DVV PMAX PMIN FTOL MAXITER NP SAVE OUT BOX EXTRA total
 
 one() {
   g=$1; s=$2; i=$3
@@ -63,7 +64,7 @@ one() {
        -var gamma "$g" -var seed "$s" -var Nf "$NF" -var N "$N" -var aspect "$ASPECT" \
        -var box "$BOX" -var ncycle "$NCYCLE" -var dvv "$DVV" -var Pmax "$PMAX" \
        -var Pmin "$PMIN" -var ftol "$FTOL" -var maxiter "$MAXITER" -var save "$SAVE" \
-       -var out cycle.dat -var analyze no -var images no \
+       -var out cycle.dat -var analyze no -var images no $EXTRA \
        -var tools "$repo/tools" -var potentials "$repo/potentials"; then
     touch DONE
     n=$(grep -vc '^#' cycle.dat || true)

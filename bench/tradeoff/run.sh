@@ -7,13 +7,15 @@
 #
 #   bench/tradeoff/run.sh        (env: LMP=build/lmp NF=40 GAMMA=0.5 CASES="knob:value ...")
 #
-# Baseline: N 4, dV/V 0.03, fire, ftol 1e-4 with maxiter 5000, k_n and k_t
-# of the material set, skin 0.5, seed 1. Knobs (the value ending in * is the
+# Baseline: in.cycle's relaxation (min auto: fire with friction; ftol 1e-8,
+# maxiter 5000, up to 6 rounds with a 1000-iteration check, every state
+# converged or flagged: doc/relaxation.md), N 4, dV/V 0.03, k_n and k_t of
+# the material set, skin 0.5, seed 1. Knobs (the value ending in * is the
 # knob's reference, its finest setting):
 #   N     segments per fiber at fixed fiber length; K_B = N/4 keeps the
 #         material (K_B l0, K_S/l0, k_n) of N = 4
 #   dvv   volume step dV/V
-#   tol   minimizer stopping rule ftol/maxiter
+#   tol   minimizer stopping rule ftol/maxiter (per round)
 #   min   minimizer
 #   kn    k_n as a multiple of the set's (k_t follows it: default rule)
 #   kt    k_t as a multiple of its default k_n sqrt(0.01 D)
@@ -29,7 +31,7 @@ root=$(cd "$here/../.." && pwd)
 . "$root/tools/common.sh"
 NF=${NF:-40}; GAMMA=${GAMMA:-0.5}
 BOX=${BOX:-0.8}; PMAX=${PMAX:-15}; PMIN=${PMIN:-1}
-CASES=${CASES:-"base N:8 N:16* dvv:0.01 dvv:0.003* tol:1e-3/1000 tol:1e-5/20000* min:quickmin
+CASES=${CASES:-"base N:8 N:16* dvv:0.01 dvv:0.003* tol:1e-4/1000 tol:1e-6/2000 tol:1e-10/20000* min:quickmin
   kn:0.25 kn:4* kt:0.25 kt:4* skin:0.2 skin:1.0* seed:2 seed:3"}
 work=$(mktemp -d /tmp/fiberfric_tradeoff.XXXXXX)
 [ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
@@ -40,13 +42,13 @@ cp "$root/examples/cycle/in.cycle" "$work/"
 KN0=$(printf 'include %s/potentials/paper_reduced.fiberfric\nprint "KN0 ${fiber_kn}"\n' "$root" |
       "$work/bin/lmp" -log none | awk '/^KN0/ {print $2}')
 out=$here/results.tsv
-echo -e "knob\tvalue\tref\tN\tdvv\tmin\tftol\tmaxiter\tkn\tkt\tskin\tseed\twall_s\tcpu_s\tcycle_evals\tstates\tload_start\tload_end\tdat" > "$out"
+echo -e "knob\tvalue\tref\tN\tdvv\tmin\tftol\tmaxiter\tkn\tkt\tskin\tseed\twall_s\tcpu_s\tcycle_evals\tstates\tunconverged\tload_start\tload_end\tdat" > "$out"
 cd "$work"
 for c in $CASES; do
   k=${c%%:*}; v=${c#*:}; ref=0
   [ "$k" = "$c" ] && v=-
   case $v in *\*) ref=1; v=${v%\*};; esac
-  N=4; dvv=0.03; min=fire; ftol=1e-4; maxiter=5000; kn=$KN0; kt=0; skin=0.5; seed=1
+  N=4; dvv=0.03; min=auto; ftol=1e-8; maxiter=5000; kn=$KN0; kt=0; skin=0.5; seed=1
   case $k in
     N) N=$v;; dvv) dvv=$v;; min) min=$v;; skin) skin=$v;; seed) seed=$v;;
     tol) ftol=${v%/*}; maxiter=${v#*/};;
@@ -61,16 +63,17 @@ for c in $CASES; do
     -var fiber_KB "$(python3 -c "print($N / 4)")" -var Nf $NF -var box $BOX -var seed $seed \
     -var dvv $dvv -var min $min -var ftol $ftol -var maxiter $maxiter -var kn $kn -var kt $kt \
     -var skin $skin -var ncycle 1 -var Pmax $PMAX -var Pmin $PMIN -var out $name.dat \
-    -var tools "$root/tools" -var potentials "$root/potentials"; } 2> time.$name
+    -var analyze no -var images no -var tools "$root/tools" -var potentials "$root/potentials"; } 2> time.$name
   t1=$(date +%s.%N)
   cpu=$(tail -1 time.$name | awk '{print $1 + $2}')
-  # force evaluations of the cycle: every minimization but the first (the
-  # relaxation of the random placement)
-  evals=$(awk '/force evaluations =/ {n++; if (n > 1) s += $NF} END {print s}' log.$name)
+  # force evaluations of the cycle: every minimization after the first
+  # change_box (before it: the relaxation of the random placement)
+  evals=$(awk '/change_box all/ {c = 1} c && /force evaluations =/ {s += $NF} END {print s}' log.$name)
   states=$(grep -vc '^#' $name.dat)
+  unconv=$(awk '!/^#/ && $14 == 0' $name.dat | wc -l)
   cp $name.dat "$here/dat/"
   # the baseline's log holds LAMMPS's timing breakdown of every minimization
   [ "$k" = base ] && cp log.$name "$here/dat/log.base"
-  echo -e "$k\t$v\t$ref\t$N\t$dvv\t$min\t$ftol\t$maxiter\t$kn\t$kt\t$skin\t$seed\t$(python3 -c "print('%.1f' % ($t1 - $t0))")\t$cpu\t$evals\t$states\t$load0\t$(cut -d' ' -f1 /proc/loadavg)\tdat/$name.dat" >> "$out"
+  echo -e "$k\t$v\t$ref\t$N\t$dvv\t$min\t$ftol\t$maxiter\t$kn\t$kt\t$skin\t$seed\t$(python3 -c "print('%.1f' % ($t1 - $t0))")\t$cpu\t$evals\t$states\t$unconv\t$load0\t$(cut -d' ' -f1 /proc/loadavg)\tdat/$name.dat" >> "$out"
   tail -1 "$out"
 done

@@ -27,7 +27,8 @@
 #       closed either, since release keeps the fibers fixed.)
 #   unconverged flag: with maxiter 20 (ncheck 20, Pmax 1) states are flagged
 #       (RESULT line, WARNING lines, converged = 0 in cycle.dat)
-#   moduli: B > 0
+#   moduli: B > 0, and its 17 relaxed states (the saved one, 4 branches x 4
+#       increments) are counted in its "states N unconverged M" line
 set -u
 LMP=$1; REPO=$2; WORK=$3
 NF=${NF:-40}; MAXITER=${MAXITER:-10000}; NCHECK=${NCHECK:-500}
@@ -108,11 +109,14 @@ last=$(ls -v "$WORK/g05"/restart.1.* 2>/dev/null | tail -1)
 if [ -z "$last" ]; then bad "no restart written by in.cycle -var save 1"; exit 1; fi
 mkdir -p "$WORK/moduli" && cd "$WORK/moduli" &&
 "$LMP" -in "$REPO/examples/moduli/in.moduli" -nocite -screen none -log log.lammps \
-  -var file "$last" -var maxiter 500 -var potentials "$REPO/potentials" > output 2>&1 ||
+  -var file "$last" -var maxiter 500 -var tools "$REPO/tools" -var potentials "$REPO/potentials" > output 2>&1 ||
   { report "in.moduli" "$WORK/moduli" $?; exit 1; }
 line=$(grep '^# B ' moduli.dat)
 echo "moduli ($(basename "$last")): $line"
 B=$(echo "$line" | awk '{print $3}')
 awk -v b="$B" 'BEGIN{exit !(b > 0)}' || bad "B = $B not > 0"
+# every relaxed moduli state (the saved one and 4 branches x 4 increments)
+# is counted, converged or not
+echo "$line" | awk '$12 == "states" && $13 == 17 {ok = 1} END {exit !ok}' || bad "in.moduli did not count its 17 relaxed states"
 [ $fail = 0 ] && echo "all physics checks passed"
 exit $fail

@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# The paper's study (doc/results.md): for every gamma_S x seed, two
+# compression-release cycles (examples/cycle/in.cycle, the second measured)
+# and the moduli B, G at NMOD compression states of the second cycle above
+# jamming (examples/moduli/in.moduli). Each finished run goes to DATA:
+#   cycle.g<gamma>.s<seed>[.<tag>].dat    in.cycle's output
+#   moduli.g<gamma>.s<seed>[.<tag>].dat   rho B G P z states unconverged
+#   runs.tsv                              one line per run: how it was made
+# and doc/results.md is then made from DATA by tools/make_results.py.
+# A run already in runs.tsv is skipped: the study can be continued.
+#
+#   tools/paper_study.sh                                 (the paper's set: 5 gamma_S x 3 seeds, 250 fibers)
+#   GAMMAS="0 0.5" SEEDS=1 NF=100 TAG=nf100 tools/paper_study.sh   (a variant of the model or the numerics)
+#
+# Environment (defaults in brackets):
+#   GAMMAS ["0 0.1 0.2 0.5 0.8"]  SEEDS ["1 2 3"]  NF [250]  N [4]
+#   KN [1: factor on the material set's k_n]  KT [1: factor on k_t's default]
+#   TAG [: set by the non-default settings]  NMOD [6]  DEPS [0.005: moduli strain increment]
+#   JOBS [2: runs at a time]  OUT [build/study]  DATA [doc/data]  LMP [build/lmp]
+set -eu
+. "$(dirname "$0")/common.sh"
+repo=$FIBERFRIC_REPO
+GAMMAS=${GAMMAS:-"0 0.1 0.2 0.5 0.8"}
+SEEDS=${SEEDS:-"1 2 3"}
+NF=${NF:-250}; N=${N:-4}; KN=${KN:-1}; KT=${KT:-1}
+NMOD=${NMOD:-6}; DEPS=${DEPS:-0.005}; JOBS=${JOBS:-2}
+OUT=${OUT:-$FIBERFRIC_BUILD_DIR/study}
+DATA=${DATA:-$repo/doc/data}
+TAG=${TAG-}
+if [ -z "$TAG" ]; then
+  [ "$NF" = 250 ] || TAG=${TAG:+$TAG.}nf$NF
+  [ "$N" = 4 ] || TAG=${TAG:+$TAG.}N$N
+  [ "$KN" = 1 ] || TAG=${TAG:+$TAG.}kn$KN
+  [ "$KT" = 1 ] || TAG=${TAG:+$TAG.}kt$KT
+fi
+mkdir -p "$OUT" "$DATA"
+OUT=$(cd "$OUT" && pwd); DATA=$(cd "$DATA" && pwd)
+fiberfric_private_lmp "$OUT"
+lmp=$OUT/bin/lmp
+py=$(fiberfric_find_python)
+version=$("$lmp" -h | sed -n 's/.*Simulator - \(.*\)/\1/p' | head -n 1)
+
+# the material set's k_n, and k_t's default k_n sqrt(0.01 D) (D = 1)
+kn0=$(printf 'include %s/potentials/paper_reduced.fiberfric\nprint "KN0 ${fiber_kn}"\n' "$repo" |
+      "$lmp" -log none | awk '/^KN0/ {print $2}')
+extra="-var N $N -var fiber_KB $(awk -v n="$N" 'BEGIN{print n/4}')"
+[ "$KN" = 1 ] || extra="$extra -var kn $(awk -v k="$kn0" -v f="$KN" 'BEGIN{printf "%.10g", k*f}')"
+[ "$KT" = 1 ] || extra="$extra -var kt $(awk -v k="$kn0" -v f="$KN" -v t="$KT" 'BEGIN{printf "%.10g", 0.1*k*f*t}')"
+[ -f "$DATA/runs.tsv" ] || echo -e "file\tgamma_S\tseed\tNf\tN\tk_n\tk_t_factor\tLAMMPS\tcycle_s\tstates\tunconverged\tmoduli_s\tmoduli_states\tmoduli_unconverged\tfinished\tcommand" > "$DATA/runs.tsv"
+export repo lmp py version extra OUT DATA TAG NF N KN KT NMOD DEPS
+
+one() {
+  g=$1; s=$2
+  name=g$g.s$s${TAG:+.$TAG}
+  if awk -v f="cycle.$name.dat" '$1 == f {found = 1} END {exit !found}' "$DATA/runs.tsv"; then
+    echo "$name: in $DATA/runs.tsv, skipped"; return 0
+  fi
+  t0=$(date +%s)
+  GAMMAS=$g SEEDS=$s NF=$NF N=$N SAVE=1 JOBS=1 OUT="$OUT/$name" LMP="$lmp" EXTRA="$extra" \
+    bash "$repo/tools/sweep.sh" > "$OUT/$name.sweep.txt" 2>&1 || { echo "$name: cycle FAILED ($OUT/$name.sweep.txt)"; return 1; }
+  t1=$(date +%s)
+  d=$OUT/$name/${g}_$s
+  # the NMOD compression states of the last cycle with P > 1e-3 (jammed),
+  # evenly spaced from the first to the last; restart.<seed>.<k> is state k
+  ks=$(awk -v n="$NMOD" '!/^#/ && $2 == 1 {c = $1; if (c != last) {k = 0; m = 0; last = c}; k++; if ($5 > 1e-3) j[++m] = k}
+        END {if (m < n) n = m; for (i = 0; i < n; i++) printf "%d ", j[1 + int(i * (m - 1) / (n > 1 ? n - 1 : 1) + 0.5)]}' "$d/cycle.dat")
+  echo "# rho B G P z states unconverged (in.moduli -var deps $DEPS from compression state k of the last cycle of cycle.$name.dat, k = $ks)" > "$d/moduli.sum"
+  ms=0; mu=0
+  for k in $ks; do
+    (cd "$d" && "$lmp" -in "$repo/examples/moduli/in.moduli" -nocite -screen none -log log.moduli.$k \
+       -var file restart.$s.$k -var deps "$DEPS" -var out moduli.$k.dat \
+       -var tools "$repo/tools" -var potentials "$repo/potentials") || { echo "$name: moduli at state $k FAILED"; return 1; }
+    awk '/^# B / {print $7, $3, $5, $11, $9, $13, $15}' "$d/moduli.$k.dat" >> "$d/moduli.sum"
+    ms=$((ms + $(awk '/^# B / {print $13}' "$d/moduli.$k.dat")))
+    mu=$((mu + $(awk '/^# B / {print $15}' "$d/moduli.$k.dat")))
+  done
+  t2=$(date +%s)
+  cp "$d/cycle.dat" "$DATA/cycle.$name.dat"
+  cp "$d/moduli.sum" "$DATA/moduli.$name.dat"
+  states=$(grep -vc '^#' "$d/cycle.dat")
+  unconv=$(awk '!/^#/ && $14 == 0' "$d/cycle.dat" | wc -l)
+  knv=$(awk '/^# gamma_S/ {print $NF}' "$d/cycle.dat")
+  cmd="GAMMAS=$g SEEDS=$s NF=$NF N=$N KN=$KN KT=$KT NMOD=$NMOD DEPS=$DEPS tools/paper_study.sh"
+  flock "$DATA/runs.tsv" -c "echo -e 'cycle.$name.dat\t$g\t$s\t$NF\t$N\t$knv\t$KT\t$version\t$((t1 - t0))\t$states\t$unconv\t$((t2 - t1))\t$ms\t$mu\t$(date -u +%FT%TZ)\t$cmd' >> '$DATA/runs.tsv'"
+  rm -f "$d"/restart.* "$d"/moduli.*.dat.restart
+  echo "$name: cycle $((t1 - t0)) s ($states states, $unconv unconverged), moduli $((t2 - t1)) s ($ms states, $mu unconverged)"
+}
+export -f one
+
+for s in $SEEDS; do for g in $GAMMAS; do echo "$g $s"; done; done |
+  xargs -P "$JOBS" -L 1 bash -c 'one $0 $1'
