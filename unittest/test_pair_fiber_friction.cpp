@@ -19,18 +19,22 @@
      - the history copy of a pair's second atom (transfer_history) keeps
        the stick flag and swaps the anchors
      - bad input errors
-   The minimizer is always min_style fire (no line search: every force
-   evaluation is at an accepted point, so the history is well defined);
-   MinimizersAndSpringHistory checks that, and the warning for cg.
+   The minimizer is min_style fire (no line search: every force
+   evaluation is at an accepted point); MinimizersAndSpringHistory checks
+   that, and the warning for hftn; TrialEvaluationsLeaveNoTrace checks
+   that cg's trial evaluations do not move the springs.
 ------------------------------------------------------------------------- */
 
 #include "coulomb_check.h"
 #include "lammps_fixture.h"
 
+#include "atom.h"
 #include "domain.h"
 #include "fiber_compat.h"
 #include "fiber_geometry.h"
 #include "fix_external.h"
+#include "fix_fiber_springs.h"
+#include "force.h"
 #include "min.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -510,27 +514,86 @@ TEST(PairFiberFriction, FrictionlessKeepsNoHistory)
 /* ---------------------------------------------------------------------- */
 // Friction on a quasi-static path: fire evaluates forces only at the steps
 // of its path (force evaluations = iterations + 1 for the setup, none at a
-// discarded trial position), and a line-search minimizer, whose trial
-// evaluations would move springs, is warned about in the log.
+// discarded trial position); cg's trial positions are rewound
+// (TrialEvaluationsLeaveNoTrace), so only hftn, which may end an
+// iteration on a rejected trial, is warned about in the log.
 TEST(PairFiberFriction, MinimizersAndSpringHistory)
 {
   const std::string log = "fiberfric_minimizers.log";
-  for (const std::string style : {"fire", "cg"}) {
+  for (const std::string style : {"fire", "cg", "hftn"}) {
     Lammps L(MPI_COMM_SELF);
     spring_scene(L);
     L.cmds({"log " + log, "min_style " + style, "minimize 0 1e-12 200 1000", "log none"});
     std::ifstream in(log);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const bool warned = text.find("evaluates trial positions") != std::string::npos;
+    EXPECT_EQ(text.find("rejected trial position") != std::string::npos, style == "hftn") << style;
     const auto *min = L.lmp->update->minimize;
-    if (style == "fire") {
-      EXPECT_FALSE(warned);
-      EXPECT_EQ(min->neval, min->niter + 1);
-    } else {
-      EXPECT_TRUE(warned);
-    }
+    if (style == "fire") EXPECT_EQ(min->neval, min->niter + 1);
     std::remove(log.c_str());
   }
+}
+
+/* ---------------------------------------------------------------------- */
+// A line search's trial evaluations leave no trace in the springs. In one
+// cg iteration (update->whichflag 2, same step) of the spring scene
+// (F_n = 100 0.1^1.5 = 3.16, gamma_S F_n = 1.58, k_t = 10) fiber B is
+// evaluated at x0, then at a trial x0 + 0.3 x (|F_t| = 3 > 1.58: the
+// spring breaks), then at x2 = x0 + 0.05 x. The forces at x2 must be those
+// without the trial, to the last bit: the spring of x0 holds with
+// F_t = -k_t 0.05 = -0.5 on B. Also when a neighbor list build (springs
+// stored and loaded) comes between the trial and x2. If the trial had been
+// a step (the next iteration), its break would stand: the spring made at
+// x1 is 0.25 away at x2 and breaks as well, F_t = 0 (the test can fail).
+// Positions are moved and pair->compute() called by hand, with the list of
+// run 0 (neighbor->ago > 0: no candidate rebuild unless asked for).
+namespace {
+double trial_force(bool trial, bool next_step, bool build)
+{
+  Lammps L(MPI_COMM_SELF);
+  spring_scene(L);
+  L.cmds({"min_style cg", "run 0"});
+  LAMMPS_NS::LAMMPS *lmp = L.lmp;
+  lmp->update->whichflag = 2;
+  lmp->neighbor->ago = 1;
+  const std::vector<double> x0 = L.gather3("x");
+  auto move_B = [&](double dx) {
+    std::vector<double> x = x0;
+    for (int i = 2; i < 4; i++) x[3 * i] += dx;    // atoms 3 and 4
+    L.scatter_x(x);
+  };
+  double fx = 0.0;
+  auto evaluate = [&]() {
+    double **f = lmp->atom->f;
+    for (int i = 0; i < lmp->atom->nlocal; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+    lmp->force->pair->compute(1, 0);
+    fx = f[lmp->atom->map(3)][0] + f[lmp->atom->map(4)][0];
+  };
+  evaluate();
+  if (trial) {
+    move_B(0.3);
+    evaluate();
+  }
+  if (next_step) lmp->update->ntimestep++;
+  move_B(0.05);
+  if (build) {
+    auto *springs = dynamic_cast<LAMMPS_NS::FixFiberSprings *>(
+        FiberLammps::fix_by_id(lmp->modify, "FIBER_SPRINGS"));
+    springs->min_pre_exchange();
+    lmp->neighbor->ago = 0;
+  }
+  evaluate();
+  lmp->update->whichflag = 0;
+  return fx;
+}
+}    // namespace
+
+TEST(PairFiberFriction, TrialEvaluationsLeaveNoTrace)
+{
+  const double plain = trial_force(false, false, false);
+  EXPECT_NEAR(plain, -0.5, 1e-12);
+  EXPECT_EQ(trial_force(true, false, false), plain);
+  EXPECT_EQ(trial_force(true, false, true), plain);
+  EXPECT_NEAR(trial_force(true, true, false), 0.0, 1e-12);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -18,6 +18,8 @@
 #include "error.h"
 #include "fiber_compat.h"
 #include "memory.h"
+#include "min.h"
+#include "update.h"
 
 #include <algorithm>
 #include <cstring>
@@ -30,7 +32,7 @@ using FiberContact::SPRING_SIZE;
 /* ---------------------------------------------------------------------- */
 
 FixFiberSprings::FixFiberSprings(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), evaluation(0)
+    Fix(lmp, narg, arg), evaluation(0), start_evaluation(0), start_step(-1)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix FIBER_SPRINGS command: it takes no arguments");
   restart_peratom = 1;
@@ -65,8 +67,11 @@ void FixFiberSprings::pre_exchange()
   store();
 }
 
+// a build between two trial evaluations takes the springs the iteration
+// started with
 void FixFiberSprings::min_pre_exchange()
 {
+  if (repeats()) rewind();
   store();
 }
 
@@ -74,6 +79,51 @@ void FixFiberSprings::min_pre_exchange()
 void FixFiberSprings::post_run()
 {
   store();
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool FixFiberSprings::line_search() const
+{
+  return update->whichflag == 2 && update->minimize->searchflag;
+}
+
+// another evaluation of the line-search iteration under way (the setup
+// evaluation of a minimization starts afresh)
+bool FixFiberSprings::repeats() const
+{
+  return line_search() && !update->setupflag && update->ntimestep == start_step;
+}
+
+bool FixFiberSprings::begin_evaluation()
+{
+  const bool trial = repeats();
+  if (trial) {
+    rewind();
+  } else if (line_search()) {
+    start = table;
+    start_evaluation = evaluation;
+    start_step = update->ntimestep;
+  } else {
+    start_step = -1;
+  }
+  evaluation++;
+  return trial;
+}
+
+// back to the springs the iteration started with: the springs added since
+// are the last ones in the table and in each node's index
+void FixFiberSprings::rewind()
+{
+  for (size_t e = table.size(); e-- > start.size();) {
+    const Spring &s = table[e].spring;
+    for (const tagint node : {(tagint) s.a0, (tagint) s.a1, (tagint) s.b0, (tagint) s.b1}) {
+      std::vector<int> &v = by_node[node];
+      if (!v.empty() && v.back() == static_cast<int>(e)) v.pop_back();
+    }
+  }
+  table.assign(start.begin(), start.end());
+  evaluation = start_evaluation;
 }
 
 /* ----------------------------------------------------------------------
@@ -152,6 +202,8 @@ void FixFiberSprings::load()
       index(static_cast<int>(table.size()) - 1);
     }
   }
+  // the loaded springs are those the iteration started with
+  if (start_step == update->ntimestep) start = table;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -54,7 +54,12 @@ class FixFiberSprings : public Fix {
   bigint evaluation;
 
   void load();
-  void begin_evaluation() { evaluation++; }
+  // A minimizer with a line search evaluates trial positions and discards
+  // them: every evaluation of one of its iterations starts from the springs
+  // the iteration started with, and the next iteration starts from those of
+  // the last evaluation, which is at the accepted positions. Returns true
+  // for such a repeated (trial) evaluation.
+  bool begin_evaluation();
   // the entries with an anchor on this node, nullptr for none
   const std::vector<int> *near(tagint node) const
   {
@@ -71,6 +76,14 @@ class FixFiberSprings : public Fix {
   std::vector<std::vector<FiberContact::Spring>> home;
   std::unordered_map<tagint, std::vector<int>> by_node;    // table entries by anchor node
 
+  // the table at the first evaluation of minimizer step start_step (-1: not
+  // in a line-search minimization), and its evaluation count
+  std::vector<Entry> start;
+  bigint start_evaluation, start_step;
+
+  bool line_search() const;
+  bool repeats() const;
+  void rewind();
   void store();
   void index(int);
   int pack(const std::vector<FiberContact::Spring> &, double *) const;

@@ -72,9 +72,11 @@ PairFiberHertzHistory::~PairFiberHertzHistory()
 
 void PairFiberHertzHistory::compute(int eflag, int vflag)
 {
+  // a line search's trial evaluation replaces the one before it, and so do
+  // its breaks
+  if (springs && springs->begin_evaluation()) nbreak_total -= nbreak;
   nstick = nbreak = 0;
   espring = 0.0;
-  if (springs) springs->begin_evaluation();
   PairFiberHertz::compute(eflag, vflag);
   nbreak_total += nbreak;
   pvector[1] = nstick;
@@ -489,18 +491,14 @@ void PairFiberHertzHistory::init_style()
     if (!springs) error->all(FLERR, "Pair fiber/hertz/history: could not find fix {}", id);
   }
 
-  // every force evaluation moves the springs (slip, new contacts), so the
-  // trial positions a line search evaluates and discards would leave their
-  // traces in the history: with friction each evaluation must be a step
-  if (frictional && update->whichflag == 2 && comm->me == 0) {
-    const char *style = update->minimize_style;
-    if (strcmp(style, "cg") == 0 || strcmp(style, "sd") == 0 || strcmp(style, "hftn") == 0)
-      error->warning(FLERR,
-                     "Pair fiber/hertz/history: min_style {} evaluates trial positions (line "
-                     "search) that move friction springs; use min_style fire or quickmin, whose "
-                     "every force evaluation is a step of the relaxation path",
-                     style);
-  }
+  // cg and sd evaluate trial positions from the springs of the accepted
+  // ones (FixFiberSprings::begin_evaluation); hftn's last evaluation of an
+  // iteration may be a rejected trial, whose springs would be kept
+  if (frictional && update->whichflag == 2 && comm->me == 0 &&
+      strcmp(update->minimize_style, "hftn") == 0)
+    error->warning(FLERR,
+                   "Pair fiber/hertz/history: min_style hftn may keep the friction springs of a "
+                   "rejected trial position; use min_style cg, sd, fire or quickmin");
 }
 
 /* ---------------------------------------------------------------------- */
