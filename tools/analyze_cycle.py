@@ -77,8 +77,12 @@ def loop_area(x, y):
     return 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
 
-def analyse_run(path, cyc, pth):
+def analyse_run(path, cyc, pth, converged_only=False):
+    """the quantities of the module docstring for one cycle.dat; converged_only:
+    leave out the states flagged converged = 0 (column 14 of in.cycle's output)"""
     meta, d = read_cycle(path)
+    if converged_only:
+        d = d[d[:, 13] == 1]
     gamma = float(meta.get("gamma_S", "nan"))
     seed = int(meta.get("seed", "0"))
     c = int(d[:, 0].max()) if cyc is None else cyc

@@ -65,7 +65,8 @@ def main():
     a = ap.parse_args()
     rows = list(csv.DictReader(open(os.path.join(a.dir, "results.tsv")), delimiter="\t"))
     for r in rows:
-        r.update(analyse_run(os.path.join(a.dir, r["dat"]), None, a.pth))
+        # states flagged unconverged (converged = 0) are left out, as in doc/results.md
+        r.update(analyse_run(os.path.join(a.dir, r["dat"]), None, a.pth, converged_only=True))
         # already above pth at the first state: rho_C lies below the range
         r["below"] = r["comp"][0, 4] > a.pth
         if r["below"]:
@@ -94,8 +95,11 @@ def main():
     P("## 1. Speed against accuracy (`bench/tradeoff/run.sh`)\n")
     P("One compression-release cycle of %d fibers (N = %s, aspect 20, `potentials/paper_reduced`), "
       "gamma_S = %s, from the random assembly at volume fraction %.3f up to P > %g and back, run by "
-      "`examples/cycle/in.cycle`. One knob at a time is changed from the baseline (N 4, dV/V 0.03, "
-      "fire, ftol 1e-4 with maxiter 5000, the set's k_n and default k_t, skin 0.5 D, seed 1). "
+      "`examples/cycle/in.cycle`. One knob at a time is changed from the baseline (in.cycle's "
+      "relaxation: with friction fire to ftol 1e-8, maxiter 5000 per round, up to 6 rounds, each "
+      "followed by a 1000-iteration check, doc/relaxation.md; N 4, dV/V 0.03, the set's k_n and "
+      "default k_t, skin 0.5 D, seed 1). States that in.cycle flags unconverged are counted "
+      "(column unconverged) and left out of every measure. "
       "rho_C is where P first exceeds %g K_B l0/L^4. Errors are relative to the knob's reference "
       "run (its finest setting, marked *); quickmin is compared with the reference of the stopping "
       "rule; rho_C < x: P exceeds the threshold already at the first state. CPU = user+sys of the lmp process (whole run, including the relaxation of the random "
@@ -103,21 +107,21 @@ def main():
       "in `bench/tradeoff/results.tsv`.\n"
       % (base["Nf"], base["N"], base.get("gamma"), base["comp"][0, 2], max(r["Pmax"] for r in rows),
          a.pth))
-    P("| knob | value | CPU (s) | wall (s) | force evaluations | states | rho_C | N_C | error rho_C "
-      "| error N_C | error P(rho) | error A_P | CPU / baseline |")
-    P("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    P("| knob | value | CPU (s) | wall (s) | force evaluations | states | unconverged | rho_C | N_C "
+      "| error rho_C | error N_C | error P(rho) | error A_P | CPU / baseline |")
+    P("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 
     def row(r, e, name, value):
         rho = ("< %.4f" % r["comp"][0, 2]) if r["below"] else "%.4f" % r["rhoC"]
-        P("| %s | %s | %.1f | %.1f | %s | %d | %s | %s | %s | %s | %s | %s | %.2f |" % (
-            name, value, r["cpu"], r["wall"], r["cycle_evals"], int(r["states"]), rho,
+        P("| %s | %s | %.1f | %.1f | %s | %d | %s | %s | %s | %s | %s | %s | %s | %.2f |" % (
+            name, value, r["cpu"], r["wall"], r["cycle_evals"], int(r["states"]), r["unconverged"], rho,
             ("%.2f" % r["NC"]) if np.isfinite(r["NC"]) else "n/a",
             pct(e["e_rho"]) if e else "reference", pct(e["e_nc"]) if e else "",
             ("%.3f" % e["e_p"]) if e else "", pct(e["e_a"]) if e else "", r["cpu"] / base["cpu"]))
 
     row(base, None, "baseline", "-")
     for k, e in base_err.items():
-        P("| (baseline vs %s ref) | | | | | | | | %s | %s | %.3f | %s | |" % (
+        P("| (baseline vs %s ref) | | | | | | | | | %s | %s | %.3f | %s | |" % (
             KNOB_TEXT[k], pct(e["e_rho"]), pct(e["e_nc"]), e["e_p"], pct(e["e_a"])))
     for r, ref, e in lines:
         if r["knob"] == "seed":
