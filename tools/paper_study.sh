@@ -5,6 +5,7 @@
 # jamming (examples/moduli/in.moduli). Each finished run goes to DATA:
 #   cycle.g<gamma>.s<seed>[.<tag>].dat    in.cycle's output
 #   moduli.g<gamma>.s<seed>[.<tag>].dat   rho B G P z states unconverged
+#   strain.g<gamma>.s<seed>[.<tag>].dat   in.moduli's relaxed increments, after the state k
 #   runs.tsv                              one line per run: how it was made
 # and doc/results.md is then made from DATA by tools/make_results.py.
 # A run already in runs.tsv is skipped: the study can be continued.
@@ -77,6 +78,8 @@ one() {
   t2=$(date +%s)
   cp "$d/cycle.dat" "$DATA/cycle.$name.dat"
   cp "$d/moduli.sum" "$DATA/moduli.$name.dat"
+  { sed -n '2s/^# /# k /p' "$d/moduli.$k.dat"
+    for k in $ks; do awk -v k="$k" '!/^#/ {print k, $0}' "$d/moduli.$k.dat"; done; } > "$DATA/strain.$name.dat"
   states=$(grep -vc '^#' "$d/cycle.dat")
   unconv=$(awk '!/^#/ && $14 == 0' "$d/cycle.dat" | wc -l)
   knv=$(awk '/^# gamma_S/ {print $NF}' "$d/cycle.dat")
