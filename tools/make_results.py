@@ -114,7 +114,8 @@ def cycle_quantities(path):
                 alpha=a["alpha"], dalpha=a["dalpha"], npts=int((a["comp"][:, 4] > PTH).sum()),
                 fdiss=a["fdiss"], EsEb=a["Es"] / a["Eb"], Tdev=float(np.abs(T - 1).max()),
                 Tspan=float((T.max(0) - T.min(0)).max()), Tend=a["comp"][-1, 7:10],
-                Pend=a["comp"][-1, 4], cycle=a["cycle"], Nf=a["Nf"])
+                Pend=a["comp"][-1, 4], cycle=a["cycle"], Nf=a["Nf"], rhoCf=a["rhoCf"],
+                alphaf=a["alphaf"])
 
 
 def moduli_quantities(path, rhoC):
@@ -604,11 +605,12 @@ def gamma_tables(runs):
 def run_table(runs):
     rows = [[r["name"], r["cycle"], "%d (%d)" % (r["states"], r["unconv"]), num(r["rhoC"], 4), num(r["NC"]),
              "%s, %s" % (num(r["rhoC_all"], 4), num(r["NC_all"])),
-             "%s (%d)" % (pm(r["alpha"], r["dalpha"]), r["npts"]), num(r["fdiss"], 2), num(r["Pend"]),
+             "%s (%d)" % (pm(r["alpha"], r["dalpha"]), r["npts"]),
+             "%s, %s" % (num(r["rhoCf"], 4), num(r["alphaf"])), num(r["fdiss"], 2), num(r["Pend"]),
              "%d (%d)" % (r["mod_n"], r["mod_bad"]), pm(r["beta"], r["dbeta"]), pm(r["g"], r["dg"])] for r in runs]
     return table(["run", "cycle measured", "states (unconverged)", "rho_C", "N_C",
                   "rho_C, N_C with the unconverged states kept", "alpha ± fit error (states)",
-                  "loop / work", "P at the turn", "moduli states (left out)", "beta ± fit error",
+                  "rho_C, alpha of the 3-parameter fit P = A (rho - rho_C)^alpha", "loop / work", "P at the turn", "moduli states (left out)", "beta ± fit error",
                   "g ± fit error"], rows)
 
 
