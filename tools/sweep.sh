@@ -3,7 +3,6 @@
 # every gamma_S x seed is one independent lmp run, JOBS of them at a time.
 #
 #   tools/sweep.sh                                  (10 runs of 40 fibers, 2 cycles, in.cycle's relaxation)
-#   NCYCLE=1 MAXITER=1000 FTOL=1e-4 tools/sweep.sh  (doc/results.md's runs: 17 min, states not converged)
 #   GAMMAS="0 0.5" SEEDS="1 2 3" NF=100 NCYCLE=2 tools/sweep.sh
 #
 # Output: $OUT/<gamma>_<seed>/cycle.dat (+ log.lammps, and restart.<seed>.<k>
