@@ -353,7 +353,7 @@ void FixFiberSprings::unpack_reverse_comm(int n, int *list, double *buf)
 
 double FixFiberSprings::memory_usage()
 {
-  double bytes = (double) table.capacity() * sizeof(Entry);
+  double bytes = (double) (table.capacity() + start.capacity()) * sizeof(Entry);
   bytes += (double) home.capacity() * sizeof(std::vector<Spring>);
   for (const auto &list : home) bytes += (double) list.capacity() * sizeof(Spring);
   bytes += (double) by_node.size() * (sizeof(tagint) + sizeof(std::vector<int>) + 4 * sizeof(int));
