@@ -37,6 +37,13 @@ fiberfric_private_lmp() {
   export LD_LIBRARY_PATH="$1/bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 }
 
+# The material set's Hertz stiffness k_n (potentials/paper_reduced.fiberfric),
+# as lmp binary $1 reads it
+fiberfric_material_kn() {
+  printf 'include %s/potentials/paper_reduced.fiberfric\nprint "KN0 ${fiber_kn}"\n' "$FIBERFRIC_REPO" |
+    "$1" -log none | awk '/^KN0/ {print $2}'
+}
+
 # The LAMMPS release of an lmp binary as YYYYMMDD, from the banner of "lmp -h"
 fiberfric_lmp_version() {
   "$1" -h 2>/dev/null | sed -n 's/.*Simulator - \([0-9]*\) \([A-Z][a-z][a-z]\) \([0-9]\{4\}\).*/\3 \2 \1/p' |

@@ -38,17 +38,16 @@ mkdir -p "$OUT" "$DATA"
 OUT=$(cd "$OUT" && pwd); DATA=$(cd "$DATA" && pwd)
 fiberfric_private_lmp "$OUT"
 lmp=$OUT/bin/lmp
-py=$(fiberfric_find_python)
 version=$("$lmp" -h | sed -n 's/.*Simulator - \(.*\)/\1/p' | head -n 1)
 
 # the material set's k_n, and k_t's default k_n sqrt(0.01 D) (D = 1)
-kn0=$(printf 'include %s/potentials/paper_reduced.fiberfric\nprint "KN0 ${fiber_kn}"\n' "$repo" |
-      "$lmp" -log none | awk '/^KN0/ {print $2}')
-extra="-var N $N -var fiber_KB $(awk -v n="$N" 'BEGIN{print n/4}')"
+kn0=$(fiberfric_material_kn "$lmp")
+# sweep.sh passes N itself; K_B = N/4 keeps the material of N = 4
+extra="-var fiber_KB $(awk -v n="$N" 'BEGIN{print n/4}')"
 [ "$KN" = 1 ] || extra="$extra -var kn $(awk -v k="$kn0" -v f="$KN" 'BEGIN{printf "%.10g", k*f}')"
 [ "$KT" = 1 ] || extra="$extra -var kt $(awk -v k="$kn0" -v f="$KN" -v t="$KT" 'BEGIN{printf "%.10g", 0.1*k*f*t}')"
 [ -f "$DATA/runs.tsv" ] || echo -e "file\tgamma_S\tseed\tNf\tN\tk_n\tk_t_factor\tLAMMPS\tcycle_s\tstates\tunconverged\tmoduli_s\tmoduli_states\tmoduli_unconverged\tfinished\tcommand" > "$DATA/runs.tsv"
-export repo lmp py version extra OUT DATA TAG NF N KN KT NMOD DEPS
+export repo lmp version extra OUT DATA TAG NF N KN KT NMOD DEPS
 
 one() {
   g=$1; s=$2
@@ -71,9 +70,9 @@ one() {
     (cd "$d" && "$lmp" -in "$repo/examples/moduli/in.moduli" -nocite -screen none -log log.moduli.$k \
        -var file restart.$s.$k -var deps "$DEPS" -var out moduli.$k.dat \
        -var tools "$repo/tools" -var potentials "$repo/potentials") || { echo "$name: moduli at state $k FAILED"; return 1; }
-    awk '/^# B / {print $7, $3, $5, $11, $9, $13, $15}' "$d/moduli.$k.dat" >> "$d/moduli.sum"
-    ms=$((ms + $(awk '/^# B / {print $13}' "$d/moduli.$k.dat")))
-    mu=$((mu + $(awk '/^# B / {print $15}' "$d/moduli.$k.dat")))
+    read -r rho B G P z n u < <(awk '/^# B / {print $7, $3, $5, $11, $9, $13, $15}' "$d/moduli.$k.dat")
+    echo "$rho $B $G $P $z $n $u" >> "$d/moduli.sum"
+    ms=$((ms + n)); mu=$((mu + u))
   done
   t2=$(date +%s)
   cp "$d/cycle.dat" "$DATA/cycle.$name.dat"

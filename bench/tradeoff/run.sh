@@ -39,8 +39,7 @@ mkdir -p "$here/dat"
 fiberfric_private_lmp "$work"
 cp "$root/examples/cycle/in.cycle" "$work/"
 # the material set's k_n (k_t defaults to k_n sqrt(0.01 D) = 0.1 k_n, D = 1)
-KN0=$(printf 'include %s/potentials/paper_reduced.fiberfric\nprint "KN0 ${fiber_kn}"\n' "$root" |
-      "$work/bin/lmp" -log none | awk '/^KN0/ {print $2}')
+KN0=$(fiberfric_material_kn "$work/bin/lmp")
 out=$here/results.tsv
 echo -e "knob\tvalue\tref\tN\tdvv\tmin\tftol\tmaxiter\tkn\tkt\tskin\tseed\twall_s\tcpu_s\tcycle_evals\tstates\tunconverged\tload_start\tload_end\tdat" > "$out"
 cd "$work"
