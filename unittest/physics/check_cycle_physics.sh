@@ -5,17 +5,17 @@
 # last compression state below Pmax. No python needed (awk).
 #   check_cycle_physics.sh LMP REPO WORKDIR
 # Checks and tolerances (pressures in K_B l0/L^4, Pmax = 140):
-#   converged: in the frictionless run every state meets in.cycle's
-#       convergence criterion (column converged = 1, "unconverged 0")
-#   start below jamming (frictionless): P(first state) < PSTART = 1e-3 (the
-#       criterion below jamming) and no force-bearing contact (column
-#       contacts = 0: no contact carries more than ftol)
+#   converged: in both runs every state meets in.cycle's convergence
+#       criterion (column converged = 1, "unconverged 0")
+#   start below jamming: P(first state) < PSTART = 1e-3 (the criterion
+#       below jamming) and, frictionless, no force-bearing contact (column
+#       contacts = 0: no contact carries more than ftol); with friction a
+#       few contacts may stay stuck under load, so z < ZSTART_FRICTION =
+#       0.5 (measured 0.05: one contact; jammed states have z near 8)
 #   jammed states (frictionless, P > PJAM): largest residual force below
 #       FRATIO = 2e-2 of the mean contact force (measured: 7.2e-3; in.cycle
 #       itself holds no state to it, its check is on P)
 #   jamming transition: P goes from < 1e-3 to > Pmax within the compression
-#       (frictionless; the friction run starts with contacts that fire
-#       leaves unconverged below jamming, so it is held to P < 3 and z < 5)
 #   monotonic above jamming: for successive compression states with
 #       P > PJAM (5), P_{k+1} >= (1 - DROP) P_k with DROP = 0.15 (minimizer
 #       noise of unconverged states at maxiter)
@@ -33,7 +33,7 @@ set -u
 LMP=$1; REPO=$2; WORK=$3
 NF=${NF:-40}; MAXITER=${MAXITER:-10000}; NCHECK=${NCHECK:-500}
 PSTART=1e-3; PJAM=5; DROP=0.15; PMAX=140; FRATIO=2e-2
-PSTART_FRICTION=3; ZSTART_FRICTION=5
+ZSTART_FRICTION=0.5
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
 rm -rf "$WORK"; mkdir -p "$WORK"
@@ -63,13 +63,14 @@ run_cycle 0 short 0 20 20 1 || report "in.cycle maxiter 20" "$WORK/short" $?
 [ $fail = 0 ] || exit 1
 
 unconv() { sed -n 's/^RESULT states \([0-9]*\) unconverged \([0-9]*\).*/\2 \1/p' "$1/log.lammps"; }
-read u n < <(unconv "$WORK/g0")
-echo "g0: $u of $n states unconverged"
-[ "${u:-1}" = 0 ] || bad "g0: $u of $n states not converged"
-awk '!/^#/ && $14 != 1 {b=1} END{exit b}' "$WORK/g0/cycle.dat" || bad "g0: a state with converged = 0"
+for g in g0 g05; do
+  read u n < <(unconv "$WORK/$g")
+  echo "$g: $u of $n states unconverged"
+  [ "${u:-1}" = 0 ] || bad "$g: $u of $n states not converged"
+  awk '!/^#/ && $14 != 1 {b=1} END{exit b}' "$WORK/$g/cycle.dat" || bad "$g: a state with converged = 0"
+done
 read P0 c0 < <(awk '!/^#/ && $2==1 {print $5, $11; exit}' "$WORK/g0/cycle.dat")
 echo "g0 first state: P $P0, force-bearing contacts $c0"
-awk -v p="$P0" -v t=$PSTART 'BEGIN{exit !(p < t)}' || bad "g0: P at start $P0 >= $PSTART"
 [ "$c0" = 0 ] || bad "g0: $c0 force-bearing contacts at start"
 worstf=$(awk -v pj=$PJAM '!/^#/ && $5>pj {if($15>w)w=$15} END{printf "%.3g", w+0}' "$WORK/g0/cycle.dat")
 echo "g0: largest residual force / mean contact force above P = $PJAM: $worstf"
@@ -90,8 +91,8 @@ for g in g0 g05; do
   read P0 z0 < <(awk '!/^#/ && $2==1 {print $5, $4; exit}' "$f")
   Pm=$(awk '!/^#/ && $2==1 {if($5>m)m=$5} END{print m+0}' "$f")
   echo "$g: first state rho $(awk '!/^#/{print $3; exit}' "$f") P $P0 z $z0; largest compression P $Pm"
+  awk -v p="$P0" -v t=$PSTART 'BEGIN{exit !(p < t)}' || bad "$g: P at start $P0 >= $PSTART"
   if [ $g = g05 ]; then
-    awk -v p="$P0" -v t=$PSTART_FRICTION 'BEGIN{exit !(p < t)}' || bad "$g: P at start $P0 >= $PSTART_FRICTION"
     awk -v z="$z0" -v t=$ZSTART_FRICTION 'BEGIN{exit !(z < t)}' || bad "$g: z at start $z0 >= $ZSTART_FRICTION"
   fi
   awk -v p="$Pm" -v t=$PMAX 'BEGIN{exit !(p > t)}' || bad "$g: no jamming transition: P never exceeds $PMAX"
