@@ -21,8 +21,10 @@
      - bad input errors
    The minimizer is min_style fire (no line search: every force
    evaluation is at an accepted point); MinimizersAndSpringHistory checks
-   that, and the warning for hftn; TrialEvaluationsLeaveNoTrace checks
-   that cg's trial evaluations do not move the springs.
+   that, and the warning for hftn; TrialEvaluationsLeaveNoTrace and
+   DiscardedTrialSpringStaysGone check that cg's trial evaluations do not
+   move, break or make springs; SpringTableStaysCompact that the springs
+   which break and form again between builds do not pile up.
 ------------------------------------------------------------------------- */
 
 #include "coulomb_check.h"
@@ -547,43 +549,52 @@ TEST(PairFiberFriction, MinimizersAndSpringHistory)
 // Positions are moved and pair->compute() called by hand, with the list of
 // run 0 (neighbor->ago > 0: no candidate rebuild unless asked for).
 namespace {
-double trial_force(bool trial, bool next_step, bool build)
-{
-  Lammps L(MPI_COMM_SELF);
-  spring_scene(L);
-  L.cmds({"min_style cg", "run 0"});
-  LAMMPS_NS::LAMMPS *lmp = L.lmp;
-  lmp->update->whichflag = 2;
-  lmp->neighbor->ago = 1;
-  const std::vector<double> x0 = L.gather3("x");
-  auto move_B = [&](double dx) {
+struct CgIteration {
+  Lammps L{MPI_COMM_SELF};
+  std::vector<double> x0;
+  CgIteration()
+  {
+    spring_scene(L);
+    L.cmds({"min_style cg", "run 0"});
+    L.lmp->update->whichflag = 2;
+    L.lmp->neighbor->ago = 1;
+    x0 = L.gather3("x");
+  }
+  ~CgIteration() { L.lmp->update->whichflag = 0; }
+  // B moved from x0 by (dx, 0, dz): the x force on B
+  double at(double dx, double dz = 0.0)
+  {
     std::vector<double> x = x0;
-    for (int i = 2; i < 4; i++) x[3 * i] += dx;    // atoms 3 and 4
+    for (int i = 2; i < 4; i++) {    // atoms 3 and 4
+      x[3 * i] += dx;
+      x[3 * i + 2] += dz;
+    }
     L.scatter_x(x);
-  };
-  double fx = 0.0;
-  auto evaluate = [&]() {
+    LAMMPS_NS::LAMMPS *lmp = L.lmp;
     double **f = lmp->atom->f;
     for (int i = 0; i < lmp->atom->nlocal; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
     lmp->force->pair->compute(1, 0);
-    fx = f[lmp->atom->map(3)][0] + f[lmp->atom->map(4)][0];
-  };
-  evaluate();
-  if (trial) {
-    move_B(0.3);
-    evaluate();
+    return f[lmp->atom->map(3)][0] + f[lmp->atom->map(4)][0];
   }
-  if (next_step) lmp->update->ntimestep++;
-  move_B(0.05);
-  if (build) {
+  void next_step() { L.lmp->update->ntimestep++; }
+  // springs stored and loaded, as at a neighbor list build
+  void build()
+  {
     auto *springs = dynamic_cast<LAMMPS_NS::FixFiberSprings *>(
-        FiberLammps::fix_by_id(lmp->modify, "FIBER_SPRINGS"));
+        FiberLammps::fix_by_id(L.lmp->modify, "FIBER_SPRINGS"));
     springs->min_pre_exchange();
-    lmp->neighbor->ago = 0;
+    L.lmp->neighbor->ago = 0;
   }
-  evaluate();
-  lmp->update->whichflag = 0;
-  return fx;
+};
+
+double trial_force(bool trial, bool next_step, bool build)
+{
+  CgIteration it;
+  it.at(0.0);
+  if (trial) it.at(0.3);
+  if (next_step) it.next_step();
+  if (build) it.build();
+  return it.at(0.05);
 }
 }    // namespace
 
@@ -594,6 +605,47 @@ TEST(PairFiberFriction, TrialEvaluationsLeaveNoTrace)
   EXPECT_EQ(trial_force(true, false, false), plain);
   EXPECT_EQ(trial_force(true, false, true), plain);
   EXPECT_NEAR(trial_force(true, true, false), 0.0, 1e-12);
+}
+
+// Nor does a spring made in a discarded trial come back. B is lifted by
+// 0.5 D (no contact) for one iteration, which lets run 0's spring go. The
+// next iteration starts lifted too; its trial at x0 + 0.3 x touches and
+// makes a spring there; its last evaluation is lifted again. So the
+// iteration after it starts with no spring, and at x0 + 0.4 x the contact
+// makes a new one: F_t = 0. The trial's spring, revived, would pull with
+// -k_t 0.1 = -1 (below gamma_S F_n = 1.58: it would hold).
+TEST(PairFiberFriction, DiscardedTrialSpringStaysGone)
+{
+  CgIteration it;
+  EXPECT_EQ(it.at(0.0, 0.5), 0.0);
+  it.next_step();
+  it.at(0.0, 0.5);
+  EXPECT_NEAR(it.at(0.3), 0.0, 1e-12);
+  it.at(0.0, 0.5);
+  it.next_step();
+  EXPECT_NEAR(it.at(0.4), 0.0, 1e-12);
+}
+
+// Between two builds the table drops its dead springs: B alternates
+// between x0 and x0 + 0.3 x, one step each, so every spring breaks at the
+// step after it forms (|F_t| = 3 > 1.58) and a new one forms at the next:
+// 150 entries in 300 steps without a build. The table keeps at most twice
+// the live springs plus the 64 entries it lets pile up before dropping
+// them.
+TEST(PairFiberFriction, SpringTableStaysCompact)
+{
+  CgIteration it;
+  auto *springs = dynamic_cast<LAMMPS_NS::FixFiberSprings *>(
+      FiberLammps::fix_by_id(it.L.lmp->modify, "FIBER_SPRINGS"));
+  int formed = 0;
+  for (int k = 0; k < 300; k++) {
+    it.next_step();
+    const size_t before = springs->table.size();
+    it.at(0.3 * (k % 2));
+    if (springs->table.size() > before) formed++;
+    EXPECT_LE(springs->table.size(), 2 * springs->alive() + 64);
+  }
+  EXPECT_GE(formed, 100);
 }
 
 /* ---------------------------------------------------------------------- */

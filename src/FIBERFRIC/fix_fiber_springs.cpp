@@ -95,20 +95,41 @@ bool FixFiberSprings::repeats() const
   return line_search() && !update->setupflag && update->ntimestep == start_step;
 }
 
-bool FixFiberSprings::begin_evaluation()
+FixFiberSprings::Evaluation FixFiberSprings::begin_evaluation()
 {
-  const bool trial = repeats();
-  if (trial) {
+  Evaluation ev{repeats(), false};
+  if (ev.trial) {
     rewind();
-  } else if (line_search()) {
-    start = table;
-    start_evaluation = evaluation;
-    start_step = update->ntimestep;
   } else {
-    start_step = -1;
+    ev.renumbered = compact();
+    if (line_search()) {
+      start = table;
+      start_evaluation = evaluation;
+      start_step = update->ntimestep;
+    } else {
+      start_step = -1;
+    }
   }
   evaluation++;
-  return trial;
+  return ev;
+}
+
+// Between two builds every spring that breaks and forms again is a new
+// entry, and the lookups by node scan them all: once the dead entries
+// outnumber the live ones (used in the last evaluation), drop them, which
+// keeps the table within twice the live springs at a cost linear in them
+bool FixFiberSprings::compact()
+{
+  const bigint live = alive();
+  if (static_cast<bigint>(table.size()) < 2 * live + 64) return false;
+  table.erase(std::remove_if(table.begin(), table.end(),
+                             [this](const Entry &e) {
+                               return e.used != evaluation;
+                             }),
+              table.end());
+  by_node.clear();
+  for (int e = 0; e < static_cast<int>(table.size()); e++) index(e);
+  return true;
 }
 
 // back to the springs the iteration started with: the springs added since

@@ -57,16 +57,24 @@ class FixFiberSprings : public Fix {
   // A minimizer with a line search evaluates trial positions and discards
   // them: every evaluation of one of its iterations starts from the springs
   // the iteration started with, and the next iteration starts from those of
-  // the last evaluation, which is at the accepted positions. Returns true
-  // for such a repeated (trial) evaluation.
-  bool begin_evaluation();
+  // the last evaluation, which is at the accepted positions. trial: a
+  // repeated evaluation of that kind; renumbered: the table dropped its
+  // dead springs, so that indices into it from before are void.
+  struct Evaluation {
+    bool trial, renumbered;
+  };
+  Evaluation begin_evaluation();
   // the entries with an anchor on this node, nullptr for none
   const std::vector<int> *near(tagint node) const
   {
     const auto it = by_node.find(node);
     return it == by_node.end() ? nullptr : &it->second;
   }
-  bool usable(int e) const { return table[e].used == evaluation - 1; }
+  // (an index from before a rewind may be past the table's end)
+  bool usable(int e) const
+  {
+    return e < static_cast<int>(table.size()) && table[e].used == evaluation - 1;
+  }
   int add(const FiberContact::Spring &);
   bigint alive() const;
 
@@ -84,6 +92,7 @@ class FixFiberSprings : public Fix {
   bool line_search() const;
   bool repeats() const;
   void rewind();
+  bool compact();
   void store();
   void index(int);
   int pack(const std::vector<FiberContact::Spring> &, double *) const;

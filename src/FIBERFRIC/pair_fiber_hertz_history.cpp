@@ -72,9 +72,14 @@ PairFiberHertzHistory::~PairFiberHertzHistory()
 
 void PairFiberHertzHistory::compute(int eflag, int vflag)
 {
-  // a line search's trial evaluation replaces the one before it, and so do
-  // its breaks
-  if (springs && springs->begin_evaluation()) nbreak_total -= nbreak;
+  if (springs) {
+    const FixFiberSprings::Evaluation ev = springs->begin_evaluation();
+    // a line search's trial evaluation replaces the one before it, and so
+    // do its breaks
+    if (ev.trial) nbreak_total -= nbreak;
+    if (ev.renumbered)
+      for (Candidate &c : candidates) c.spring = -1;
+  }
   nstick = nbreak = 0;
   espring = 0.0;
   PairFiberHertz::compute(eflag, vflag);
