@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Write doc/relaxation.md from bench/relax/results.tsv and threshold.tsv
-(bench/relax/run.sh). The prose around the tables is kept in
+(bench/relax/run.sh) and friction_cycle.tsv (friction_cycle.sh). The prose around the tables is kept in
 relaxation_text.md (sections between the generated tables)."""
 import csv
 import os
@@ -37,12 +37,24 @@ def threshold_table(thr):
     return '\n'.join(out)
 
 
+def friction_table(fc):
+    out = ['| LAMMPS | fibers | gamma_S | `-var min` | wall (s) | CPU (s) | states | unconverged | '
+           'minimizations | their loop time (s) | longest (s) | load at start |',
+           '|---' * 12 + '|']
+    for r in fc:
+        out.append('| ' + ' | '.join(r[k] for k in ('lammps', 'Nf', 'gamma', 'min', 'wall_s', 'cpu_s', 'states',
+                                                     'unconverged', 'minimizations', 'loop_s', 'longest_s',
+                                                     'load_start')) + ' |')
+    return '\n'.join(out)
+
+
 res = rows('results.tsv')
 thr = rows('threshold.tsv')
 text = open(os.path.join(here, 'relaxation_text.md')).read()
 text = text.replace('@LAMMPS@', res[0]['lammps'] if res else '?')
 text = text.replace('@METHODS@', methods_table(res))
 text = text.replace('@THRESHOLD@', threshold_table(thr))
+text = text.replace('@FRICTION@', friction_table(rows('friction_cycle.tsv')))
 with open(os.path.join(root, 'doc', 'relaxation.md'), 'w') as f:
     f.write(text)
 print('wrote doc/relaxation.md')
