@@ -7,7 +7,8 @@
 #
 #   bench/tradeoff/run.sh        (env: LMP=build/lmp NF=40 GAMMA=0.5 CASES="knob:value ...")
 #
-# Baseline: in.cycle's relaxation (min auto: fire with friction; ftol 1e-8,
+# Baseline: in.cycle's relaxation (min auto: with friction cg and fire rounds
+# in turn, cg first below jamming; ftol 1e-8,
 # maxiter 5000, up to 6 rounds with a 1000-iteration check, every state
 # converged or flagged: doc/relaxation.md), N 4, dV/V 0.03, k_n and k_t of
 # the material set, skin 0.5, seed 1. Knobs (the value ending in * is the
