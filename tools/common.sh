@@ -44,6 +44,12 @@ fiberfric_material_kn() {
     "$1" -log none | awk '/^KN0/ {print $2}'
 }
 
+# Side of the starting cube (units of L+D) for $1 fibers at the paper's
+# initial volume fraction 0.118: its 250 fibers in a cube of side 1.6 (L+D)
+fiberfric_paper_box() {
+  awk -v n="$1" 'BEGIN{printf "%.6f", 1.6*(n/250)^(1/3)}'
+}
+
 # The LAMMPS release of an lmp binary as YYYYMMDD, from the banner of "lmp -h"
 fiberfric_lmp_version() {
   "$1" -h 2>/dev/null | sed -n 's/.*Simulator - \([0-9]*\) \([A-Z][a-z][a-z]\) \([0-9]\{4\}\).*/\3 \2 \1/p' |

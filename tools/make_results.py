@@ -48,9 +48,10 @@ G_EXP = 2.5                         # the paper's exponent of G, fixed for the p
 TARGET = {"rhoC": (0.25, 0.01), "NC": (8.0, 0.5), "alpha": (3.0, 0.3),
           "beta": (2.0, 0.3), "g": (2.5, 0.3)}   # issue 14: value, tolerance
 GB_MAX = 0.05                       # issue 14: G < 5% of B at gamma_S 0
+HALVES = ("lower", "upper")          # alpha of each half of a run's jammed compression states, by P
 NAME = re.compile(r"^(cycle|moduli|strain)\.g([0-9.]+?)\.s(\d+)(?:\.(.+))?\.dat$")
 # strain file columns: k, then in.moduli's per-increment line
-SK, SBR, SEPS, SP, SXX, SCONV = 0, 1, 2, 5, 7, 14
+SK, SBR, SEPS, SP, SXY, SXX, SCONV = 0, 1, 2, 5, 6, 7, 14
 
 Panel = namedtuple("Panel", "xlabel ylabel series xscale yscale slope",
                    defaults=("linear", "linear", None))
@@ -108,7 +109,8 @@ def cycle_quantities(path):
     a = analyse_run(path, None, PTH, converged_only=True)
     kept = analyse_run(path, None, PTH)
     T = np.vstack([a["comp"], a["rel"]])[:, 7:10]
-    return dict(a=a, meta=meta, states=len(raw), unconv=int((raw[:, 13] == 0).sum()),
+    halves = {"alpha_" + h: loglog_fit(*half)[0] for h, half in zip(HALVES, jammed_halves(a["comp"], a["rhoC"]))}
+    return dict(halves, a=a, meta=meta, states=len(raw), unconv=int((raw[:, 13] == 0).sum()),
                 unconv_cycle=int(((raw[:, 0] == a["cycle"]) & (raw[:, 13] == 0)).sum()),
                 rhoC=a["rhoC"], NC=a["NC"], rhoC_all=kept["rhoC"], NC_all=kept["NC"],
                 alpha=a["alpha"], dalpha=a["dalpha"], npts=int((a["comp"][:, 4] > PTH).sum()),
@@ -116,6 +118,17 @@ def cycle_quantities(path):
                 Tspan=float((T.max(0) - T.min(0)).max()), Tend=a["comp"][-1, 7:10],
                 Pend=a["comp"][-1, 4], cycle=a["cycle"], Nf=a["Nf"], rhoCf=a["rhoCf"],
                 alphaf=a["alphaf"])
+
+
+def jammed_halves(comp, rhoC):
+    """(rho - rho_C, P) of the lower and the upper half (by P) of the compression
+    states with P > PTH; the middle state of an odd count is in both"""
+    m = comp[:, 4] > PTH
+    dx, P = comp[m, 2] - rhoC, comp[m, 4]
+    o = np.argsort(P)
+    n = len(o)
+    lo, hi = o[:(n + 1) // 2], o[n // 2:]
+    return (dx[lo], P[lo]), (dx[hi], P[hi])
 
 
 def moduli_quantities(path, rhoC):
@@ -159,6 +172,25 @@ def normal_stress(path):
     return dict(strain=s, shear=out, shear_bad=bad)
 
 
+def shear_linearity(path):
+    """per compression state k of a strain file whose shear branches converged:
+    G from the first increments (+-deps) over G from the last (+-eps), and the
+    relaxed state's residual shear stress \|s_xy\|/P"""
+    s = read_table(path)
+    ratio, resid = [], []
+    for k in (np.unique(s[:, SK]) if s is not None else []):
+        t = s[(s[:, SK] == k) & (s[:, SCONV] == 1)]
+        base, plus, minus = t[t[:, SBR] == 0], t[t[:, SBR] == 3], t[t[:, SBR] == 4]
+        if len(plus) < 2 or len(minus) < 2 or not len(base) or base[0, SP] <= 0:
+            continue
+        plus, minus = plus[np.argsort(plus[:, SEPS])], minus[np.argsort(-minus[:, SEPS])]
+        g_first = (plus[0, SXY] - minus[0, SXY]) / (plus[0, SEPS] - minus[0, SEPS])
+        g_last = (plus[-1, SXY] - minus[-1, SXY]) / (plus[-1, SEPS] - minus[-1, SEPS])
+        ratio.append(g_first / g_last if g_last != 0 else np.nan)
+        resid.append(abs(base[0, SXY]) / base[0, SP])
+    return dict(Gratio=np.array(ratio), xy_resid=np.array(resid))
+
+
 def guarded(skipped, read, path, *args):
     """read(path, *args), or None with the file noted in skipped if it cannot be parsed"""
     try:
@@ -186,6 +218,7 @@ def load_runs(data):
         r.update((moduli and guarded(skipped, moduli_quantities, moduli, r["rhoC"])) or
                  moduli_quantities(None, r["rhoC"]))
         r.update((strain and guarded(skipped, normal_stress, strain)) or normal_stress(None))
+        r.update((strain and guarded(skipped, shear_linearity, strain)) or shear_linearity(None))
         runs.append(r)
     return runs, skipped, tsv
 
@@ -307,6 +340,10 @@ def p_points(r):
     return c[m, 2] - r["rhoC"], c[m, 4]
 
 
+def halves_cells(runs):
+    return "; ".join("%s %s" % (h, cell(runs, "alpha_" + h)) for h in HALVES)
+
+
 def b_points(r):
     m = r["mod"]
     return (m[:, 0] - r["rhoC"], m[:, 1]) if m is not None else (np.array([]), np.array([]))
@@ -338,6 +375,8 @@ def evidence_at(key, g, runs, others, p=3):
             facts.append("fit standard error of one run %s" % " to ".join(e[::max(len(e) - 1, 1)]))
     if key in ("rhoC", "NC"):
         facts.append("with the unconverged states kept: %s" % cell(runs, key + "_all", p))
+    if key == "alpha":
+        facts.append("alpha of the lower and upper half of the jammed states (by P): %s" % halves_cells(runs))
     facts.append("left out as unconverged: %d states of the measured cycle (%d of all cycles), %d moduli state(s)"
                  % tuple(sum(r[k] for r in runs) for k in ("unconv_cycle", "unconv", "mod_bad")))
     for label, rr in others:
@@ -391,10 +430,13 @@ def row_master(runs, bg, gammas):
     meas = "not run" if not runs else "n/a" if not np.isfinite(a) else \
         "%s (fit error; %d states, %d run(s)); prefactor max/min over gamma_S %s" % (
             pm(a, da), n, len(runs), num(spread, 2))
+    at, dat, nt = pooled_fit(runs, lambda r: jammed_halves(r["a"]["comp"], r["rhoC"])[1])
     return Row("alpha, master curve (all gamma_S, one fit)", "alpha = 3, one curve for all gamma_S",
                "%g ± %g" % TARGET["alpha"], meas, v,
                ["master fit %s over %d states; per gamma_S: %s" % (pm(a, da), n,
-                per_gamma(bg, gammas, "alpha"))] if v == "misses" else [])
+                per_gamma(bg, gammas, "alpha")),
+                "the same fit over the upper half (by P) of each run's jammed states: %s (%d states)" % (pm(at, dat), nt)]
+               if v == "misses" else [])
 
 
 def prefactor_spread(bg, gammas, a):
@@ -430,6 +472,7 @@ def row_gb(bg, others):
     ev = ["%d of %d states at or above %g" % (over, len(GB), GB_MAX)]
     ev += ["seed %d, \\|G\\|/B at rho - rho_C = %s" % (r["seed"], ", ".join(
         "%s: %s" % (num(x, 2), num(y, 2)) for x, y in zip(r["GBdx"], r["GB"]))) for r in runs]
+    ev += shear_evidence(bg)
     for label, rr in others:
         o = [x for r in rr if r["gamma"] == 0 and r["mod"] is not None for x in r["GB"]]
         if o:
@@ -437,6 +480,23 @@ def row_gb(bg, others):
                 label, num(max(o), 2), num(np.median(o), 2), len(o)))
     return Row(*head, "max %s, median %s over %d states (%d run(s))" % (
         num(GB.max(), 2), num(np.median(GB), 2), len(GB), len(runs)), v, ev if over else [])
+
+
+def shear_evidence(bg):
+    """how linear the shear response is, gamma_S 0 against the others: G from the first
+    strain increments over G from the last, and the relaxed states' residual shear stress"""
+    out = []
+    for g, rr in bg.items():
+        ratio = np.concatenate([r["Gratio"] for r in rr])
+        resid = np.concatenate([r["xy_resid"] for r in rr])
+        ratio = ratio[np.isfinite(ratio)]
+        if len(ratio):
+            out.append("gamma_S %g: G from the first shear increments (±deps) over G from the last (±eps): median %s, "
+                       "10-90%% range %s to %s (%d states); residual \\|s_xy\\|/P of the relaxed states: median %s, "
+                       "max %s" % (g, num(np.median(ratio), 2), num(np.percentile(ratio, 10), 2),
+                                   num(np.percentile(ratio, 90), 2), len(ratio), num(np.median(resid), 2),
+                                   num(resid.max(), 2)))
+    return out
 
 
 def row_prefactor(gammas, bg):
@@ -596,10 +656,16 @@ def gamma_tables(runs):
         mr = [r for r in rr if r["mod"] is not None]
         mod.append(["%g" % g, seeds_cell(mr, expected), cell(mr, "beta"), cell(mr, "g"), cell(mr, "AG"),
                     cell(mr, "GBmax", 2)])
+    win = [["%g" % g, seeds_cell(bg.get(g, []), expected)] + [cell(bg.get(g, []), "alpha_" + h) for h in HALVES]
+           for g in gammas]
     return (table(["gamma_S", "seeds", "rho_C", "N_C", "alpha", "loop area / compression work",
                    "E_s/E_b at the end of compression", "max \\|T_ii - 1\\|"], cyc) + [""] +
             table(["gamma_S", "seeds with moduli", "beta (B)", "g (G)", "A_G (G = A_G (rho - rho_C)^2.5)",
-                   "max \\|G\\|/B"], mod))
+                   "max \\|G\\|/B"], mod) +
+            ["", "alpha near and far from jamming: the log-log fit of each run over the lower and over the upper half "
+             "(by P) of its compression states with P > %g, rho_C as above; mean ± sd over seeds. A single power "
+             "law gives the same alpha in both halves." % PTH, ""] +
+            table(["gamma_S", "seeds"] + ["alpha, %s half" % h for h in HALVES], win))
 
 
 def run_table(runs):
@@ -798,10 +864,14 @@ def variant_section(runs):
             rows.append(["%s (%s)" % (tag, describe_tag(tag)), set_label(ref), "%g" % g,
                          ", ".join(str(s) for s in sorted(seeds))] +
                         ["%s / %s" % (cell(vr, k, p), cell(rr, k, p))
-                         for k, p in (("rhoC", 4), ("NC", 3), ("alpha", 3))])
+                         for k, p in (("rhoC", 4), ("NC", 3), ("alpha", 3), ("alpha_upper", 3), ("beta", 3),
+                                      ("GBmax" if g == 0 else "g", 2 if g == 0 else 3))] +
+                        ["%d / %d" % (sum(r["unconv"] for r in vr), sum(r["unconv"] for r in rr))])
     return (["Each cell: variant / its reference set at the same gamma_S and seeds (mean ± sd over seeds, n)."
-             " \"not run\": the reference has none of those seeds at that gamma_S.", ""] +
-            table(["variant", "reference", "gamma_S", "seeds", "rho_C", "N_C", "alpha"], rows))
+             " \"not run\": the reference has none of those seeds at that gamma_S. Last column: the shear "
+             "modulus, as max \\|G\\|/B at gamma_S 0 and as its exponent g above.", ""] +
+            table(["variant", "reference", "gamma_S", "seeds", "rho_C", "N_C", "alpha", "alpha, upper half",
+                   "beta", "max \\|G\\|/B (gamma_S 0) or g", "unconverged cycle states"], rows))
 
 
 def protocol_text(runs):

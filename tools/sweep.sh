@@ -17,6 +17,7 @@
 #   OUT [sweep]  LMP [build/lmp]  EXTRA [: more lmp arguments, e.g. "-var kn 200.5"]
 set -eu
 repo=$(cd "$(dirname "$0")/.." && pwd)
+. "$repo/tools/common.sh"
 GAMMAS=${GAMMAS:-"0 0.1 0.2 0.5 0.8"}
 SEEDS=${SEEDS:-"1 2"}
 NF=${NF:-40}
@@ -35,11 +36,8 @@ OUT=${OUT:-sweep}
 LMP=${LMP:-$repo/build/lmp}
 EXTRA=${EXTRA:-}
 [ -x "$LMP" ] || { echo "sweep.sh: no lmp at $LMP (build first)" >&2; exit 1; }
-# box side (units of L+D) giving the paper's initial volume fraction 0.118:
-# the paper's 250 fibers in 1.6 (L+D) cubed, i.e. side = 1.6 (Nf/250)^(1/3)
-if [ -z "${BOX:-}" ]; then
-  BOX=$(awk -v n="$NF" 'BEGIN{printf "%.6f", 1.6*(n/250)^(1/3)}')
-fi
+# box side (units of L+D) giving the paper's initial volume fraction
+BOX=${BOX:-$(fiberfric_paper_box "$NF")}
 mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
 

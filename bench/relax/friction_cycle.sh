@@ -10,12 +10,13 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
+. "$root/tools/common.sh"
 LMP=${LMP:-$root/build/lmp}
 MINS=${MINS:-"auto fire"}
 NF=${NF:-40}
 GAMMA=${GAMMA:-0.5}
 export OMP_NUM_THREADS=1
-box=$(awk -v n="$NF" 'BEGIN{printf "%.6f", 1.6*(n/250)^(1/3)}')
+box=$(fiberfric_paper_box "$NF")
 version=$("$LMP" -h | sed -n 's/.*Simulator - \([0-9]* [A-Za-z]* [0-9]*\).*/\1/p' | head -1)
 out=$here/friction_cycle.tsv
 [ -n "${APPEND:-}" ] || printf "lammps\tNf\tgamma\tmin\twall_s\tcpu_s\tstates\tunconverged\tminimizations\tloop_s\tlongest_s\tload_start\n" > "$out"

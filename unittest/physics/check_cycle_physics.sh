@@ -31,13 +31,14 @@
 #       increments) are counted in its "states N unconverged M" line
 set -u
 LMP=$1; REPO=$2; WORK=$3
+. "$REPO/tools/common.sh"
 NF=${NF:-40}; MAXITER=${MAXITER:-10000}; NCHECK=${NCHECK:-500}
 PSTART=1e-3; PJAM=5; DROP=0.15; PMAX=140; FRATIO=2e-2
 ZSTART_FRICTION=0.5
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
 rm -rf "$WORK"; mkdir -p "$WORK"
-box=$(awk -v n="$NF" 'BEGIN{printf "%.6f", 1.6*(n/250)^(1/3)}')
+box=$(fiberfric_paper_box "$NF")
 # a failed run shows its exit code, the end of its log and what it printed
 # (LAMMPS errors from error->one reach only the screen)
 report() {  # what dir
