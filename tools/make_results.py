@@ -855,7 +855,10 @@ def variant_section(runs):
     variants = sorted({r["tag"] for r in runs if set_of(r["tag"]) == "variant"})
     if not variants:
         return ["No variant runs (tags other than none and %s) in the data yet." % FAST]
-    rows = []
+    def keys(g):
+        return (("rhoC", 4), ("NC", 3), ("alpha", 3), ("alpha_upper", 3), ("beta", 3),
+                ("GBmax" if g == 0 else "g", 2 if g == 0 else 3))
+    rows, scatter = [], {}
     for tag in variants:
         ref = reference_tag(tag)
         for g, vr in by_gamma(tagged(runs, tag)).items():
@@ -863,13 +866,18 @@ def variant_section(runs):
             rr = [r for r in runs if r["tag"] == ref and r["gamma"] == g and r["seed"] in seeds]
             rows.append(["%s (%s)" % (tag, describe_tag(tag)), set_label(ref), "%g" % g,
                          ", ".join(str(s) for s in sorted(seeds))] +
-                        ["%s / %s" % (cell(vr, k, p), cell(rr, k, p))
-                         for k, p in (("rhoC", 4), ("NC", 3), ("alpha", 3), ("alpha_upper", 3), ("beta", 3),
-                                      ("GBmax" if g == 0 else "g", 2 if g == 0 else 3))] +
+                        ["%s / %s" % (cell(vr, k, p), cell(rr, k, p)) for k, p in keys(g)] +
                         ["%d / %d" % (sum(r["unconv"] for r in vr), sum(r["unconv"] for r in rr))])
+            scatter[(ref, g)] = [r for r in runs if r["tag"] == ref and r["gamma"] == g]
+    # for scale: the reference sets over all their seeds
+    for (ref, g), rr in sorted(scatter.items()):
+        if len(rr) > 1:
+            rows.append(["(seed scatter)", set_label(ref), "%g" % g, ", ".join(str(r["seed"]) for r in rr)] +
+                        [cell(rr, k, p) for k, p in keys(g)] + ["%d" % sum(r["unconv"] for r in rr)])
     return (["Each cell: variant / its reference set at the same gamma_S and seeds (mean ± sd over seeds, n)."
              " \"not run\": the reference has none of those seeds at that gamma_S. Last column: the shear "
-             "modulus, as max \\|G\\|/B at gamma_S 0 and as its exponent g above.", ""] +
+             "modulus, as max \\|G\\|/B at gamma_S 0 and as its exponent g above. Rows \"(seed scatter)\": "
+             "the reference set over all its seeds, the scale against which a variant's change counts.", ""] +
             table(["variant", "reference", "gamma_S", "seeds", "rho_C", "N_C", "alpha", "alpha, upper half",
                    "beta", "max \\|G\\|/B (gamma_S 0) or g", "unconverged cycle states"], rows))
 

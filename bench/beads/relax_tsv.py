@@ -9,7 +9,9 @@ every run: the first thermo step (every 10 steps or iterations) after the
 compression with fmax < FTOL, and with fmax < FTOL*S/l0 (the same residual
 force per length; the stopping criterion of the bead runs), with the wall
 time (thermo 'cpu', seconds since the run started), the CPU time estimated as
-that wall time times the run's CPU use, and the pressure there.
+that wall time times the run's CPU use, and the pressure there; for the
+fiber runs also the P of the equilibrium that cg reaches from the state the
+run stopped in (settled_P, in.relax.fiber's SETTLED line).
 Standard library only."""
 import re
 import sys
@@ -55,8 +57,13 @@ def parse(path):
             r["evals"] = int(m.group(2))
         if l.startswith("RESULT"):
             r["result"] = {w[k]: num(w[k + 1]) for k in range(1, len(w) - 1, 2)}
+            break
     if "evals" not in r:  # damped dynamics: one force evaluation per step + setup
         r["evals"] = r["steps"] + 1
+    settled = [l.split() for l in txt if l.startswith("SETTLED")]
+    if settled:  # in.relax.fiber: the equilibrium cg reaches from the state the run stopped in
+        w = settled[0]
+        r["settled"] = {w[k]: num(w[k + 1]) for k in range(1, len(w) - 1, 2)}
     return r
 
 
@@ -74,7 +81,7 @@ def main():
             "steps_to_ftol", "wall_s_to_ftol", "cpu_s_to_ftol", "P_at_ftol",
             "steps_to_ftolS", "wall_s_to_ftolS", "cpu_s_to_ftolS", "P_at_ftolS",
             "run_steps", "run_force_evals", "run_wall_s", "run_cpu_s", "ms_per_eval",
-            "final_fmax", "final_P", "final_contacts", "stopped_on", "load"]
+            "final_fmax", "final_P", "final_contacts", "stopped_on", "settled_P", "load"]
     rows, traces = [], []
     for spec in sys.argv[4:]:
         model, integ, s, log, load = spec.split("|")
@@ -108,6 +115,7 @@ def main():
                     "final_fmax": "%.3g" % res["fmax"], "final_P": "%.4g" % res["P"],
                     "final_contacts": "%d" % round(res["contacts"]),
                     "stopped_on": "tolerance" if last[2] < ftolS else "step cap",
+                    "settled_P": "%.6g" % r["settled"]["P"] if "settled" in r else "-",
                     "load": load})
         rows.append(row)
         tr = r["trace"]

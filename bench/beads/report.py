@@ -42,7 +42,7 @@ def table(head, rows):
 
 def label(r):
     if r["spacing_D"] == "-":
-        return "fiber/hertz (segments), fire"
+        return "fiber/hertz (segments), %s" % r["integrator"]
     s = "D/2" if r["spacing_D"] == "0.5" else "D"
     return "bead chain, spacing %s, %s" % (s, r["integrator"])
 
@@ -56,8 +56,9 @@ def main():
     setup = {r["key"]: r["value"] for r in read_tsv(os.path.join(bdir, "relax_setup.tsv"))}
     os.makedirs(figdir, exist_ok=True)
     loads = [fnum(r["load"]) for r in cost + relax]
-    fib = relax[0]
-    beads = relax[1:]
+    fibers = [r for r in relax if r["spacing_D"] == "-"]
+    fib = fibers[0]    # cg, the reference of the ratios
+    beads = [r for r in relax if r["spacing_D"] != "-"]
     ftol = fnum(fib["ftol"])
     p = print
 
@@ -131,23 +132,29 @@ def main():
     s10 = {k[len("beads_1.0_"):]: v for k, v in setup.items() if k.startswith("beads_1.0_")}
     p("### Time to relax one compression step\n")
     p("Start (`in.prep.fiber`): 100 random straight frictionless fibers, paper_reduced set "
-      "(N = 4, aspect 20, K_S = 361, K_B = 1, k_n = 50.13), compressed by the in.cycle "
-      "protocol (steps dV/V = 3%% by `change_box ... remap` with `fix fiber/affine`, fire, "
-      "ftol %g, 1000 iterations per step) from volume fraction 0.149 to rho = %s, then relaxed "
-      "to ftol (%s iterations in all): z = %s contacts per fiber, P = %s K_B l0/L^4, mean "
-      "contact force F_c = 3 P V / (contacts D) = %s K_B/D, written by write_data.\n"
-      % (ftol, g(setup["start_rho"]), setup["start_iterations"], g(setup["start_z"]),
+      "(N = 4, aspect 20, K_S = 361, K_B = 1, k_n = 50.13), compressed in steps dV/V = 3%% "
+      "(`change_box ... remap` with `fix fiber/affine`, fire, max |f_i| < 1e-3 or 1000 "
+      "iterations per step) from volume fraction 0.149 to rho = %s, above jamming (rho_C = 0.24 "
+      "without friction, doc/results.md), then relaxed to an equilibrium by cg with `line "
+      "forcezero` to max |f_i| < 1e-9 (%s iterations in all): z = %s contacts per fiber, P = %s "
+      "K_B l0/L^4, mean contact force F_c = 3 P V / (contacts D) = %s K_B/D, written by "
+      "write_data. (Until 2026-12-18 this benchmark started at rho = 0.20 relaxed only to 1e-3, "
+      "below jamming: relaxed further, that state unjams, cg to 1e-5 took it to P = 0.024, so "
+      "its relax times were those of a creeping state, not of a step between equilibria.)\n"
+      % (g(setup["start_rho"]), setup["start_iterations"], g(setup["start_z"]),
          g(setup["start_P"]), g(setup["start_Fc"])))
     p("From that state, one step dV/V = %s%% (change_box remap, fibers or chains moved rigidly "
       "by `fix fiber/affine`), then relaxed from rest until the largest force on one atom "
       "|f_i| (LAMMPS's `min_modify norm max`, in.cycle's criterion) is below a tolerance:\n"
       % g(100 * fnum(setup["dvv"])))
-    p("- **fiber model** (`in.relax.fiber`): fire (timestep 0.05, norm max) and cg with "
-      "`line forcezero` (in.cycle's frictionless minimizer since the relaxation issue), "
-      "ftol = %g K_B/D (%.2g of F_c; in.cycle's ftol is now 1e-8, this benchmark keeps the "
-      "tolerance it was set up with). At this loose tolerance fire stops first, at a higher "
-      "P than cg (see P at ftol): the two stop at different distances from equilibrium." % (
-          ftol, ftol / fnum(setup["start_Fc"])))
+    p("- **fiber model** (`in.relax.fiber`): cg with `line forcezero` (in.cycle's frictionless "
+      "minimizer), fire (timestep 0.05, norm max) and damped dynamics as for the beads below "
+      "(fix nve + fix viscous, gamma = 2 sqrt(k_c/(N+1)) per node of mass 1, critical for a "
+      "whole fiber on one contact: %s; timestep 0.05), to ftol = %g K_B/D per node (%.2g of "
+      "F_c). Each fiber run then goes on by cg to max |f_i| < 1e-9 from the state it stopped "
+      "in: the P of that equilibrium (column 'P settled') tells how far the stop was from it." % (
+          g(fibers[-1]["gamma"]) if fibers[-1]["gamma"] != "-" else "n/a", ftol,
+          ftol / fnum(setup["start_Fc"])))
     p("- **bead chains** (`in.relax.beads`, data from `beads_from_fibers.py start.data S 1.0 "
       "out angles`): spheres of diameter D every S along each fiber (%s and %s beads per "
       "fiber), mass pi D^3/6 each. Same stiffness per length as the fiber: harmonic bonds "
@@ -174,7 +181,7 @@ def main():
     p("  - fire: min_style fire (timestep 0.05 for the fibers) with the dt above.")
     p("- Two tolerances for the beads: the fiber's ftol = %g per atom, and ftol S/l0 = %s (D/2), "
       "%s (D), the same residual force per length (a node carries l0 = 4.75 D of fiber, a bead "
-      "S). The bead runs stop at the second one (caps: 100000 steps for damped dynamics, 50000 "
+      "S). The bead runs stop at the second one (caps: 400000 steps for damped dynamics, 100000 "
       "iterations for fire); the first crossing of the first one is read from the thermo trace "
       "(every 10 steps). Wall time = LAMMPS's elapsed time of the relaxation run (setup "
       "excluded); CPU time = that times the run's CPU use.\n"
@@ -188,11 +195,12 @@ def main():
                      "same" if r["spacing_D"] == "-" else g(r["wall_s_to_ftolS"]),
                      "same" if r["spacing_D"] == "-" else g(r["P_at_ftolS"]),
                      r["ms_per_eval"], r["run_force_evals"], g(r["final_fmax"]),
-                     g(r["final_P"]), r["final_contacts"], r["stopped_on"], r["load"]])
+                     g(r["final_P"]), r["final_contacts"], r["stopped_on"],
+                     g(r["settled_P"], 6) if r["settled_P"] != "-" else "-", r["load"]])
     p(table(["model", "atoms", "dt", "gamma", "steps to ftol", "wall (s)", "CPU (s)",
              "P at ftol", "steps to ftol S/l0", "wall (s)", "P there", "ms per eval",
              "force evals (run)", "final max abs(f_i)", "final P", "contacts", "stopped on",
-             "load avg"], rows) + "\n")
+             "P settled", "load avg"], rows) + "\n")
     p("P in K_B l0/L^4 (virial). Contacts: segment pairs in contact (fiber), bead pairs in "
       "contact (beads). 'steps' are fire iterations or MD steps; force evaluations of the "
       "whole run include fire's extra evaluations.\n")
@@ -200,24 +208,37 @@ def main():
     wf, cf = fnum(fib["wall_s_to_ftol"]), fnum(fib["cpu_s_to_ftol"])
     sf = fnum(fib["steps_to_ftol"])
     rows = []
-    for r in beads:
+    for r in fibers[1:] + beads:
         rows.append([label(r), g(fnum(r["wall_s_to_ftol"]) / wf, 2),
                      g(fnum(r["cpu_s_to_ftol"]) / cf, 2), g(fnum(r["steps_to_ftol"]) / sf, 2),
                      g(fnum(r["wall_s_to_ftolS"]) / wf, 2), g(fnum(r["cpu_s_to_ftolS"]) / cf, 2)])
-    p("Relax-time ratios, bead/fiber (fiber: %s iterations, %s s wall, %s s CPU to ftol; n/a = "
-      "tolerance not reached within the cap):\n" % (fib["steps_to_ftol"], g(wf), g(cf)))
-    p(table(["bead model", "wall, ftol", "CPU, ftol", "steps, ftol", "wall, ftol S/l0",
+    p("Relax-time ratios, bead/fiber (fiber: %s, %s iterations, %s s wall, %s s CPU to ftol; n/a "
+      "= tolerance not reached within the cap):\n" % (fib["integrator"], fib["steps_to_ftol"], g(wf),
+                                                       g(cf)))
+    p(table(["model", "wall, ftol", "CPU, ftol", "steps, ftol", "wall, ftol S/l0",
              "CPU, ftol S/l0"], rows) + "\n")
     p("![max force against wall time](figures/beads_relax.png)\n")
 
     # ---- findings, from the numbers ----
     p("Findings:\n")
+    eq = fnum(fib["settled_P"])
+    for r in fibers:
+        stop = fnum(r["final_P"])
+        p("- %s stops (%s, %s iterations or steps) at P = %s; the equilibrium cg reaches from there "
+          "has P = %s (%+.2g%% off)." % (label(r), r["stopped_on"], r["run_steps"], g(stop),
+                                          g(r["settled_P"], 6), 100 * (stop - fnum(r["settled_P"]))
+                                          / fnum(r["settled_P"])))
+    same = all(abs(fnum(r["settled_P"]) - eq) <= 1e-4 * eq for r in fibers)
+    p("- %s: the step has %s. A stop at max |f_i| < ftol is an equilibrium only where its P is "
+      "that of the settled state; damped dynamics creeps along soft modes with small forces."
+      % ("All fiber runs settle to P = %s within 1e-4" % g(eq, 6) if same else
+         "The fiber runs settle to different P", "one equilibrium" if same else "several"))
     md1 = [r for r in beads if "1x critical" in r["integrator"]]
     fire = [r for r in beads if r["integrator"] == "fire"]
     msf = fnum(fib["ms_per_eval"])
     for r in md1:
         w = fnum(r["wall_s_to_ftolS"]) / wf
-        p("- %s reaches ftol S/l0 in %s steps against the fiber's %s fire iterations to ftol "
+        p("- %s reaches ftol S/l0 in %s steps against the fiber's %s cg iterations to ftol "
           "(%.2gx), and one force evaluation costs %s ms against %s (%.2gx): wall time "
           "bead/fiber %.2g, i.e. %s (%.2g to the per-atom ftol)."
           % (label(r), r["steps_to_ftolS"], fib["steps_to_ftol"],

@@ -6,7 +6,7 @@
 #     normalized by the mean normal force                   -> roughness.tsv
 #  2. cost per force evaluation, frozen 250-fiber assembly   -> cost.tsv
 #  3. time to relax one compression step dV/V = 3% of a 100-fiber assembly
-#     compressed to volume fraction 0.2                      -> relax.tsv,
+#     compressed to volume fraction 0.27 (jammed)            -> relax.tsv,
 #     relax_trace.tsv (fmax against wall time, every 100 steps),
 #     relax_setup.tsv (start state, bead parameters, machine)
 #   bench/beads/run.sh      (env: LMP=build/lmp; KEEP=1 keeps the work folder)
@@ -75,35 +75,44 @@ done
 
 # ---- 3. relax time of one compression step ----
 # start: 100 frictionless fibers (paper_reduced, N 4, aspect 20), random at
-# volume fraction 0.149, compressed by 10 steps of 3% (the in.cycle protocol,
-# fire, ftol 1e-3, 1000 iterations per step), relaxed to ftol: rho = 0.20
-FTOL=1e-3
+# volume fraction 0.149, compressed by 20 steps of 3% (fire, ftol 1e-3, 1000
+# iterations per step) to rho = 0.27, above jamming (rho_C = 0.24 at
+# gamma_S 0, doc/results.md), and relaxed there to an equilibrium (cg, line
+# forcezero, max |f_i| < 1e-9). Every relaxation of the step goes to FTOL per
+# node (ftol S/l0 per bead): at this tolerance cg and fire agree on P.
+FTOL=${FTOL:-1e-6}
 pv=(-var tools "$root/tools" -var potentials "$root/potentials")
 "$lmp" -in "$here/in.prep.fiber" -log log.prep -screen none "${pv[@]}" -var Nf 100 -var box 1.09 \
-  -var nstep 10 -var ftol $FTOL -var out start.data
+  -var nstep 20 -var ftol 1e-3 -var out start.data
 Fc=$(awk '/^PREP/ {for (i = 1; i < NF; i++) if ($i == "Fc") print $(i+1)}' log.prep)
 runs=()
-ld=$(load)
-"$lmp" -in "$here/in.relax.fiber" -log log.relax.fiber -screen none "${pv[@]}" -var DATA start.data \
-  -var ftol $FTOL -var maxiter 20000
-runs+=("fiber/hertz (segments)|fire|-|log.relax.fiber|$ld")
-ld=$(load)
-"$lmp" -in "$here/in.relax.fiber" -log log.relax.fiber.cg -screen none "${pv[@]}" -var DATA start.data \
-  -var ftol $FTOL -var maxiter 20000 -var min cg
-runs+=("fiber/hertz (segments)|cg line forcezero|-|log.relax.fiber.cg|$ld")
+# the fiber model: cg (in.cycle's frictionless minimizer) first, the reference
+# of the ratios; fire; damped dynamics at the critical damping (as the beads)
+for m in cg fire md; do
+  nmax=400000; [ $m = fire ] && nmax=100000
+  ld=$(load)
+  "$lmp" -in "$here/in.relax.fiber" -log log.relax.fiber.$m -screen none "${pv[@]}" -var DATA start.data \
+    -var ftol $FTOL -var maxiter $nmax -var min $m -var Fc "$Fc"
+  label=$m; [ $m = cg ] && label="cg line forcezero"; [ $m = md ] && label="md, damping 1x critical"
+  runs+=("fiber/hertz (segments)|$label|-|log.relax.fiber.$m|$ld")
+done
 # bead chains: damped dynamics (critical damping, 0.3x and 3x of it at D/2)
-# and fire, step caps 100000 (md) and 50000 (fire) iterations
+# and fire, step caps 400000 (md) and 100000 (fire) iterations; the first run
+# of a spacing relaxes the converted chains at the start volume and saves
+# them, the others start from that save
 for s in 0.5 1.0; do
   python3 "$here/beads_from_fibers.py" start.data $s 1.0 relax.beads.$s.data angles
   cases="md:1 fire:1"
   [ $s = 0.5 ] && cases="md:1 md:0.3 md:3 fire:1"
+  pre=(-var DATA relax.beads.$s.data -var premax 1000000 -var save start.beads.$s.data)
   for c in $cases; do
     integ=${c%%:*}; g=${c#*:}
-    nmax=100000; [ $integ = fire ] && nmax=50000
+    nmax=400000; [ $integ = fire ] && nmax=100000
     ld=$(load)
     "$lmp" -in "$here/in.relax.beads" -log log.relax.$s.$integ.$g -screen none "${pv[@]}" \
-      -var S $s -var DATA relax.beads.$s.data -var ftol $FTOL -var Fc "$Fc" -var integ $integ \
+      -var S $s "${pre[@]}" -var ftol $FTOL -var Fc "$Fc" -var integ $integ \
       -var gfac $g -var nmax $nmax
+    pre=(-var DATA start.beads.$s.data -var premax 0)
     label=$integ; [ $integ = md ] && label="md, damping ${g}x critical"
     runs+=("bead chain|$label|$s|log.relax.$s.$integ.$g|$ld")
   done

@@ -35,7 +35,7 @@ def main():
     P("## 2. Scaling (`bench/scaling/run.sh`)\n")
     P("Frozen random assemblies (`bench/friction/in.bench`): straight fibers of the paper's geometry "
       "(N = 4, l0 = 4.75 D) from `tools/make_assembly.py` at volume fraction 0.27, not relaxed, "
-      "k_n = 1000, gamma_S = 0.5 for the history style; NSTEP = 25000/fibers (at least 3) force "
+      "k_n = 1000, gamma_S = 0.5 for the history style; NSTEP = 25000/fibers (at least 20) force "
       "evaluations of the same configuration without neighbor rebuilds (setup excluded). "
       "lj/cut: LAMMPS's melt (fcc 0.8442, cutoff 2.5, skin 0.3) at similar atom counts. "
       "Times are the timing breakdown's average over ranks per force evaluation; memory is "

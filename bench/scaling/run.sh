@@ -10,7 +10,9 @@
 #                                LJ=1: also lj/cut)
 #
 # The frozen run is bench/friction/in.bench: run 0, zero velocities,
-# fix setforce 0 0 0, then NSTEP steps, each one force evaluation of the same
+# fix setforce 0 0 0, then NSTEP = max(20, 25000/NF) steps (with 3 steps the
+# slower first evaluations after setup weigh in: +14% per evaluation at 25,000
+# fibers against 30 steps, on a loaded machine), each one force evaluation of the same
 # configuration with no neighbor rebuild (setup excluded from the timings).
 # The assemblies are NOT relaxed (random straight fibers with overlaps): the
 # cost per evaluation is dominated by the neighbor pairs in reach
@@ -51,7 +53,7 @@ out=${OUT:-$here/results.tsv}
 echo -e "style\tfibers\tatoms\tranks\tnstep\tpair_ms\tbond_ms\tneigh_ms\tcomm_ms\tmodify_ms\tother_ms\tloop_ms_per_eval\tmem_MB_per_rank(max)\tneighbor_pairs\tload_avg" > "$out"
 for nf in $SIZES; do
   side=$(python3 -c "print('%.6f' % (24.0 * ($nf / 250.0) ** (1.0 / 3.0)))")
-  nstep=$(python3 -c "print(max(3, int(25000 // $nf)))")
+  nstep=$(python3 -c "print(max(20, int(25000 // $nf)))")
   python3 "$root/tools/make_assembly.py" --fibers "$nf" --segments 4 --aspect 20 \
     --box-factor "$(python3 -c "print($side / 20.0)")" --seed 1 -o data.$nf
   for style in $STYLES; do
@@ -87,7 +89,7 @@ run ${NSTEP}
 LJ
 for nf in $([ "${LJ:-1}" = 1 ] && echo $SIZES); do
   n=$(python3 -c "print(max(1, round((5 * $nf / 4.0) ** (1.0 / 3.0))))")
-  nstep=$(python3 -c "print(max(3, int(25000 // $nf)))")
+  nstep=$(python3 -c "print(max(20, int(25000 // $nf)))")
   for np in $NPS; do
     run "$np" -in in.lj -log log.lj.$nf.$np -screen none -var n $n -var NSTEP $nstep
     echo -e "lj/cut\t-\t$((4 * n * n * n))\t$np\t$nstep\t$(parse log.lj.$nf.$np $nstep)\t$(cut -d' ' -f1 /proc/loadavg)" >> "$out"
