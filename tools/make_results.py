@@ -175,7 +175,7 @@ def normal_stress(path):
 def shear_linearity(path):
     """per compression state k of a strain file whose shear branches converged:
     G from the first increments (+-deps) over G from the last (+-eps), and the
-    relaxed state's residual shear stress \|s_xy\|/P"""
+    relaxed state's residual shear stress |s_xy|/P"""
     s = read_table(path)
     ratio, resid = [], []
     for k in (np.unique(s[:, SK]) if s is not None else []):
@@ -875,11 +875,11 @@ def variant_section(runs):
             rows.append(["(seed scatter)", set_label(ref), "%g" % g, ", ".join(str(r["seed"]) for r in rr)] +
                         [cell(rr, k, p) for k, p in keys(g)] + ["%d" % sum(r["unconv"] for r in rr)])
     return (["Each cell: variant / its reference set at the same gamma_S and seeds (mean ± sd over seeds, n)."
-             " \"not run\": the reference has none of those seeds at that gamma_S. Last column: the shear "
-             "modulus, as max \\|G\\|/B at gamma_S 0 and as its exponent g above. Rows \"(seed scatter)\": "
+             " \"not run\": the reference has none of those seeds at that gamma_S. Column \"max \\|G\\|/B or g\": the "
+             "shear modulus, as max \\|G\\|/B at gamma_S 0 and as its exponent g above. Rows \"(seed scatter)\": "
              "the reference set over all its seeds, the scale against which a variant's change counts.", ""] +
             table(["variant", "reference", "gamma_S", "seeds", "rho_C", "N_C", "alpha", "alpha, upper half",
-                   "beta", "max \\|G\\|/B (gamma_S 0) or g", "unconverged cycle states"], rows))
+                   "beta", "max \\|G\\|/B or g", "unconverged cycle states"], rows))
 
 
 def protocol_text(runs):

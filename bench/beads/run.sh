@@ -104,7 +104,7 @@ for s in 0.5 1.0; do
   python3 "$here/beads_from_fibers.py" start.data $s 1.0 relax.beads.$s.data angles
   cases="md:1 fire:1"
   [ $s = 0.5 ] && cases="md:1 md:0.3 md:3 fire:1"
-  pre=(-var DATA relax.beads.$s.data -var premax 1000000 -var save start.beads.$s.data)
+  pre=(-var DATA relax.beads.$s.data -var premax 1000000 -var save 1 -var saved start.beads.$s.data)
   for c in $cases; do
     integ=${c%%:*}; g=${c#*:}
     nmax=400000; [ $integ = fire ] && nmax=100000
