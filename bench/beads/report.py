@@ -229,10 +229,11 @@ def main():
                                           g(r["settled_P"], 6), 100 * (stop - fnum(r["settled_P"]))
                                           / fnum(r["settled_P"])))
     same = all(abs(fnum(r["settled_P"]) - eq) <= 1e-4 * eq for r in fibers)
-    p("- %s: the step has %s. A stop at max |f_i| < ftol is an equilibrium only where its P is "
-      "that of the settled state; damped dynamics creeps along soft modes with small forces."
-      % ("All fiber runs settle to P = %s within 1e-4" % g(eq, 6) if same else
-         "The fiber runs settle to different P", "one equilibrium" if same else "several"))
+    p("- %s. A stop at max |f_i| < ftol is an equilibrium only where its P is that of the settled "
+      "state; damped dynamics creeps along soft modes with small forces."
+      % ("All fiber runs settle to P = %s within 1e-4: the step has one equilibrium" % g(eq, 6) if same
+         else "The fiber runs settle to P = %s: their %d paths end in different equilibria"
+         % (", ".join(g(r["settled_P"], 6) for r in fibers), len(fibers))))
     md1 = [r for r in beads if "1x critical" in r["integrator"]]
     fire = [r for r in beads if r["integrator"] == "fire"]
     msf = fnum(fib["ms_per_eval"])
@@ -247,7 +248,10 @@ def main():
              "%.2gx faster" % (1 / w) if w < 1 else "%.2gx slower" % w,
              fnum(r["wall_s_to_ftol"]) / wf))
     for r in fire:
-        if r["steps_to_ftolS"] == "NA":
+        if r["steps_to_ftol"] == "NA":
+            p("- %s: reached neither tolerance within %s iterations (%s s; final max abs(f_i) %s)."
+              % (label(r), r["run_steps"], g(r["run_wall_s"]), g(r["final_fmax"])))
+        elif r["steps_to_ftolS"] == "NA":
             p("- %s: reached the per-atom ftol after %s iterations (%.2gx the fiber's wall time), "
               "but not ftol S/l0 within %s iterations (%s s; final max abs(f_i) %s)."
               % (label(r), r["steps_to_ftol"], fnum(r["wall_s_to_ftol"]) / wf, r["run_steps"],
