@@ -108,6 +108,7 @@ def cycle_quantities(path):
     meta, raw = read_cycle(path)
     a = analyse_run(path, None, PTH, converged_only=True)
     kept = analyse_run(path, None, PTH)
+    first = analyse_run(path, 1, PTH, converged_only=True)
     T = np.vstack([a["comp"], a["rel"]])[:, 7:10]
     halves = {"alpha_" + h: loglog_fit(*half)[0] for h, half in zip(HALVES, jammed_halves(a["comp"], a["rhoC"]))}
     return dict(halves, a=a, meta=meta, states=len(raw), unconv=int((raw[:, 13] == 0).sum()),
@@ -117,7 +118,7 @@ def cycle_quantities(path):
                 fdiss=a["fdiss"], EsEb=a["Es"] / a["Eb"], Tdev=float(np.abs(T - 1).max()),
                 Tspan=float((T.max(0) - T.min(0)).max()), Tend=a["comp"][-1, 7:10],
                 Pend=a["comp"][-1, 4], cycle=a["cycle"], Nf=a["Nf"], rhoCf=a["rhoCf"],
-                alphaf=a["alphaf"])
+                alphaf=a["alphaf"], rhoC1=first["rhoC"])
 
 
 def jammed_halves(comp, rhoC):
@@ -856,7 +857,7 @@ def variant_section(runs):
     if not variants:
         return ["No variant runs (tags other than none and %s) in the data yet." % FAST]
     def keys(g):
-        return (("rhoC", 4), ("NC", 3), ("alpha", 3), ("alpha_upper", 3), ("beta", 3),
+        return (("rhoC", 4), ("rhoC1", 4), ("NC", 3), ("alpha", 3), ("alpha_upper", 3), ("beta", 3),
                 ("GBmax" if g == 0 else "g", 2 if g == 0 else 3))
     rows, scatter = [], {}
     for tag in variants:
@@ -877,8 +878,10 @@ def variant_section(runs):
     return (["Each cell: variant / its reference set at the same gamma_S and seeds (mean ± sd over seeds, n)."
              " \"not run\": the reference has none of those seeds at that gamma_S. Column \"max \\|G\\|/B or g\": the "
              "shear modulus, as max \\|G\\|/B at gamma_S 0 and as its exponent g above. Rows \"(seed scatter)\": "
-             "the reference set over all its seeds, the scale against which a variant's change counts.", ""] +
-            table(["variant", "reference", "gamma_S", "seeds", "rho_C", "N_C", "alpha", "alpha, upper half",
+             "the reference set over all its seeds, the scale against which a variant's change counts. rho_C of cycle 1: the same measure on the first "
+             "compression, from the random assembly (the measured one starts where the release before it ended).", ""] +
+            table(["variant", "reference", "gamma_S", "seeds", "rho_C", "rho_C of cycle 1", "N_C", "alpha",
+                   "alpha, upper half",
                    "beta", "max \\|G\\|/B or g", "unconverged cycle states"], rows))
 
 
