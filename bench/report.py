@@ -8,11 +8,14 @@ tests.
   $py bench/report.py --out doc/performance.md --figures doc/figures [--start DATE] [--load-start L]
 """
 import argparse
+import csv
 import os
 import platform
 import re
 import subprocess
 import sys
+
+import numpy as np
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(here)
@@ -56,6 +59,78 @@ def shares_table(logs):
             "%.1f%%" % (100 * t.get(k, 0.0) / s) for k in ("Pair", "Bond", "Neigh", "Comm", "Modify",
                                                            "Output", "Other")), s))
     return "\n".join(out)
+
+
+def read_rows(path):
+    return list(csv.DictReader(open(path), delimiter="\t")) if os.path.exists(path) else []
+
+
+def exponent(rows, key):
+    x = np.log([float(r["atoms"]) for r in rows])
+    return np.polyfit(x, np.log([float(r[key]) for r in rows]), 1)[0] if len(rows) > 1 else float("nan")
+
+
+def targets_section():
+    """the targets of the contact-core issue against this report's own results:
+    (target, measured, met) rows; a part not run gives 'not measured'"""
+    rows = []
+
+    def add(target, measured, ok):
+        rows.append((target, measured, "not measured" if ok is None else "met" if ok else "not met"))
+
+    sc = read_rows(os.path.join(here, "scaling", "results.tsv"))
+    one = {(r["style"], int(r["fibers"])): r for r in sc if r["ranks"] == "1" and r["fibers"] != "-"}
+    two = {(r["style"], int(r["fibers"])): r for r in sc if r["ranks"] == "2" and r["fibers"] != "-"}
+    for style, bound in (("hertz", 0.65), ("history", 0.8)):
+        r = one.get((style, 250))
+        add("frozen 250 fibers, Pair per evaluation (%s) <= %g ms" % (style, bound),
+            "%s ms (bench/scaling)" % r["pair_ms"] if r else "-", float(r["pair_ms"]) <= bound if r else None)
+    if ("hertz", 250) in one and ("history", 250) in one:
+        q = float(one[("history", 250)]["pair_ms"]) / float(one[("hertz", 250)]["pair_ms"])
+        add("friction: Pair time <= 1.3 x frictionless (250 fibers)", "%.2f" % q, q <= 1.3)
+    else:
+        add("friction: Pair time <= 1.3 x frictionless (250 fibers)", "-", None)
+    fr = os.path.join(here, "friction", "RESULTS.md")
+    m = re.search(r"(\d+) bytes per contact", open(fr).read()) if os.path.exists(fr) else None
+    add("friction: history memory <= 1 kB per contact", "%s bytes (bench/friction)" % m.group(1) if m else "-",
+        int(m.group(1)) <= 1024 if m else None)
+    for style in ("hertz", "history"):
+        rr = sorted((r for r in sc if r["style"] == style and r["ranks"] == "1"), key=lambda r: float(r["atoms"]))
+        for key, what in (("loop_ms_per_eval", "time"), ("mem_MB_per_rank(max)", "memory")):
+            e = exponent(rr, key)
+            add("scaling (%s): %s exponent <= 1.05" % (style, what),
+                "%.2f (%s to %s fibers)" % (e, rr[0]["fibers"], rr[-1]["fibers"]) if rr else "-",
+                e <= 1.05 if rr else None)
+        big = one.get((style, 100000))
+        add("scaling (%s): 100,000 fibers in under 4 GB" % style,
+            "%s MB" % big["mem_MB_per_rank(max)"] if big else "-",
+            float(big["mem_MB_per_rank(max)"]) < 4096 if big else None)
+        eff = [(n, float(one[(style, n)]["loop_ms_per_eval"]) / (2 * float(two[(style, n)]["loop_ms_per_eval"])))
+               for (s2, n) in sorted(two) if s2 == style and n >= 4000 and (style, n) in one]
+        add("scaling (%s): 2-rank parallel efficiency >= 0.9 from 4,000 fibers" % style,
+            ", ".join("%.2f (%d)" % (e, n) for n, e in eff) or "-", all(e >= 0.9 for _, e in eff) if eff else None)
+    cost = {r["model"] + " " + r["spacing_D"]: r for r in read_rows(os.path.join(here, "beads", "cost.tsv"))}
+    d2 = cost.get("bead chain, gran/hertz/history (xmu 0.5) 0.5")
+    for name in ("fiber/hertz -", "fiber/hertz/history (gamma_S 0.5) -"):
+        r = cost.get(name)
+        add("frozen 250 fibers, loop per evaluation: %s faster than the D/2 bead chain (same run)" % name[:-2],
+            "%s ms against %s ms" % (r["loop_ms"], d2["loop_ms"]) if r and d2 else "-",
+            float(r["loop_ms"]) < float(d2["loop_ms"]) if r and d2 else None)
+    relax = read_rows(os.path.join(here, "beads", "relax.tsv"))
+    fib = [r for r in relax if r["spacing_D"] == "-" and r["integrator"].startswith("cg")]
+    beads = [r for r in relax if r["spacing_D"] != "-" and r["wall_s_to_ftolS"] != "NA"]
+    if fib and beads:
+        best = min(beads, key=lambda r: float(r["wall_s_to_ftolS"]))
+        q = float(best["wall_s_to_ftolS"]) / float(fib[0]["wall_s_to_ftol"])
+        add("relax one compression step: the fiber model at least as fast as the best bead chain (aim: 3x)",
+            "fiber cg %s s, best bead chain (spacing %s D, %s) %s s: %.2gx faster" % (
+                fib[0]["wall_s_to_ftol"], best["spacing_D"], best["integrator"], best["wall_s_to_ftolS"], q),
+            q >= 1)
+    else:
+        add("relax one compression step: the fiber model at least as fast as the best bead chain", "-", None)
+    return ("## 5. The contact core against its targets (issue 12)\n\nFrom the results above (same files); "
+            "\"not measured\": that part has not been run.\n\n| target | measured | verdict |\n|---|---|---|\n" +
+            "\n".join("| %s | %s | %s |" % r for r in rows) + "\n")
 
 
 def machine():
@@ -133,6 +208,7 @@ def main():
               "a frictional assembly (finite energy and forces, no spring beyond the Coulomb bound, "
               "identical continuation from every restart). Each either runs with bounded energy and "
               "no NaN or stops with a LAMMPS error naming the limit crossed.\n")
+    md.append(targets_section())
     with open(a.out, "w") as f:
         f.write("\n".join(md))
 
