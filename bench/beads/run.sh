@@ -79,7 +79,8 @@ done
 # iterations per step) to rho = 0.27, above jamming (rho_C = 0.24 at
 # gamma_S 0, doc/results.md), and relaxed there to an equilibrium (cg, line
 # forcezero, max |f_i| < 1e-9). Every relaxation of the step goes to FTOL per
-# node (ftol S/l0 per bead): at this tolerance cg and fire agree on P.
+# node (ftol S/l0 per bead); in.relax.fiber then settles each fiber run by cg
+# to show how far from an equilibrium it stopped.
 FTOL=${FTOL:-1e-6}
 pv=(-var tools "$root/tools" -var potentials "$root/potentials")
 "$lmp" -in "$here/in.prep.fiber" -log log.prep -screen none "${pv[@]}" -var Nf 100 -var box 1.09 \
