@@ -626,7 +626,8 @@ def what_was_run(sets):
                      ", ".join(str(s) for s in sorted({r["seed"] for r in runs})),
                      "/".join(sorted({r["meta"].get("Nf", "?") for r in runs})),
                      "/".join(sorted({r["meta"].get("N", "?") for r in runs})),
-                     "/".join(sorted({num(float(r["meta"].get("k_n", "nan")), 4) for r in runs})),
+                     # runs.tsv holds the k_n of the run; the cycle file's header, the material set's
+                     "/".join(sorted({num(float((r["tsv"] or r["meta"]).get("k_n", "nan")), 4) for r in runs})),
                      "/".join(sorted({r["tsv"]["k_t_factor"] for r in runs if r["tsv"]})) or "?",
                      ", ".join(lam), run_time(runs),
                      "%d (%d)" % (sum(r["states"] for r in runs), sum(r["unconv"] for r in runs)),
