@@ -15,7 +15,7 @@ import re
 import subprocess
 import sys
 
-import numpy as np
+from fits import loglog_slope  # bench/fits.py, beside this script
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(here)
@@ -65,11 +65,6 @@ def read_rows(path):
     return list(csv.DictReader(open(path), delimiter="\t")) if os.path.exists(path) else []
 
 
-def exponent(rows, key):
-    x = np.log([float(r["atoms"]) for r in rows])
-    return np.polyfit(x, np.log([float(r[key]) for r in rows]), 1)[0] if len(rows) > 1 else float("nan")
-
-
 def targets_section():
     """the targets of the contact-core issue against this report's own results:
     (target, measured, met) rows; a part not run gives 'not measured'"""
@@ -97,7 +92,7 @@ def targets_section():
     for style in ("hertz", "history"):
         rr = sorted((r for r in sc if r["style"] == style and r["ranks"] == "1"), key=lambda r: float(r["atoms"]))
         for key, what in (("loop_ms_per_eval", "time"), ("mem_MB_per_rank(max)", "memory")):
-            e = exponent(rr, key)
+            e = loglog_slope([float(r["atoms"]) for r in rr], [float(r[key]) for r in rr])
             add("scaling (%s): %s exponent <= 1.05" % (style, what),
                 "%.2f (%s to %s fibers)" % (e, rr[0]["fibers"], rr[-1]["fibers"]) if rr else "-",
                 e <= 1.05 if rr else None)

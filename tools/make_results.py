@@ -626,7 +626,7 @@ def what_was_run(sets):
                      ", ".join(str(s) for s in sorted({r["seed"] for r in runs})),
                      "/".join(sorted({r["meta"].get("Nf", "?") for r in runs})),
                      "/".join(sorted({r["meta"].get("N", "?") for r in runs})),
-                     # runs.tsv holds the k_n of the run; the cycle file's header, the material set's
+                     # the k_n the run used (runs.tsv: the cycle headers of older runs gave the material set's)
                      "/".join(sorted({num(float((r["tsv"] or r["meta"]).get("k_n", "nan")), 4) for r in runs})),
                      "/".join(sorted({r["tsv"]["k_t_factor"] for r in runs if r["tsv"]})) or "?",
                      ", ".join(lam), run_time(runs),
@@ -964,7 +964,9 @@ COLUMNS = """\
 ## Columns
 
 `cycle.g<gamma_S>.s<seed>[.<tag>].dat` (examples/cycle/in.cycle's output): header lines start with `#`, the
-first gives the settings (`gamma_S N Nf aspect seed dV/V K_S K_B k_n`). One line per relaxed state:
+first gives the settings (`gamma_S N Nf aspect seed dV/V K_S K_B k_n`). Until 2026-12-18 in.cycle wrote
+the material set's k_n there, not the `-var kn` of the run; the four `kn` variants' headers were corrected
+by hand to the k_n their runs used (their logs' `pair_coeff` lines, runs.tsv). One line per relaxed state:
 
 | column | meaning |
 |---|---|

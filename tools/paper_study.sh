@@ -8,7 +8,8 @@
 #   strain.g<gamma>.s<seed>[.<tag>].dat   in.moduli's relaxed increments, after the state k
 #   runs.tsv                              one line per run: how it was made
 # and doc/results.md is then made from DATA by tools/make_results.py.
-# A run already in runs.tsv is skipped: the study can be continued.
+# A run already in runs.tsv is skipped: the study can be continued. A run
+# stopped in its moduli resumes there (same OUT).
 #
 #   tools/paper_study.sh                                 (the paper's set: 5 gamma_S x 3 seeds, 250 fibers)
 #   GAMMAS="0 0.5" SEEDS=1 NF=100 TAG=nf100 tools/paper_study.sh   (a variant of the model or the numerics)
@@ -55,11 +56,18 @@ one() {
   if awk -v f="cycle.$name.dat" '$1 == f {found = 1} END {exit !found}' "$DATA/runs.tsv"; then
     echo "$name: in $DATA/runs.tsv, skipped"; return 0
   fi
-  t0=$(date +%s)
-  GAMMAS=$g SEEDS=$s NF=$NF N=$N SAVE=1 JOBS=1 OUT="$OUT/$name" LMP="$lmp" EXTRA="$extra" \
-    bash "$repo/tools/sweep.sh" > "$OUT/$name.sweep.txt" 2>&1 || { echo "$name: cycle FAILED ($OUT/$name.sweep.txt)"; return 1; }
-  t1=$(date +%s)
   d=$OUT/$name/${g}_$s
+  t1=$(date +%s)
+  # a run stopped in its moduli resumes there: its cycle finished and kept its restart files
+  if grep -q '^sweep: finished .*(rc 0)' "$OUT/$name.sweep.txt" 2>/dev/null && [ -f "$d/restart.$s.1" ]; then
+    t0=$((t1 - $(sed -n 's/^sweep: finished in \([0-9]*\) s.*/\1/p' "$OUT/$name.sweep.txt")))
+    echo "$name: cycle done in $OUT/$name, resumed at the moduli"
+  else
+    t0=$t1
+    GAMMAS=$g SEEDS=$s NF=$NF N=$N SAVE=1 JOBS=1 OUT="$OUT/$name" LMP="$lmp" EXTRA="$extra" \
+      bash "$repo/tools/sweep.sh" > "$OUT/$name.sweep.txt" 2>&1 || { echo "$name: cycle FAILED ($OUT/$name.sweep.txt)"; return 1; }
+    t1=$(date +%s)
+  fi
   # the NMOD compression states of the last cycle with P > 1e-3 (jammed),
   # evenly spaced from the first to the last; restart.<seed>.<k> is state k
   ks=$(awk -v n="$NMOD" '!/^#/ && $2 == 1 {c = $1; if (c != last) {k = 0; m = 0; last = c}; k++; if ($5 > 1e-3) j[++m] = k}

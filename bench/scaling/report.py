@@ -15,10 +15,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-
-def slope(x, y):
-    """least-squares exponent of y ~ x^a"""
-    return np.polyfit(np.log(x), np.log(y), 1)[0]
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from fits import loglog_slope  # noqa: E402  (bench/fits.py)
 
 
 def main():
@@ -60,8 +58,8 @@ def main():
         if len(rr) >= 2:
             x = [r["atoms"] for r in rr]
             fits.append("%s: time ~ atoms^%.2f, memory ~ atoms^%.2f (%d sizes, %d to %d atoms)" % (
-                s, slope(x, [r["loop_ms_per_eval"] for r in rr]),
-                slope(x, [r["mem_MB_per_rank(max)"] for r in rr]), len(rr), x[0], x[-1]))
+                s, loglog_slope(x, [r["loop_ms_per_eval"] for r in rr]),
+                loglog_slope(x, [r["mem_MB_per_rank(max)"] for r in rr]), len(rr), x[0], x[-1]))
     P("Exponents (1 rank, least squares in log-log): " + "; ".join(fits) + ".\n")
     lj = [r for r in rows if r["style"] == "lj/cut" and r["ranks"] == 1]
     if lj:

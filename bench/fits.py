@@ -1,0 +1,7 @@
+"""Fits shared by the bench report scripts."""
+import numpy as np
+
+
+def loglog_slope(x, y):
+    """least-squares exponent a of y ~ x^a; nan for fewer than two points"""
+    return np.polyfit(np.log(x), np.log(y), 1)[0] if len(x) > 1 else float("nan")
