@@ -59,6 +59,21 @@ Vec3 sum_force(const std::vector<double> &f, int first, int n)
   return s;
 }
 
+/* one Hertz contact of overlap delta between two single-segment fibers
+   (atoms 1-2 and 3-4): energy 0.4 k_n delta^2.5, one contact, and node
+   forces w[i] k_n delta^1.5 along axis, zero across it. Tolerance 1e-12
+   relative: a handful of floating-point operations on exact inputs. */
+void expect_point_contact(const Eval &r, double kn, double delta, int axis, const double (&w)[4])
+{
+  const double F = kn * std::pow(delta, 1.5), E = 0.4 * kn * std::pow(delta, 2.5);
+  EXPECT_NEAR(r.e, E, 1e-12 * E);
+  EXPECT_EQ(r.ncontact, 1.0);
+  for (int i = 0; i < 4; i++)
+    for (int d = 0; d < 3; d++)
+      EXPECT_NEAR(r.f[3 * i + d], d == axis ? w[i] * F : 0.0, 1e-12 * F)
+          << "atom " << i + 1 << ", direction " << d;
+}
+
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -75,16 +90,8 @@ TEST(PairFiberHertz, CrossedHandValues)
   hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 2.5);
   add_fiber(L, {{-0.5, 0, 0}, {1.5, 0, 0}}, 1);
   add_fiber(L, {{0, -0.4, d}, {0, 1.6, d}}, 2);
-  const Eval r = evaluate(L);
-  const double delta = D - d, F = kn * std::pow(delta, 1.5), E = 0.4 * kn * std::pow(delta, 2.5);
-  EXPECT_NEAR(r.e, E, 1e-12 * E);
-  EXPECT_EQ(r.ncontact, 1.0);
-  const double fz[4] = {-0.75 * F, -0.25 * F, 0.8 * F, 0.2 * F};
-  for (int i = 0; i < 4; i++) {
-    EXPECT_NEAR(r.f[3 * i + 0], 0.0, 1e-12 * F);
-    EXPECT_NEAR(r.f[3 * i + 1], 0.0, 1e-12 * F);
-    EXPECT_NEAR(r.f[3 * i + 2], fz[i], 1e-12 * F) << "atom " << i + 1;
-  }
+  expect_point_contact(evaluate(L), kn, D - d, 2, {-0.75, -0.25, 0.8, 0.2});
+  const double F = kn * std::pow(D - d, 1.5);
   const double V = 1000.0;
   EXPECT_NEAR(L.thermo("pzz"), d * F / V, 1e-12 * d * F / V);
   EXPECT_NEAR(L.thermo("press"), d * F / V / 3, 1e-12 * d * F / V);
@@ -111,16 +118,7 @@ TEST(PairFiberHertz, ParallelHandValues)
   hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 2.5);
   add_fiber(L, {{0, 0, 0}, {2, 0, 0}}, 1);
   add_fiber(L, {{0.5, d, 0}, {1.3, d, 0}}, 2);
-  const Eval r = evaluate(L);
-  const double delta = D - d, F = kn * std::pow(delta, 1.5), E = 0.4 * kn * std::pow(delta, 2.5);
-  EXPECT_NEAR(r.e, E, 1e-12 * E);
-  EXPECT_EQ(r.ncontact, 1.0);
-  const double fy[4] = {-0.55 * F, -0.45 * F, 0.5 * F, 0.5 * F};
-  for (int i = 0; i < 4; i++) {
-    EXPECT_NEAR(r.f[3 * i + 0], 0.0, 1e-12 * F);
-    EXPECT_NEAR(r.f[3 * i + 1], fy[i], 1e-12 * F) << "atom " << i + 1;
-    EXPECT_NEAR(r.f[3 * i + 2], 0.0, 1e-12 * F);
-  }
+  expect_point_contact(evaluate(L), kn, D - d, 1, {-0.55, -0.45, 0.5, 0.5});
 }
 
 // End of B (a segment along z ending 0.3 above the middle of A, tilted):
@@ -133,16 +131,7 @@ TEST(PairFiberHertz, EndAgainstMiddle)
   hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 2.5);
   add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
   add_fiber(L, {{0.2, d, 0}, {0.2, 1.3, 0.5}}, 2);
-  const Eval r = evaluate(L);
-  const double delta = D - d, F = kn * std::pow(delta, 1.5), E = 0.4 * kn * std::pow(delta, 2.5);
-  EXPECT_NEAR(r.e, E, 1e-12 * E);
-  EXPECT_EQ(r.ncontact, 1.0);
-  const double fy[4] = {-0.4 * F, -0.6 * F, F, 0.0};
-  for (int i = 0; i < 4; i++) {
-    EXPECT_NEAR(r.f[3 * i + 0], 0.0, 1e-12 * F);
-    EXPECT_NEAR(r.f[3 * i + 1], fy[i], 1e-12 * F) << "atom " << i + 1;
-    EXPECT_NEAR(r.f[3 * i + 2], 0.0, 1e-12 * F);
-  }
+  expect_point_contact(evaluate(L), kn, D - d, 1, {-0.4, -0.6, 1.0, 0.0});
 }
 
 /* ---------------------------------------------------------------------- */
