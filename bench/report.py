@@ -76,6 +76,13 @@ def targets_section():
     sc = read_rows(os.path.join(here, "scaling", "results.tsv"))
     one = {(r["style"], int(r["fibers"])): r for r in sc if r["ranks"] == "1" and r["fibers"] != "-"}
     two = {(r["style"], int(r["fibers"])): r for r in sc if r["ranks"] == "2" and r["fibers"] != "-"}
+    # LAMMPS's lj/cut in the same run, as the scale of what this machine gives: from its size
+    # nearest 4,000 fibers (20,000 atoms) up
+    lj = {(r["ranks"], int(r["atoms"])): float(r["loop_ms_per_eval"]) for r in sc if r["style"] == "lj/cut"}
+    lj_eff = ", ".join("%.2f (%d atoms)" % (lj[("1", n)] / (2 * lj[("2", n)]), n)
+                       for (nr, n) in sorted(lj) if nr == "2" and ("1", n) in lj and n >= 19000)
+    lj1 = sorted(n for nr, n in lj if nr == "1")
+    lj_exp = loglog_slope(lj1, [lj[("1", n)] for n in lj1])
     for style, bound in (("hertz", 0.65), ("history", 0.8)):
         r = one.get((style, 250))
         add("frozen 250 fibers, Pair per evaluation (%s) <= %g ms" % (style, bound),
@@ -94,7 +101,8 @@ def targets_section():
         for key, what in (("loop_ms_per_eval", "time"), ("mem_MB_per_rank(max)", "memory")):
             e = loglog_slope([float(r["atoms"]) for r in rr], [float(r[key]) for r in rr])
             add("scaling (%s): %s exponent <= 1.05" % (style, what),
-                "%.2f (%s to %s fibers)" % (e, rr[0]["fibers"], rr[-1]["fibers"]) if rr else "-",
+                ("%.2f (%s to %s fibers)" % (e, rr[0]["fibers"], rr[-1]["fibers"]) if rr else "-") +
+                ("; lj/cut in the same run: %.2f" % lj_exp if what == "time" and len(lj1) > 1 else ""),
                 e <= 1.05 if rr else None)
         big = one.get((style, 100000))
         add("scaling (%s): 100,000 fibers in under 4 GB" % style,
@@ -103,7 +111,9 @@ def targets_section():
         eff = [(n, float(one[(style, n)]["loop_ms_per_eval"]) / (2 * float(two[(style, n)]["loop_ms_per_eval"])))
                for (s2, n) in sorted(two) if s2 == style and n >= 4000 and (style, n) in one]
         add("scaling (%s): 2-rank parallel efficiency >= 0.9 from 4,000 fibers" % style,
-            ", ".join("%.2f (%d)" % (e, n) for n, e in eff) or "-", all(e >= 0.9 for _, e in eff) if eff else None)
+            (", ".join("%.2f (%d)" % (e, n) for n, e in eff) or "-") +
+            ("; lj/cut in the same run: " + lj_eff if lj_eff else ""),
+            all(e >= 0.9 for _, e in eff) if eff else None)
     cost = {r["model"] + " " + r["spacing_D"]: r for r in read_rows(os.path.join(here, "beads", "cost.tsv"))}
     d2 = cost.get("bead chain, gran/hertz/history (xmu 0.5) 0.5")
     for name in ("fiber/hertz -", "fiber/hertz/history (gamma_S 0.5) -"):
