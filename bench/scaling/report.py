@@ -19,6 +19,41 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from fits import loglog_slope  # noqa: E402  (bench/fits.py)
 
 
+def locality(path):
+    """the locality table: the same 1000-fiber assembly replicated in three layouts"""
+    if not os.path.exists(path):
+        return
+    rows = list(csv.DictReader(open(path), delimiter="\t"))
+    layouts = list(dict.fromkeys(r["copies"] for r in rows))
+
+    def ns_per_atom(col):
+        return {c: [1e6 * float(r[col]) / float(r["atoms"]) for r in rows if r["copies"] == c] for c in layouts}
+    per_atom, pair, bond = ns_per_atom("loop_ms_per_eval"), ns_per_atom("pair_ms"), ns_per_atom("bond_ms")
+    base = layouts[0]
+    P = print
+    P("### Locality: one assembly in three layouts\n")
+    P("The 1000-fiber assembly (5000 atoms, box 38.1) alone and replicated 27 times (`replicate`): as a "
+      "3x3x3 cube, as a column along z (1x1x27) and along x (27x1x1). Every copy has the same contacts "
+      "and neighbor pairs, so the work per atom is the same in all four; only the order of the atoms in "
+      "memory differs. LAMMPS sorts atoms by spatial bins with x fastest and z slowest, so one force "
+      "evaluation sweeps a slab of about 2 (cutoff) Lx Ly: the z column keeps the single copy's slab, "
+      "the x column has the largest. Times per atom and force evaluation, 1 rank, fiber/hertz, "
+      "each layout run %d times (mean; range in brackets).\n" % max(len(v) for v in per_atom.values()))
+    P("| layout | atoms | neighbor pairs per atom | loop (ns/atom) | Pair (ns/atom) | Bond (ns/atom) | "
+      "loop over the single copy's | load avg |")
+    P("|---|---|---|---|---|---|---|---|")
+
+    def cell(v):
+        return "%.0f" % np.mean(v) + (" (%.0f-%.0f)" % (min(v), max(v)) if len(v) > 1 else "")
+    for c in layouts:
+        r0 = next(r for r in rows if r["copies"] == c)
+        P("| %s | %s | %.1f | %s | %s | %s | %.2f | %s |" % (
+            c, r0["atoms"], float(r0["neighbor_pairs"]) / float(r0["atoms"]), cell(per_atom[c]), cell(pair[c]),
+            cell(bond[c]), np.mean(per_atom[c]) / np.mean(per_atom[base]),
+            ", ".join(r["load_avg"] for r in rows if r["copies"] == c)))
+    P("")
+
+
 def main():
     tsv, figdir = sys.argv[1], sys.argv[2]
     rows = list(csv.DictReader(open(tsv), delimiter="\t"))
@@ -71,6 +106,8 @@ def main():
             P("Pair time per neighbor pair, %s against lj/cut (1 rank, mean over sizes): %.3g ns "
               "against %.3g ns, ratio %.2f." % (s, np.mean(c), ljc, np.mean(c) / ljc))
         P("")
+
+    locality(os.path.join(os.path.dirname(os.path.abspath(tsv)), "locality.tsv"))
 
     os.makedirs(figdir, exist_ok=True)
     fig, axs = plt.subplots(1, 2, figsize=(10, 4))

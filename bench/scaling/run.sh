@@ -7,7 +7,8 @@
 #
 #   bench/scaling/run.sh        (env: SIZES="250 1000 4000 25000 100000", NPS="1 2",
 #                                STYLES="hertz history", OUT=bench/scaling/results.tsv,
-#                                LJ=1: also lj/cut)
+#                                LJ=1: also lj/cut, LOCALITY=1: also the locality runs
+#                                into LOCALITY_OUT=bench/scaling/locality.tsv)
 #
 # The frozen run is bench/friction/in.bench: run 0, zero velocities,
 # fix setforce 0 0 0, then NSTEP = max(20, 25000/NF) steps (with 3 steps the
@@ -51,11 +52,16 @@ parse() {    # log nstep -> pair neigh comm modify loop mem_MB neighbors
 }
 out=${OUT:-$here/results.tsv}
 echo -e "style\tfibers\tatoms\tranks\tnstep\tpair_ms\tbond_ms\tneigh_ms\tcomm_ms\tmodify_ms\tother_ms\tloop_ms_per_eval\tmem_MB_per_rank(max)\tneighbor_pairs\tload_avg" > "$out"
+# data.NF: NF random straight fibers at volume fraction 0.27 (the 250-fiber box scaled)
+assembly() {
+  local side
+  side=$(python3 -c "print('%.6f' % (24.0 * ($1 / 250.0) ** (1.0 / 3.0)))")
+  python3 "$root/tools/make_assembly.py" --fibers "$1" --segments 4 --aspect 20 \
+    --box-factor "$(python3 -c "print($side / 20.0)")" --seed 1 -o data.$1
+}
 for nf in $SIZES; do
-  side=$(python3 -c "print('%.6f' % (24.0 * ($nf / 250.0) ** (1.0 / 3.0)))")
   nstep=$(python3 -c "print(max(20, int(25000 // $nf)))")
-  python3 "$root/tools/make_assembly.py" --fibers "$nf" --segments 4 --aspect 20 \
-    --box-factor "$(python3 -c "print($side / 20.0)")" --seed 1 -o data.$nf
+  assembly "$nf"
   for style in $STYLES; do
     for np in $NPS; do
       run "$np" -in in.bench -log log.$style.$nf.$np -screen none -var DATA data.$nf -var L0 $L0 \
@@ -65,6 +71,28 @@ for nf in $SIZES; do
     done
   done
 done
+# Locality: the 1000-fiber assembly replicated 27 times as a 3x3x3 cube, as
+# a column along z and as one along x. Every copy has the same contacts, so
+# the work per atom is the same; only the memory layout differs. LAMMPS sorts
+# atoms by spatial bins, x fastest and z slowest, so the atoms a force
+# evaluation touches together span a slab of about 2 (cutoff) Lx Ly: small
+# for the z column, large for the x column.
+lout=${LOCALITY_OUT:-$here/locality.tsv}
+if [ "${LOCALITY:-1}" = 1 ]; then
+  [ -f data.1000 ] || assembly 1000
+  echo -e "copies\tatoms\tnstep\trepeat\tpair_ms\tbond_ms\tloop_ms_per_eval\tneighbor_pairs\tload_avg" > "$lout"
+  for rep in 1 2; do
+    for r in "1 1 1" "1 1 27" "3 3 3" "27 1 1"; do
+      set -- $r
+      nstep=$([ "$r" = "1 1 1" ] && echo 540 || echo 20)
+      run 1 -in in.bench -log log.locality.$1x$2x$3.$rep -screen none -var DATA data.1000 -var L0 $L0 \
+        -var STYLE hertz -var NSTEP $nstep -var RX $1 -var RY $2 -var RZ $3
+      echo -e "$1x$2x$3\t$((5000 * $1 * $2 * $3))\t$nstep\t$rep\t$(parse log.locality.$1x$2x$3.$rep $nstep |
+        awk -F'\t' -v OFS='\t' '{print $1, $2, $7, $9}')\t$(cut -d' ' -f1 /proc/loadavg)" >> "$lout"
+      tail -1 "$lout"
+    done
+  done
+fi
 # lj/cut reference: LAMMPS melt (fcc 0.8442, cutoff 2.5, skin 0.3) with
 # 4 n^3 atoms close to the fiber atom counts; the same frozen protocol
 cat > in.lj <<'LJ'
