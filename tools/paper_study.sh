@@ -76,7 +76,7 @@ one() {
   ms=0; mu=0
   for k in $ks; do
     (cd "$d" && "$lmp" -in "$repo/examples/moduli/in.moduli" -nocite -screen none -log log.moduli.$k \
-       -var file restart.$s.$k -var deps "$DEPS" -var out moduli.$k.dat \
+       -var file restart.$s.$k -var deps "$DEPS" -var out moduli.$k.dat -var N "$N" $extra \
        -var tools "$repo/tools" -var potentials "$repo/potentials") || { echo "$name: moduli at state $k FAILED"; return 1; }
     read -r rho B G P z n u < <(awk '/^# B / {print $7, $3, $5, $11, $9, $13, $15}' "$d/moduli.$k.dat")
     echo "$rho $B $G $P $z $n $u" >> "$d/moduli.sum"

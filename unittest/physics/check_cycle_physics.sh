@@ -29,11 +29,16 @@
 #       (RESULT line, WARNING lines, converged = 0 in cycle.dat)
 #   moduli: B > 0, and its 17 relaxed states (the saved one, 4 branches x 4
 #       increments) are counted in its "states N unconverged M" line
+#   moduli at N = 8: in.moduli relaxes a state saved by in.cycle -var N 8 at
+#       the volume fraction it was saved with, within RHOTOL = 1e-3 relative
+#       (relaxation changes it only through bond strains, below 1e-4 here;
+#       bonds of the material set's N = 4 would stretch the fibers to twice
+#       their length and double it)
 set -u
 LMP=$1; REPO=$2; WORK=$3
 . "$REPO/tools/common.sh"
 NF=${NF:-40}; MAXITER=${MAXITER:-10000}; NCHECK=${NCHECK:-500}
-PSTART=1e-3; PJAM=5; DROP=0.15; PMAX=140; FRATIO=2e-2
+PSTART=1e-3; PJAM=5; DROP=0.15; PMAX=140; FRATIO=2e-2; RHOTOL=1e-3
 ZSTART_FRICTION=0.5
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
@@ -47,13 +52,13 @@ report() {  # what dir
   echo "--- output of the run:"; tail -n 30 "$2/output" 2>/dev/null
   fail=1
 }
-run_cycle() {  # gamma dir save [maxiter ncheck Pmax]
+run_cycle() {  # gamma dir save [maxiter ncheck Pmax [lmp arguments]]
   mkdir -p "$WORK/$2" && cd "$WORK/$2" &&
   "$LMP" -in "$REPO/examples/cycle/in.cycle" -nocite -screen none -log log.lammps \
     -var gamma "$1" -var Nf "$NF" -var box "$box" -var ncycle 1 -var maxiter "${4:-$MAXITER}" \
     -var ncheck "${5:-$NCHECK}" -var Pmax "${6:-$PMAX}" -var save "$3" -var out cycle.dat \
     -var analyze no -var images no \
-    -var tools "$REPO/tools" -var potentials "$REPO/potentials" > output 2>&1
+    -var tools "$REPO/tools" -var potentials "$REPO/potentials" "${@:7}" > output 2>&1
 }
 # one after the other: two MPI singletons started at once are not what a user
 # runs, and each run takes a few seconds
@@ -61,6 +66,8 @@ run_cycle 0 g0 0 || report "in.cycle gamma_S 0" "$WORK/g0" $?
 run_cycle 0.5 g05 1 2000 || report "in.cycle gamma_S 0.5" "$WORK/g05" $?
 # too few iterations: the states are flagged, not silently kept
 run_cycle 0 short 0 20 20 1 || report "in.cycle maxiter 20" "$WORK/short" $?
+# N = 8 with K_B = N/4 (the material of N = 4), states saved for in.moduli
+run_cycle 0 n8 1 20 20 1 -var N 8 -var fiber_KB 2 || report "in.cycle N 8" "$WORK/n8" $?
 [ $fail = 0 ] || exit 1
 
 unconv() { sed -n 's/^RESULT states \([0-9]*\) unconverged \([0-9]*\).*/\2 \1/p' "$1/log.lammps"; }
@@ -120,5 +127,16 @@ awk -v b="$B" 'BEGIN{exit !(b > 0)}' || bad "B = $B not > 0"
 # every relaxed moduli state (the saved one and 4 branches x 4 increments)
 # is counted, converged or not
 echo "$line" | awk '$12 == "states" && $13 == 17 {ok = 1} END {exit !ok}' || bad "in.moduli did not count its 17 relaxed states"
+
+mkdir -p "$WORK/n8moduli" && cd "$WORK/n8moduli" &&
+"$LMP" -in "$REPO/examples/moduli/in.moduli" -nocite -screen none -log log.lammps \
+  -var file "$WORK/n8/restart.1.1" -var N 8 -var fiber_KB 2 -var eps 0.0025 -var maxiter 200 \
+  -var tools "$REPO/tools" -var potentials "$REPO/potentials" > output 2>&1 ||
+  { report "in.moduli N 8" "$WORK/n8moduli" $?; exit 1; }
+rho0=$(awk '!/^#/ && $2 == 1 {print $3; exit}' "$WORK/n8/cycle.dat")
+rho1=$(awk '!/^#/ && $1 == 0 {print $3; exit}' moduli.dat)
+echo "N 8: rho $rho0 saved by in.cycle, $rho1 relaxed by in.moduli"
+awk -v a="$rho0" -v b="$rho1" -v t=$RHOTOL 'BEGIN{d = b / a - 1; exit !(d < t && -d < t)}' ||
+  bad "N 8: in.moduli changed rho from $rho0 to $rho1 (more than $RHOTOL relative)"
 [ $fail = 0 ] && echo "all physics checks passed"
 exit $fail
