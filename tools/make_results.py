@@ -905,7 +905,20 @@ def protocol_text(runs):
             "log P, log B, log G against log(rho - rho_C) (states with P > %g, positive moduli). "
             "States with converged = 0 are counted in the table below and left out of every quantity after it "
             "(rho_C, N_C, fits, loop areas); a moduli state with an unconverged increment is left out of the "
-            "moduli fits. " % (PTH, PTH) + kept_text(runs)]
+            "moduli fits. " % (PTH, PTH) + kept_text(runs) + " " + resolution_text(runs, dvv)]
+
+
+def resolution_text(runs, dvv):
+    """how finely the volume steps resolve rho_C"""
+    rc = [r["rhoC"] for r in runs if np.isfinite(r["rhoC"])]
+    if not rc or len(dvv) != 1:
+        return ""
+    q = float(dvv[0]) / (1 - float(dvv[0]))
+    return ("rho_C is interpolated between two successive compression states, one volume step apart "
+            "(Δrho = rho dV/V / (1 - dV/V), %s%% of rho: %s at rho_C = %s, %s at %s): it is resolved to about "
+            "that step, and runs that jam between the same two states get nearly the same rho_C (the states "
+            "of every run lie on one grid of densities, rho_0 (1 - dV/V)^-k)." % (
+                num(100 * q, 2), num(max(rc) * q, 2), num(max(rc), 3), num(min(rc) * q, 2), num(min(rc), 3)))
 
 
 def kept_text(runs):
