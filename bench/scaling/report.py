@@ -32,13 +32,15 @@ def locality(path):
     base = layouts[0]
     P = print
     P("### Locality: one assembly in three layouts\n")
-    P("The 1000-fiber assembly (5000 atoms, box 38.1) alone and replicated 27 times (`replicate`): as a "
-      "3x3x3 cube, as a column along z (1x1x27) and along x (27x1x1). Every copy has the same contacts "
-      "and neighbor pairs, so the work per atom is the same in all four; only the order of the atoms in "
-      "memory differs. LAMMPS sorts atoms by spatial bins with x fastest and z slowest, so one force "
-      "evaluation sweeps a slab of about 2 (cutoff) Lx Ly: the z column keeps the single copy's slab, "
-      "the x column has the largest. Times per atom and force evaluation, 1 rank, fiber/hertz, "
-      "each layout run %d times (mean; range in brackets).\n" % max(len(v) for v in per_atom.values()))
+    P("Does the time per atom grow with size because of the order of the atoms in memory? The 1000-fiber "
+      "assembly (5000 atoms, box 38.1) is run alone and replicated 27 times (`replicate`): as a 3x3x3 "
+      "cube, as a column along z (1x1x27) and as one along x (27x1x1). Every copy has the same contacts "
+      "and neighbor pairs, so the work per atom is the same in all four. LAMMPS sorts atoms by spatial "
+      "bins, x fastest and z slowest, so a force evaluation sweeps a slab of about 2 (cutoff) Lx Ly at a "
+      "time: as small as the single copy's for the z column, three times the cube's for the x column. "
+      "If that slab set the cost, the z column would run at the single copy's time per atom and the x "
+      "column slowest. Times per atom and force evaluation, 1 rank, fiber/hertz, each layout run %d "
+      "times (mean; range in brackets).\n" % max(len(v) for v in per_atom.values()))
     P("| layout | atoms | neighbor pairs per atom | loop (ns/atom) | Pair (ns/atom) | Bond (ns/atom) | "
       "loop over the single copy's | load avg |")
     P("|---|---|---|---|---|---|---|---|")
@@ -51,6 +53,14 @@ def locality(path):
             c, r0["atoms"], float(r0["neighbor_pairs"]) / float(r0["atoms"]), cell(per_atom[c]), cell(pair[c]),
             cell(bond[c]), np.mean(per_atom[c]) / np.mean(per_atom[base]),
             ", ".join(r["load_avg"] for r in rows if r["copies"] == c)))
+    big = [c for c in layouts if c != base]
+    if big:
+        means = [np.mean(per_atom[c]) for c in big]
+        scatter = max((max(per_atom[c]) - min(per_atom[c])) / np.mean(per_atom[c]) for c in big)
+        P("\nThe 27-copy layouts take %.2f to %.2f times the single copy's time per atom; their means differ "
+          "from each other by %.0f%%, their repeats by up to %.0f%%." % (
+              min(means) / np.mean(per_atom[base]), max(means) / np.mean(per_atom[base]),
+              100 * (max(means) - min(means)) / np.mean(means), 100 * scatter))
     P("")
 
 
