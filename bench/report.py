@@ -15,7 +15,7 @@ import re
 import subprocess
 import sys
 
-from fits import loglog_slope  # bench/fits.py, beside this script
+from fits import loglog_slope, two_rank_efficiency  # bench/fits.py, beside this script
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(here)
@@ -79,7 +79,7 @@ def targets_section():
     # LAMMPS's lj/cut in the same run, as the scale of what this machine gives: from its size
     # nearest 4,000 fibers (20,000 atoms) up
     lj = {(r["ranks"], int(r["atoms"])): float(r["loop_ms_per_eval"]) for r in sc if r["style"] == "lj/cut"}
-    lj_eff = ", ".join("%.2f (%d atoms)" % (lj[("1", n)] / (2 * lj[("2", n)]), n)
+    lj_eff = ", ".join("%.2f (%d atoms)" % (two_rank_efficiency(lj[("1", n)], lj[("2", n)]), n)
                        for (nr, n) in sorted(lj) if nr == "2" and ("1", n) in lj and n >= 19000)
     lj1 = sorted(n for nr, n in lj if nr == "1")
     lj_exp = loglog_slope(lj1, [lj[("1", n)] for n in lj1])
@@ -108,7 +108,8 @@ def targets_section():
         add("scaling (%s): 100,000 fibers in under 4 GB" % style,
             "%s MB" % big["mem_MB_per_rank(max)"] if big else "-",
             float(big["mem_MB_per_rank(max)"]) < 4096 if big else None)
-        eff = [(n, float(one[(style, n)]["loop_ms_per_eval"]) / (2 * float(two[(style, n)]["loop_ms_per_eval"])))
+        eff = [(n, two_rank_efficiency(float(one[(style, n)]["loop_ms_per_eval"]),
+                                       float(two[(style, n)]["loop_ms_per_eval"])))
                for (s2, n) in sorted(two) if s2 == style and n >= 4000 and (style, n) in one]
         add("scaling (%s): 2-rank parallel efficiency >= 0.9 from 4,000 fibers" % style,
             (", ".join("%.2f (%d)" % (e, n) for n, e in eff) or "-") +

@@ -48,7 +48,7 @@ extra="-var fiber_KB $(awk -v n="$N" 'BEGIN{print n/4}')"
 [ "$KN" = 1 ] || extra="$extra -var kn $(awk -v k="$kn0" -v f="$KN" 'BEGIN{printf "%.10g", k*f}')"
 [ "$KT" = 1 ] || extra="$extra -var kt $(awk -v k="$kn0" -v f="$KN" -v t="$KT" 'BEGIN{printf "%.10g", 0.1*k*f*t}')"
 [ -f "$DATA/runs.tsv" ] || echo -e "file\tgamma_S\tseed\tNf\tN\tk_n\tk_t_factor\tLAMMPS\tcycle_s\tstates\tunconverged\tmoduli_s\tmoduli_states\tmoduli_unconverged\tfinished\tcommand" > "$DATA/runs.tsv"
-export repo lmp version extra kn0 OUT DATA TAG NF N KN KT NMOD DEPS
+export repo lmp version extra OUT DATA TAG NF N KN KT NMOD DEPS
 
 one() {
   g=$1; s=$2
@@ -89,9 +89,7 @@ one() {
     for k in $ks; do awk -v k="$k" '!/^#/ {print k, $0}' "$d/moduli.$k.dat"; done; } > "$DATA/strain.$name.dat"
   states=$(grep -vc '^#' "$d/cycle.dat")
   unconv=$(awk '!/^#/ && $14 == 0' "$d/cycle.dat" | wc -l)
-  # the k_n of the run, as passed to in.cycle (its header gives the material set's)
-  knv=$kn0
-  [ "$KN" = 1 ] || knv=$(awk -v k="$kn0" -v f="$KN" 'BEGIN{printf "%.10g", k*f}')
+  knv=$(awk '/^# gamma_S/ {print $NF}' "$d/cycle.dat")
   cmd="GAMMAS=$g SEEDS=$s NF=$NF N=$N KN=$KN KT=$KT NMOD=$NMOD DEPS=$DEPS tools/paper_study.sh"
   flock "$DATA/runs.tsv" -c "echo -e 'cycle.$name.dat\t$g\t$s\t$NF\t$N\t$knv\t$KT\t$version\t$((t1 - t0))\t$states\t$unconv\t$((t2 - t1))\t$ms\t$mu\t$(date -u +%FT%TZ)\t$cmd' >> '$DATA/runs.tsv'"
   rm -f "$d"/restart.* "$d"/moduli.*.dat.restart

@@ -16,7 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from fits import loglog_slope  # noqa: E402  (bench/fits.py)
+from fits import loglog_slope, two_rank_efficiency  # noqa: E402  (bench/fits.py)
 
 
 def locality(path):
@@ -90,7 +90,7 @@ def main():
         for r in sorted((r for r in rows if r["style"] == s), key=lambda r: (r["atoms"], r["ranks"])):
             eff = ""
             if r["ranks"] == 2 and (s, r["atoms"]) in one:
-                eff = "%.2f" % (one[(s, r["atoms"])]["loop_ms_per_eval"] / (2 * r["loop_ms_per_eval"]))
+                eff = "%.2f" % two_rank_efficiency(one[(s, r["atoms"])]["loop_ms_per_eval"], r["loop_ms_per_eval"])
             per_pair = 1e6 * r["pair_ms"] * r["ranks"] / r["neighbor_pairs"]
             P("| %s | %s | %d | %d | %.4g | %.3g | %.3g | %.4g | %.4g | %d | %.3g | %s | %s |" % (
                 s, r["fibers"], r["atoms"], r["ranks"], r["pair_ms"], r["comm_ms"], r["modify_ms"],

@@ -84,6 +84,7 @@ if [ "${LOCALITY:-1}" = 1 ]; then
   for rep in 1 2; do
     for r in "1 1 1" "1 1 27" "3 3 3" "27 1 1"; do
       set -- $r
+      # one copy: as many atom-evaluations as 20 steps of 27 copies
       nstep=$([ "$r" = "1 1 1" ] && echo 540 || echo 20)
       run 1 -in in.bench -log log.locality.$1x$2x$3.$rep -screen none -var DATA data.1000 -var L0 $L0 \
         -var STYLE hertz -var NSTEP $nstep -var RX $1 -var RY $2 -var RZ $3
