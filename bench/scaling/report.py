@@ -64,11 +64,42 @@ def locality(path):
     P("")
 
 
+def per_atom_table(rows, styles):
+    """time per atom against size for every style of the run, loop and bonded
+    terms, with the exponent over all sizes and over those from 5000 atoms"""
+    P = print
+    sizes = {s: sorted((r for r in rows if r["style"] == s and r["ranks"] == 1), key=lambda r: r["atoms"])
+             for s in styles}
+    ncol = max(len(v) for v in sizes.values())
+    P("Time per atom and force evaluation (1 rank, ns; atoms in brackets). The fiber styles' loop "
+      "includes the bonded terms (Bond), which are also run with LAMMPS's bond and angle harmonic "
+      "(hertz+harmonic) in place of this package's styles, the fibers being straight. Exponents over "
+      "every size, and over the sizes from 5000 atoms up.\n")
+    P("| style | term | " + " | ".join("size %d" % (k + 1) for k in range(ncol)) +
+      " | ratio largest/smallest | exponent, all sizes | exponent, from 5000 atoms |")
+    P("|---|---|" + "---|" * (ncol + 3))
+    for s in styles:
+        rr = sizes[s]
+        if len(rr) < 2:
+            continue
+        terms = [("loop", "loop_ms_per_eval")] + ([("Bond", "bond_ms")] if s != "lj/cut" else [])
+        for name, key in terms:
+            x = [r["atoms"] for r in rr]
+            y = [float(r[key]) for r in rr]
+            pa = [1e6 * t / n for t, n in zip(y, x)]
+            big = [(n, t) for n, t in zip(x, y) if n >= 5000]
+            P("| %s | %s | %s | %.2f | %.2f | %s |" % (
+                s, name, " | ".join("%.0f (%d)" % (v, n) for v, n in zip(pa, x)) + " |" * (ncol - len(x)),
+                pa[-1] / pa[0], loglog_slope(x, y),
+                "%.2f" % loglog_slope(*zip(*big)) if len(big) > 1 else "-"))
+    P("")
+
+
 def main():
     tsv, figdir = sys.argv[1], sys.argv[2]
     rows = list(csv.DictReader(open(tsv), delimiter="\t"))
     for r in rows:
-        for k in ("atoms", "ranks", "nstep", "pair_ms", "comm_ms", "modify_ms", "loop_ms_per_eval",
+        for k in ("atoms", "ranks", "nstep", "pair_ms", "bond_ms", "comm_ms", "modify_ms", "loop_ms_per_eval",
                   "mem_MB_per_rank(max)", "neighbor_pairs"):
             r[k] = float(r[k])
     styles = sorted(set(r["style"] for r in rows), key=lambda s: (s == "lj/cut", s))
@@ -106,6 +137,7 @@ def main():
                 s, loglog_slope(x, [r["loop_ms_per_eval"] for r in rr]),
                 loglog_slope(x, [r["mem_MB_per_rank(max)"] for r in rr]), len(rr), x[0], x[-1]))
     P("Exponents (1 rank, least squares in log-log): " + "; ".join(fits) + ".\n")
+    per_atom_table(rows, styles)
     lj = [r for r in rows if r["style"] == "lj/cut" and r["ranks"] == 1]
     if lj:
         ljc = np.mean([1e6 * r["pair_ms"] / r["neighbor_pairs"] for r in lj])

@@ -7,8 +7,9 @@
 #
 #   bench/scaling/run.sh        (env: SIZES="250 1000 4000 25000 100000", NPS="1 2",
 #                                STYLES="hertz history", OUT=bench/scaling/results.tsv,
-#                                LJ=1: also lj/cut, LOCALITY=1: also the locality runs
-#                                into LOCALITY_OUT=bench/scaling/locality.tsv)
+#                                LJ=1: also lj/cut, BONDED=1: also fiber/hertz with
+#                                LAMMPS's harmonic bonds and angles, LOCALITY=1: also
+#                                the locality runs into LOCALITY_OUT=bench/scaling/locality.tsv)
 #
 # The frozen run is bench/friction/in.bench: run 0, zero velocities,
 # fix setforce 0 0 0, then NSTEP = max(20, 25000/NF) steps (with 3 steps the
@@ -71,6 +72,18 @@ for nf in $SIZES; do
     done
   done
 done
+# The bonded terms side by side: fiber/hertz with LAMMPS's bond and angle
+# harmonic in place of fiber/stretch and fiber/bend, 1 rank, every size
+if [ "${BONDED:-1}" = 1 ]; then
+  for nf in $SIZES; do
+    nstep=$(python3 -c "print(max(20, int(25000 // $nf)))")
+    [ -f data.$nf ] || assembly "$nf"
+    run 1 -in in.bench -log log.bonded.$nf.1 -screen none -var DATA data.$nf -var L0 $L0 \
+      -var STYLE hertz -var NSTEP $nstep -var BONDED harmonic
+    echo -e "hertz+harmonic\t$nf\t$((5 * nf))\t1\t$nstep\t$(parse log.bonded.$nf.1 $nstep)\t$(cut -d' ' -f1 /proc/loadavg)" >> "$out"
+    tail -1 "$out"
+  done
+fi
 # Locality: the 1000-fiber assembly replicated 27 times as a 3x3x3 cube, as
 # a column along z and as one along x. Every copy has the same contacts, so
 # the work per atom is the same; only the memory layout differs. LAMMPS sorts

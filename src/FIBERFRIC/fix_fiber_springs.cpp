@@ -213,16 +213,35 @@ void FixFiberSprings::load()
       }
   }
 
-  table.clear();
-  by_node.clear();
+  // the table in the order the pair style's loop asks for the springs, so
+  // that it streams through it: the loop visits owner atoms by local index,
+  // and a spring is asked for by the owner of one of its holder segments.
+  // Key: the smaller owned one (nall for none); a counting sort keeps the
+  // home order within a key.
   const tagint *tag = atom->tag;
-  for (int i = 0; i < nall; i++) {
-    if (home[i].empty() || (i >= nlocal && atom->map(tag[i]) != i)) continue;
-    for (const Spring &s : home[i]) {
-      table.push_back({s, evaluation - 1});
-      index(static_cast<int>(table.size()) - 1);
+  const auto owned = [&](tagint t) {
+    const int m = atom->map(t);
+    return (m >= 0 && m < nlocal) ? m : nall;
+  };
+  std::vector<int> first(nall + 2, 0);
+  for (int pass = 0; pass < 2; pass++) {
+    if (pass == 1) {
+      for (int k = 0; k <= nall; k++) first[k + 1] += first[k];
+      table.resize(first[nall + 1]);
+    }
+    for (int i = 0; i < nall; i++) {
+      if (home[i].empty() || (i >= nlocal && atom->map(tag[i]) != i)) continue;
+      for (const Spring &s : home[i]) {
+        const int key = std::min(owned(s.h0), owned(s.h2));
+        if (pass == 0)
+          first[key + 1]++;
+        else
+          table[first[key]++] = {s, evaluation - 1};
+      }
     }
   }
+  by_node.clear();
+  for (int e = 0; e < static_cast<int>(table.size()); e++) index(e);
   // the loaded springs are those the iteration started with
   if (start_step == update->ntimestep) start = table;
 }
