@@ -13,6 +13,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fiber_geometry.h"
+#include "fiber_rows.h"
 #include "force.h"
 #include "math_const.h"
 #include "memory.h"
@@ -41,8 +42,8 @@ void AngleFiberBend::compute(int eflag, int vflag)
   double eangle = 0.0;
   ev_init(eflag, vflag);
 
-  double **x = atom->x;
-  double **f = atom->f;
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
+  const FiberLammps::Rows f = FiberLammps::rows(atom->f);
   int **anglelist = neighbor->anglelist;
   const int nanglelist = neighbor->nanglelist;
   const int nlocal = atom->nlocal;

@@ -10,6 +10,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fiber_rows.h"
 #include "force.h"
 #include "memory.h"
 #include "neighbor.h"
@@ -44,8 +45,8 @@ void BondFiberStretch::compute(int eflag, int vflag)
   double ebond = 0.0;
   ev_init(eflag, vflag);
 
-  double **x = atom->x;
-  double **f = atom->f;
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
+  const FiberLammps::Rows f = FiberLammps::rows(atom->f);
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int nlocal = atom->nlocal;

@@ -21,6 +21,7 @@
 #include "fiber_compat.h"
 #include "fiber_contact_laws.h"
 #include "fiber_geometry.h"
+#include "fiber_rows.h"
 #include "force.h"
 #include "memory.h"
 #include "neigh_list.h"
@@ -83,7 +84,7 @@ void PairFiberHertz::compute(int eflag, int vflag)
 
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
-  double **f = atom->f;
+  const FiberLammps::Rows f = FiberLammps::rows(atom->f);
   // without newton the integrator neither clears nor sums ghost forces; the
   // owner list is newton-on, so this style sums its own
   if (!force->newton) {
@@ -99,7 +100,7 @@ void PairFiberHertz::compute(int eflag, int vflag)
     candidates_built();
   }
 
-  double **x = atom->x;
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   const int *type = atom->type;
   ncontact = 0;
   nrecord = 0;
@@ -194,7 +195,7 @@ bool PairFiberHertz::within(int a0, int a1, int b0, int b1, double reach) const
 
   // cheap rejection first: segments within reach have midpoints closer than
   // reach + (la + lb)/2 <= reach + segmax
-  double **x = atom->x;
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   double dm2 = 0.0;
   for (int d = 0; d < 3; d++) {
     const double dm = 0.5 * (x[a0][d] + x[a1][d] - x[b0][d] - x[b1][d]);
@@ -211,7 +212,7 @@ bool PairFiberHertz::within(int a0, int a1, int b0, int b1, double reach) const
 
 bool PairFiberHertz::minimum(int a0, int a1, int b0, int b1, const SegmentPair &c) const
 {
-  double **x = atom->x;
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   return polyline_minimum(a0, a1, c.s, x[b0], x[b1]) && polyline_minimum(b0, b1, c.t, x[a0], x[a1]);
 }
 
@@ -245,7 +246,7 @@ bool PairFiberHertz::polyline_minimum(int n0, int n1, double s, const double *q0
 
 bool PairFiberHertz::closest_at_joint(int arm, int joint, const double *q0, const double *q1) const
 {
-  double **x = atom->x;
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   return FiberGeometry::segment_closest(x[arm], x[joint], q0, q1).s == 1.0;
 }
 
@@ -293,7 +294,7 @@ int PairFiberHertz::partner_atom(int joint, int k) const
 int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const SegmentPair &c, double d,
                                    JointOverlap out[8]) const
 {
-  double **x = atom->x;
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   const int seg[2][2] = {{a0, a1}, {b0, b1}};
   const double par[2] = {c.s, c.t};
   int n = 0;
@@ -373,7 +374,7 @@ double PairFiberHertz::normal_force(const Contact &k, const FiberContact::Model 
 {
   const double fn = m.normal.force(k.delta);
   const double F[3] = {sign * fn * k.c.n[0], sign * fn * k.c.n[1], sign * fn * k.c.n[2]};
-  double **f = atom->f;
+  const FiberLammps::Rows f = FiberLammps::rows(atom->f);
   for (int n = 0; n < 4; n++)
     for (int d = 0; d < 3; d++) f[k.node[n]][d] += k.w[n] * F[d];
 
@@ -442,7 +443,7 @@ void PairFiberHertz::tally(const Contact &k, double e, const double F[3], const 
 
 void PairFiberHertz::bound_segments()
 {
-  double **x = atom->x;
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   const tagint *tag = atom->tag;
   const int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) {
@@ -505,7 +506,7 @@ void PairFiberHertz::build_partners()
   // every node a contact needs is within the neighbor cutoff D + 2 segmax
   // (+ skin) of an owned atom, so the default ghost cutoff holds them; a
   // ghost whose bond partner is beyond it (only a far image is found) gets -1
-  double **x = atom->x;
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   const double lmax2 = segmax * segmax;
   for (int i = 0; i < nall; i++)
     for (int k = 0; k < 2; k++) {
@@ -538,7 +539,7 @@ void PairFiberHertz::check_box()
 
 void PairFiberHertz::check_segment_lengths()
 {
-  double **x = atom->x;
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   const tagint *tag = atom->tag;
   double lmax = 0.0;
   for (int i = 0; i < atom->nlocal; i++)
@@ -765,7 +766,7 @@ double PairFiberHertz::single(int i, int j, int itype, int jtype, double /*rsq*/
       const int ia = partner[i][ki], jb = partner[j][kj];
       const FiberContact::Model &m = model[itype][jtype];
       if (!within(i, ia, j, jb, m.diam)) continue;
-      double **x = atom->x;
+      const FiberLammps::Rows x = FiberLammps::rows(atom->x);
       const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
       const double delta = m.diam - c.dist;
       const FiberContact::Hertz &law = m.normal;
@@ -827,7 +828,7 @@ void PairFiberHertz::unpack_forward_comm(int n, int first, double *buf)
 
 int PairFiberHertz::pack_reverse_comm(int n, int first, double *buf)
 {
-  double **f = atom->f;
+  const FiberLammps::Rows f = FiberLammps::rows(atom->f);
   int m = 0;
   for (int i = first; i < first + n; i++) {
     for (int d = 0; d < 3; d++) buf[m++] = f[i][d];
@@ -842,7 +843,7 @@ int PairFiberHertz::pack_reverse_comm(int n, int first, double *buf)
 
 void PairFiberHertz::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  double **f = atom->f;
+  const FiberLammps::Rows f = FiberLammps::rows(atom->f);
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int i = list[k];

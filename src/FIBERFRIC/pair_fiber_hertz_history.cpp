@@ -15,6 +15,7 @@
 #include "error.h"
 #include "fiber_compat.h"
 #include "fiber_contact_laws.h"
+#include "fiber_rows.h"
 #include "fix_fiber_springs.h"
 #include "force.h"
 #include "memory.h"
@@ -156,7 +157,7 @@ int PairFiberHertzHistory::pull(int e, int orient, const Contact &k, const Fiber
 
   const Contact anchors = FiberContact::segment_contact(node[0], node[1], node[2], node[3],
                                                         {s.s0, s.t0, 0.0, {}}, k.delta);
-  double **f = atom->f;
+  const FiberLammps::Rows f = FiberLammps::rows(atom->f);
   for (int n = 0; n < 4; n++)
     for (int d = 0; d < 3; d++) f[anchors.node[n]][d] += anchors.w[n] * ft[d];
   nstick++;
@@ -377,7 +378,7 @@ bool PairFiberHertzHistory::holder_touches(const Spring &s) const
   if (h1 < 0 || h2 < 0) return true;
   const int h3 = domain->closest_image(h2, atom->map(s.h3));
   if (h3 < 0) return true;
-  double **x = atom->x;
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   const FiberGeometry::SegmentPair c = FiberGeometry::segment_closest(x[h0], x[h1], x[h2], x[h3]);
   if (c.dist >= model[atom->type[h0]][atom->type[h2]].diam) return false;
   if (!next_known(h0, h1, c.s) || !next_known(h2, h3, c.t)) return true;
@@ -426,7 +427,7 @@ bool PairFiberHertzHistory::anchors_at(const Spring &s, const Contact &k, int no
   node[2] = anchor_node(s.b0, k.node[2], k.node[3]);
   node[3] = anchor_node(s.b1, k.node[2], k.node[3]);
   if (node[0] < 0 || node[1] < 0 || node[2] < 0 || node[3] < 0) return false;
-  double **x = atom->x;
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   const double *a0 = x[node[0]], *a1 = x[node[1]], *b0 = x[node[2]], *b1 = x[node[3]];
   for (int d = 0; d < 3; d++)
     sep[d] = (a0[d] + s.s0 * (a1[d] - a0[d])) - (b0[d] + s.t0 * (b1[d] - b0[d]));
