@@ -96,14 +96,22 @@ def targets_section():
     m = re.search(r"(\d+) bytes per contact", open(fr).read()) if os.path.exists(fr) else None
     add("friction: history memory <= 1 kB per contact", "%s bytes (bench/friction)" % m.group(1) if m else "-",
         int(m.group(1)) <= 1024 if m else None)
+    # the time exponent of every 1-rank sweep (the table's and its repeats): met if met in each
+    rep = read_rows(os.path.join(here, "scaling", "repeats.tsv"))
+    sweeps = [sc] + [[r for r in rep if r["repeat"] == k] for k in dict.fromkeys(r["repeat"] for r in rep)]
+
+    def exponent(rows, style, key):
+        rr = sorted((r for r in rows if r["style"] == style and r["ranks"] == "1"), key=lambda r: float(r["atoms"]))
+        return loglog_slope([float(r["atoms"]) for r in rr], [float(r[key]) for r in rr]), rr
     for style in ("hertz", "history"):
-        rr = sorted((r for r in sc if r["style"] == style and r["ranks"] == "1"), key=lambda r: float(r["atoms"]))
         for key, what in (("loop_ms_per_eval", "time"), ("mem_MB_per_rank(max)", "memory")):
-            e = loglog_slope([float(r["atoms"]) for r in rr], [float(r[key]) for r in rr])
+            e, rr = exponent(sc, style, key)
+            es = [exponent(w, style, key)[0] for w in sweeps] if what == "time" else [e]
             add("scaling (%s): %s exponent <= 1.05" % (style, what),
-                ("%.2f (%s to %s fibers)" % (e, rr[0]["fibers"], rr[-1]["fibers"]) if rr else "-") +
+                ("%.3f (%s to %s fibers)" % (e, rr[0]["fibers"], rr[-1]["fibers"]) if rr else "-") +
+                (", %.3f to %.3f over %d sweeps" % (min(es), max(es), len(es)) if len(es) > 1 else "") +
                 ("; lj/cut in the same run: %.2f" % lj_exp if what == "time" and len(lj1) > 1 else ""),
-                e <= 1.05 if rr else None)
+                max(es) <= 1.05 if rr else None)
         big = one.get((style, 100000))
         add("scaling (%s): 100,000 fibers in under 4 GB" % style,
             "%s MB" % big["mem_MB_per_rank(max)"] if big else "-",

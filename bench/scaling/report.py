@@ -64,6 +64,28 @@ def locality(path):
     P("")
 
 
+def time_exponents(rows):
+    """style -> exponent of the 1-rank loop time against atoms"""
+    out = {}
+    for s in sorted(set(r["style"] for r in rows)):
+        rr = sorted((r for r in rows if r["style"] == s and float(r["ranks"]) == 1), key=lambda r: float(r["atoms"]))
+        if len(rr) > 1:
+            out[s] = loglog_slope([float(r["atoms"]) for r in rr], [float(r["loop_ms_per_eval"]) for r in rr])
+    return out
+
+
+def repeats(path, rows, styles):
+    """the time exponents of the repeated 1-rank sweeps beside the table's"""
+    if not os.path.exists(path):
+        return
+    rep = list(csv.DictReader(open(path), delimiter="\t"))
+    runs = [time_exponents(rows)] + [time_exponents([r for r in rep if r["repeat"] == k])
+                                     for k in dict.fromkeys(r["repeat"] for r in rep)]
+    print("Time exponents of the table's run and of %d more 1-rank sweeps right after it (same build, "
+          "`bench/scaling/repeats.tsv`): %s.\n" % (len(runs) - 1, "; ".join(
+              "%s %s" % (s, ", ".join("%.3f" % e[s] for e in runs if s in e)) for s in styles if s in runs[0])))
+
+
 def per_atom_table(rows, styles):
     """time per atom against size for every style of the run, loop and bonded
     terms, with the exponent over all sizes and over those from 5000 atoms"""
@@ -137,6 +159,7 @@ def main():
                 s, loglog_slope(x, [r["loop_ms_per_eval"] for r in rr]),
                 loglog_slope(x, [r["mem_MB_per_rank(max)"] for r in rr]), len(rr), x[0], x[-1]))
     P("Exponents (1 rank, least squares in log-log): " + "; ".join(fits) + ".\n")
+    repeats(os.path.join(os.path.dirname(os.path.abspath(tsv)), "repeats.tsv"), rows, styles)
     per_atom_table(rows, styles)
     lj = [r for r in rows if r["style"] == "lj/cut" and r["ranks"] == 1]
     if lj:

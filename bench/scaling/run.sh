@@ -9,7 +9,9 @@
 #                                STYLES="hertz history", OUT=bench/scaling/results.tsv,
 #                                LJ=1: also lj/cut, BONDED=1: also fiber/hertz with
 #                                LAMMPS's harmonic bonds and angles, LOCALITY=1: also
-#                                the locality runs into LOCALITY_OUT=bench/scaling/locality.tsv)
+#                                the locality runs into LOCALITY_OUT=bench/scaling/locality.tsv,
+#                                REPEATS=2: sweeps of the 1-rank runs again into
+#                                REPEATS_OUT=bench/scaling/repeats.tsv)
 #
 # The frozen run is bench/friction/in.bench: run 0, zero velocities,
 # fix setforce 0 0 0, then NSTEP = max(20, 25000/NF) steps (with 3 steps the
@@ -60,18 +62,25 @@ assembly() {
   python3 "$root/tools/make_assembly.py" --fibers "$1" --segments 4 --aspect 20 \
     --box-factor "$(python3 -c "print($side / 20.0)")" --seed 1 -o data.$1
 }
-for nf in $SIZES; do
-  nstep=$(python3 -c "print(max(20, int(25000 // $nf)))")
-  assembly "$nf"
-  for style in $STYLES; do
-    for np in $NPS; do
-      run "$np" -in in.bench -log log.$style.$nf.$np -screen none -var DATA data.$nf -var L0 $L0 \
-        -var STYLE $style -var NSTEP $nstep
-      echo -e "$style\t$nf\t$((5 * nf))\t$np\t$nstep\t$(parse log.$style.$nf.$np $nstep)\t$(cut -d' ' -f1 /proc/loadavg)" >> "$out"
-      tail -1 "$out"
+# every style at every size on the given ranks: rows (after prefix) into
+# file, logs named log.<style>.<fibers>.<ranks> after logprefix
+fiber_sweep() {    # file nps prefix logprefix
+  local nf nstep style np log
+  for nf in $SIZES; do
+    nstep=$(python3 -c "print(max(20, int(25000 // $nf)))")
+    [ -f data.$nf ] || assembly "$nf"
+    for style in $STYLES; do
+      for np in $2; do
+        log=$4log.$style.$nf.$np
+        run "$np" -in in.bench -log $log -screen none -var DATA data.$nf -var L0 $L0 \
+          -var STYLE $style -var NSTEP $nstep
+        echo -e "$3$style\t$nf\t$((5 * nf))\t$np\t$nstep\t$(parse $log $nstep)\t$(cut -d' ' -f1 /proc/loadavg)" >> "$1"
+        tail -1 "$1"
+      done
     done
   done
-done
+}
+fiber_sweep "$out" "$NPS" "" ""
 # The bonded terms side by side: fiber/hertz with LAMMPS's bond and angle
 # harmonic in place of fiber/stretch and fiber/bend, 1 rank, every size
 if [ "${BONDED:-1}" = 1 ]; then
@@ -129,14 +138,29 @@ fix nve all nve
 thermo ${NSTEP}
 run ${NSTEP}
 LJ
-for nf in $([ "${LJ:-1}" = 1 ] && echo $SIZES); do
-  n=$(python3 -c "print(max(1, round((5 * $nf / 4.0) ** (1.0 / 3.0))))")
-  nstep=$(python3 -c "print(max(20, int(25000 // $nf)))")
-  for np in $NPS; do
-    run "$np" -in in.lj -log log.lj.$nf.$np -screen none -var n $n -var NSTEP $nstep
-    echo -e "lj/cut\t-\t$((4 * n * n * n))\t$np\t$nstep\t$(parse log.lj.$nf.$np $nstep)\t$(cut -d' ' -f1 /proc/loadavg)" >> "$out"
-    tail -1 "$out"
+lj_sweep() {    # file nps prefix logprefix (as fiber_sweep)
+  local nf n nstep np log
+  for nf in $SIZES; do
+    n=$(python3 -c "print(max(1, round((5 * $nf / 4.0) ** (1.0 / 3.0))))")
+    nstep=$(python3 -c "print(max(20, int(25000 // $nf)))")
+    for np in $2; do
+      log=$4log.lj.$nf.$np
+      run "$np" -in in.lj -log $log -screen none -var n $n -var NSTEP $nstep
+      echo -e "$3lj/cut\t-\t$((4 * n * n * n))\t$np\t$nstep\t$(parse $log $nstep)\t$(cut -d' ' -f1 /proc/loadavg)" >> "$1"
+      tail -1 "$1"
+    done
   done
-done
+}
+if [ "${LJ:-1}" = 1 ]; then lj_sweep "$out" "$NPS" "" ""; fi
+# REPEATS more sweeps of the 1-rank runs into REPEATS_OUT, for the spread of
+# the exponents between runs of the same build
+rout=${REPEATS_OUT:-$here/repeats.tsv}
+if [ "${REPEATS:-2}" -gt 0 ]; then
+  echo -e "repeat\t$(head -1 "$out")" > "$rout"
+  for k in $(seq "${REPEATS:-2}"); do
+    fiber_sweep "$rout" 1 "$k\t" "r$k."
+    if [ "${LJ:-1}" = 1 ]; then lj_sweep "$rout" 1 "$k\t" "r$k."; fi
+  done
+fi
 mkdir -p "$here/logs" && cp log.* "$here/logs/"
 rm -f "$here"/logs/data.* 2>/dev/null || true
