@@ -110,15 +110,16 @@ void PairFiberHertz::compute(int eflag, int vflag)
     const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
     const double delta = m.diam - c.dist;
     const bool touch = delta > 0.0;
+    const Joints &jt = joints[&cand - candidates.data()];
     if (touch) {
       JointOverlap jo[8];
-      const int njo = joint_overlaps(i, ia, j, jb, c, m.diam, jo);
+      const int njo = joint_overlaps(i, ia, j, jb, jt, c, m.diam, jo);
       for (int k = 0; k < njo; k++)
         normal_force(
             FiberContact::joint_contact(jo[k].joint, jo[k].q0, jo[k].q1, jo[k].c, jo[k].delta), m,
             jo[k].sign, eflag);
     }
-    if (!touch || !minimum(i, ia, j, jb, c)) continue;
+    if (!touch || !minimum(i, ia, j, jb, jt, c)) continue;
     const Contact contact = FiberContact::segment_contact(i, ia, j, jb, c, delta);
     ncontact++;
     const double fn = normal_force(contact, m, 1.0, eflag);
@@ -152,6 +153,7 @@ void PairFiberHertz::build_candidates()
 
   bound_segments();
   candidates.clear();
+  joints.clear();
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
@@ -173,7 +175,10 @@ void PairFiberHertz::build_candidates()
         for (int kj = 0; kj < 2; kj++) {
           if (partner_tag[j][kj] <= tag[j]) continue;
           const int jb = partner[j][kj];
-          if (within(i, ia, j, jb, reach)) candidates.push_back({i, ia, j, jb, -1});
+          if (!within(i, ia, j, jb, reach)) continue;
+          candidates.push_back({i, ia, j, jb, -1});
+          joints.emplace_back();
+          joints_at(i, ia, j, jb, joints.back());
         }
       }
     }
@@ -210,10 +215,12 @@ bool PairFiberHertz::within(int a0, int a1, int b0, int b1, double reach) const
    minimum of the distance between the two fiber polylines
 ------------------------------------------------------------------------- */
 
-bool PairFiberHertz::minimum(int a0, int a1, int b0, int b1, const SegmentPair &c) const
+bool PairFiberHertz::minimum(int a0, int a1, int b0, int b1, const Joints &jt,
+                             const SegmentPair &c) const
 {
   const FiberLammps::Rows x = FiberLammps::rows(atom->x);
-  return polyline_minimum(a0, a1, c.s, x[b0], x[b1]) && polyline_minimum(b0, b1, c.t, x[a0], x[a1]);
+  return polyline_minimum(jt, 0, a0, a1, c.s, x[b0], x[b1]) &&
+      polyline_minimum(jt, 2, b0, b1, c.t, x[a0], x[a1]);
 }
 
 /* ----------------------------------------------------------------------
@@ -221,21 +228,19 @@ bool PairFiberHertz::minimum(int a0, int a1, int b0, int b1, const SegmentPair &
    local minimum of the polyline's distance unless it sits on a joint and the
    other segment at that joint comes closer. A joint belongs to one of its two
    segments (the one whose far node has the smaller tag), so that a contact on
-   a joint is counted once.
+   a joint is counted once. The segment's nodes are slots first, first + 1
+   of jt.
 ------------------------------------------------------------------------- */
 
-bool PairFiberHertz::polyline_minimum(int n0, int n1, double s, const double *q0,
-                                      const double *q1) const
+bool PairFiberHertz::polyline_minimum(const Joints &jt, int first, int n0, int n1, double s,
+                                      const double *q0, const double *q1) const
 {
   if (s > 0.0 && s < 1.0) return true;
-  const tagint *tag = atom->tag;
+  const int slot = first + (s == 0.0 ? 0 : 1);
   const int joint = (s == 0.0) ? n0 : n1;
-  const int far = (s == 0.0) ? n1 : n0;
-  const int k = beyond(joint, far);
-  const tagint next = partner_tag[joint][k];
-  if (next == 0) return true;    // free fiber end
-  if (next < tag[far]) return false;
-  return closest_at_joint(partner_atom(joint, k), joint, q0, q1);
+  if (jt.state[slot] == FREE_END) return true;
+  if (jt.state[slot] == OTHERS_JOINT) return false;
+  return closest_at_joint(beyond_atom(jt, slot, joint), joint, q0, q1);
 }
 
 /* ----------------------------------------------------------------------
@@ -260,18 +265,37 @@ int PairFiberHertz::beyond(int joint, int far) const
 }
 
 /* ----------------------------------------------------------------------
-   local index of the k-th partner of a node next to a contact
+   the topology at the four nodes of segments (a0,a1), (b0,b1), which stays
+   as it is until the next neighbor list build: per node (slots a0, a1, b0,
+   b1), what it is to its segment (free fiber end, a joint the segment owns
+   by polyline_minimum's rule, or the other segment's joint) and the local
+   index of the node beyond it on its fiber (-1 for none here)
 ------------------------------------------------------------------------- */
 
-int PairFiberHertz::partner_atom(int joint, int k) const
+void PairFiberHertz::joints_at(int a0, int a1, int b0, int b1, Joints &jt) const
 {
-  const int m = partner[joint][k];
-  if (m < 0)
+  const tagint *tag = atom->tag;
+  const int node[4] = {a0, a1, b0, b1}, far[4] = {a1, a0, b1, b0};
+  for (int k = 0; k < 4; k++) {
+    const int b = beyond(node[k], far[k]);
+    const tagint next = partner_tag[node[k]][b];
+    jt.state[k] = (next == 0) ? FREE_END : (next > tag[far[k]]) ? OWN_JOINT : OTHERS_JOINT;
+    jt.beyond[k] = partner[node[k]][b];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   local index of the node beyond joint (slot of jt) on its fiber
+------------------------------------------------------------------------- */
+
+int PairFiberHertz::beyond_atom(const Joints &jt, int slot, int joint) const
+{
+  if (jt.beyond[slot] < 0)
     error->one(FLERR,
-               "Pair fiber/hertz: fiber node {} next to a contact is not a ghost atom; "
-               "segments may be longer than segmax",
-               partner_tag[joint][k]);
-  return m;
+               "Pair fiber/hertz: the fiber node beyond node {} next to a contact is not a ghost "
+               "atom; segments may be longer than segmax",
+               atom->tag[joint]);
+  return jt.beyond[slot];
 }
 
 /* ----------------------------------------------------------------------
@@ -291,8 +315,8 @@ int PairFiberHertz::partner_atom(int joint, int k) const
    maximum by the two segments that own its joints.
 ------------------------------------------------------------------------- */
 
-int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const SegmentPair &c, double d,
-                                   JointOverlap out[8]) const
+int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const Joints &jt,
+                                   const SegmentPair &c, double d, JointOverlap out[8]) const
 {
   const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   const int seg[2][2] = {{a0, a1}, {b0, b1}};
@@ -304,17 +328,16 @@ int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const Segment
       // the closest point of this segment must be away from the joint
       if (par[side] == static_cast<double>(e)) continue;
       const int joint = seg[side][e];
-      if (!owned_joint(joint, seg[side][1 - e])) continue;
+      if (jt.state[2 * side + e] != OWN_JOINT) continue;
       JointOverlap &jo = out[n];
       jo.c = FiberGeometry::segment_closest(x[joint], x[joint], x[q0], x[q1]);
       jo.delta = d - jo.c.dist;
       if (jo.delta <= 0.0) continue;
       // ... and so must the closest point of the segment on the joint's other side
-      const int m = partner_atom(joint, beyond(joint, seg[side][1 - e]));
-      if (closest_at_joint(m, joint, x[q0], x[q1])) continue;
+      if (closest_at_joint(beyond_atom(jt, 2 * side + e, joint), joint, x[q0], x[q1])) continue;
       // the joint's overlap with the other fiber is taken off once: at the
       // segment of that fiber that holds the joint's nearest point
-      if (!polyline_minimum(q0, q1, jo.c.t, x[joint], x[joint])) continue;
+      if (!polyline_minimum(jt, 2 * (1 - side), q0, q1, jo.c.t, x[joint], x[joint])) continue;
       jo.joint = joint;
       jo.q0 = q0;
       jo.q1 = q1;
@@ -324,14 +347,16 @@ int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const Segment
   }
   for (int ea = 0; ea < 2; ea++) {
     const int ja = seg[0][ea], fa = seg[0][1 - ea];
-    if (!owned_joint(ja, fa)) continue;
+    if (jt.state[ea] != OWN_JOINT) continue;
     for (int eb = 0; eb < 2; eb++) {
       const int jb = seg[1][eb], fb = seg[1][1 - eb];
-      if (!owned_joint(jb, fb)) continue;
+      if (jt.state[2 + eb] != OWN_JOINT) continue;
       JointOverlap &jo = out[n];
       jo.c = FiberGeometry::segment_closest(x[ja], x[ja], x[jb], x[jb]);
       jo.delta = d - jo.c.dist;
-      if (jo.delta <= 0.0 || !peak(ja, fa, x[jb]) || !peak(jb, fb, x[ja])) continue;
+      if (jo.delta <= 0.0 || !peak(beyond_atom(jt, ea, ja), ja, fa, x[jb]) ||
+          !peak(beyond_atom(jt, 2 + eb, jb), jb, fb, x[ja]))
+        continue;
       jo.joint = ja;
       jo.q0 = jo.q1 = jb;
       jo.sign = 1.0;
@@ -342,24 +367,13 @@ int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const Segment
 }
 
 /* ----------------------------------------------------------------------
-   node joint of segment (joint, far) is a joint, not a free fiber end, and
-   this segment owns it (polyline_minimum's rule)
-------------------------------------------------------------------------- */
-
-bool PairFiberHertz::owned_joint(int joint, int far) const
-{
-  const tagint next = partner_tag[joint][beyond(joint, far)];
-  return next != 0 && next > atom->tag[far];
-}
-
-/* ----------------------------------------------------------------------
    the distance to point p falls away from the joint along both segments at
-   it: their closest points to p are off the joint
+   it, (far, joint) and (other, joint): their closest points to p are off
+   the joint
 ------------------------------------------------------------------------- */
 
-bool PairFiberHertz::peak(int joint, int far, const double *p) const
+bool PairFiberHertz::peak(int other, int joint, int far, const double *p) const
 {
-  const int other = partner_atom(joint, beyond(joint, far));
   return !closest_at_joint(far, joint, p, p) && !closest_at_joint(other, joint, p, p);
 }
 
@@ -770,11 +784,13 @@ double PairFiberHertz::single(int i, int j, int itype, int jtype, double /*rsq*/
       const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
       const double delta = m.diam - c.dist;
       const FiberContact::Hertz &law = m.normal;
+      Joints jt;
+      joints_at(i, ia, j, jb, jt);
       JointOverlap jo[8];
-      const int njo = joint_overlaps(i, ia, j, jb, c, m.diam, jo);
+      const int njo = joint_overlaps(i, ia, j, jb, jt, c, m.diam, jo);
       for (int k = 0; k < njo; k++)
         energy += jo[k].sign * law.energy(jo[k].delta, law.force(jo[k].delta));
-      if (minimum(i, ia, j, jb, c)) energy += law.energy(delta, law.force(delta));
+      if (minimum(i, ia, j, jb, jt, c)) energy += law.energy(delta, law.force(delta));
     }
   }
   return energy;
@@ -860,5 +876,6 @@ double PairFiberHertz::memory_usage()
 {
   return Pair::memory_usage() +
       (double) nmax_partner * (sizeof(tagint[2]) + sizeof(int[2]) + sizeof(double[4])) +
-      (double) candidates.capacity() * sizeof(Candidate);
+      (double) candidates.capacity() * sizeof(Candidate) +
+      (double) joints.capacity() * sizeof(Joints);
 }

@@ -72,13 +72,23 @@ class PairFiberHertz : public Pair {
     int i, ia, j, jb, spring;
   };
   std::vector<Candidate> candidates;
+  // per candidate, the topology at its nodes a0, a1, b0, b1 (joints_at),
+  // read only for the pairs that overlap
+  enum : unsigned char { FREE_END, OWN_JOINT, OTHERS_JOINT };
+  struct Joints {
+    int beyond[4];
+    unsigned char state[4];
+  };
+  std::vector<Joints> joints;
   void build_candidates();
   virtual void candidates_built() {}
   virtual void contacts_done() {}
-  bool minimum(int, int, int, int, const FiberGeometry::SegmentPair &) const;
-  bool polyline_minimum(int, int, double, const double *, const double *) const;
+  void joints_at(int, int, int, int, Joints &) const;
+  bool minimum(int, int, int, int, const Joints &, const FiberGeometry::SegmentPair &) const;
+  bool polyline_minimum(const Joints &, int, int, int, double, const double *,
+                        const double *) const;
   int beyond(int, int) const;
-  int partner_atom(int, int) const;
+  int beyond_atom(const Joints &, int, int) const;
   // a saddle (sign -1) or maximum (sign +1) of the distance between two
   // fibers at a joint: the node, the other segment (q0 = q1: a facing
   // joint), their closest points (s = 0 on the joint) and the overlap
@@ -87,10 +97,9 @@ class PairFiberHertz : public Pair {
     FiberGeometry::SegmentPair c;
     double delta, sign;
   };
-  int joint_overlaps(int, int, int, int, const FiberGeometry::SegmentPair &, double,
+  int joint_overlaps(int, int, int, int, const Joints &, const FiberGeometry::SegmentPair &, double,
                      JointOverlap[8]) const;
-  bool owned_joint(int, int) const;
-  bool peak(int, int, const double *) const;
+  bool peak(int, int, int, const double *) const;
   bool closest_at_joint(int, int, const double *, const double *) const;
   double normal_force(const FiberContact::Contact &, const FiberContact::Model &, double, int);
   void tally(const FiberContact::Contact &, double, const double[3], const double[3]);

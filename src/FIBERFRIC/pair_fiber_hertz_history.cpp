@@ -382,7 +382,9 @@ bool PairFiberHertzHistory::holder_touches(const Spring &s) const
   const FiberGeometry::SegmentPair c = FiberGeometry::segment_closest(x[h0], x[h1], x[h2], x[h3]);
   if (c.dist >= model[atom->type[h0]][atom->type[h2]].diam) return false;
   if (!next_known(h0, h1, c.s) || !next_known(h2, h3, c.t)) return true;
-  return minimum(h0, h1, h2, h3, c);
+  Joints jt;
+  joints_at(h0, h1, h2, h3, jt);
+  return minimum(h0, h1, h2, h3, jt, c);
 }
 
 /* ----------------------------------------------------------------------
