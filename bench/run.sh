@@ -1,7 +1,7 @@
 #!/bin/bash
 # Every benchmark of doc/performance.md, one after the other, then the report
 # (and bench/relax, which writes doc/relaxation.md itself):
-#   bench/run.sh                 (25 min on 2 idle cores; env: LMP=build/lmp,
+#   bench/run.sh                 (30 min on 2 idle cores; env: LMP=build/lmp,
 #                                 SKIP="beads scaling": reuse those results as they are)
 # Each part writes its results next to its script (bench/<part>/*.tsv);
 # bench/report.py turns them into doc/performance.md and doc/figures/*.png.

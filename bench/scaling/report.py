@@ -74,16 +74,29 @@ def time_exponents(rows):
     return out
 
 
+def efficiencies(rows):
+    """(style, atoms) -> 2-rank parallel efficiency"""
+    t = {(r["style"], float(r["atoms"]), float(r["ranks"])): float(r["loop_ms_per_eval"]) for r in rows}
+    return {(s, n): two_rank_efficiency(t[(s, n, 1.0)], t[(s, n, 2.0)]) for (s, n, nr) in t
+            if nr == 2 and (s, n, 1.0) in t}
+
+
 def repeats(path, rows, styles):
-    """the time exponents of the repeated 1-rank sweeps beside the table's"""
+    """the time exponents and 2-rank efficiencies of the repeated sweeps
+    beside the table's"""
     if not os.path.exists(path):
         return
     rep = list(csv.DictReader(open(path), delimiter="\t"))
-    runs = [time_exponents(rows)] + [time_exponents([r for r in rep if r["repeat"] == k])
-                                     for k in dict.fromkeys(r["repeat"] for r in rep)]
-    print("Time exponents of the table's run and of %d more 1-rank sweeps right after it (same build, "
-          "`bench/scaling/repeats.tsv`): %s.\n" % (len(runs) - 1, "; ".join(
-              "%s %s" % (s, ", ".join("%.3f" % e[s] for e in runs if s in e)) for s in styles if s in runs[0])))
+    sweeps = [rows] + [[r for r in rep if r["repeat"] == k] for k in dict.fromkeys(r["repeat"] for r in rep)]
+    exps = [time_exponents(w) for w in sweeps]
+    effs = [efficiencies(w) for w in sweeps]
+    print("Repeats: the table's sweep and %d more right after it (same build, `bench/scaling/repeats.tsv`). "
+          "Time exponents: %s. 2-rank efficiencies: %s.\n" % (
+              len(sweeps) - 1,
+              "; ".join("%s %s" % (s, ", ".join("%.3f" % e[s] for e in exps if s in e)) for s in styles
+                        if s in exps[0]),
+              "; ".join("%s at %d atoms %s" % (s, n, ", ".join("%.2f" % e[(s, n)] for e in effs if (s, n) in e))
+                        for (s, n) in sorted(effs[0]))))
 
 
 def per_atom_table(rows, styles):

@@ -10,7 +10,7 @@
 #                                LJ=1: also lj/cut, BONDED=1: also fiber/hertz with
 #                                LAMMPS's harmonic bonds and angles, LOCALITY=1: also
 #                                the locality runs into LOCALITY_OUT=bench/scaling/locality.tsv,
-#                                REPEATS=2: sweeps of the 1-rank runs again into
+#                                REPEATS=2: the sweeps of the table again into
 #                                REPEATS_OUT=bench/scaling/repeats.tsv)
 #
 # The frozen run is bench/friction/in.bench: run 0, zero velocities,
@@ -152,14 +152,15 @@ lj_sweep() {    # file nps prefix logprefix (as fiber_sweep)
   done
 }
 if [ "${LJ:-1}" = 1 ]; then lj_sweep "$out" "$NPS" "" ""; fi
-# REPEATS more sweeps of the 1-rank runs into REPEATS_OUT, for the spread of
-# the exponents between runs of the same build
+# REPEATS more sweeps (every style, size and rank count of the table) into
+# REPEATS_OUT, for the spread of the exponents and efficiencies between runs
+# of the same build
 rout=${REPEATS_OUT:-$here/repeats.tsv}
 if [ "${REPEATS:-2}" -gt 0 ]; then
   echo -e "repeat\t$(head -1 "$out")" > "$rout"
   for k in $(seq "${REPEATS:-2}"); do
-    fiber_sweep "$rout" 1 "$k\t" "r$k."
-    if [ "${LJ:-1}" = 1 ]; then lj_sweep "$rout" 1 "$k\t" "r$k."; fi
+    fiber_sweep "$rout" "$NPS" "$k\t" "r$k."
+    if [ "${LJ:-1}" = 1 ]; then lj_sweep "$rout" "$NPS" "$k\t" "r$k."; fi
   done
 fi
 mkdir -p "$here/logs" && cp log.* "$here/logs/"
