@@ -17,7 +17,7 @@ import sys
 
 import numpy as np
 
-from fits import loglog_slope, two_rank_efficiency  # bench/fits.py, beside this script
+from fits import efficiencies, loglog_slope, size_exponent, sweeps, two_rank_efficiency  # bench/fits.py
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.dirname(here)
@@ -99,16 +99,12 @@ def targets_section():
     add("friction: history memory <= 1 kB per contact", "%s bytes (bench/friction)" % m.group(1) if m else "-",
         int(m.group(1)) <= 1024 if m else None)
     # the table's sweep and its repeats: a target is judged on the median over the sweeps
-    rep = read_rows(os.path.join(here, "scaling", "repeats.tsv"))
-    sweeps = [sc] + [[r for r in rep if r["repeat"] == k] for k in dict.fromkeys(r["repeat"] for r in rep)]
-
-    def exponent(rows, style, key):
-        rr = sorted((r for r in rows if r["style"] == style and r["ranks"] == "1"), key=lambda r: float(r["atoms"]))
-        return loglog_slope([float(r["atoms"]) for r in rr], [float(r[key]) for r in rr]), rr
+    runs = sweeps(sc, os.path.join(here, "scaling", "repeats.tsv"))
+    effs_of_runs = [efficiencies(w) for w in runs]
     for style in ("hertz", "history"):
         for key, what in (("loop_ms_per_eval", "time"), ("mem_MB_per_rank(max)", "memory")):
-            e, rr = exponent(sc, style, key)
-            es = [exponent(w, style, key)[0] for w in sweeps] if what == "time" else [e]
+            e, rr = size_exponent(sc, style, key)
+            es = [size_exponent(w, style, key)[0] for w in runs] if what == "time" else [e]
             add("scaling (%s): %s exponent <= 1.05" % (style, what),
                 ("%.3f (%s to %s fibers)" % (e, rr[0]["fibers"], rr[-1]["fibers"]) if rr else "-") +
                 ("; median of %d sweeps %.3f (%.3f to %.3f)" % (len(es), np.median(es), min(es), max(es))
@@ -119,12 +115,9 @@ def targets_section():
         add("scaling (%s): 100,000 fibers in under 4 GB" % style,
             "%s MB" % big["mem_MB_per_rank(max)"] if big else "-",
             float(big["mem_MB_per_rank(max)"]) < 4096 if big else None)
-        def eff_of(rows, n):
-            t = {r["ranks"]: float(r["loop_ms_per_eval"]) for r in rows
-                 if r["style"] == style and r["fibers"] == str(n)}
-            return two_rank_efficiency(t["1"], t["2"]) if "1" in t and "2" in t else None
         sizes = [n for (s2, n) in sorted(two) if s2 == style and n >= 4000 and (style, n) in one]
-        effs = {n: [e for e in (eff_of(w, n) for w in sweeps) if e is not None] for n in sizes}
+        key_of = {n: (style, float(one[(style, n)]["atoms"])) for n in sizes}
+        effs = {n: [e[key_of[n]] for e in effs_of_runs if key_of[n] in e] for n in sizes}
         add("scaling (%s): 2-rank parallel efficiency >= 0.9 from 4,000 fibers" % style,
             (", ".join("%.2f (%d%s)" % (effs[n][0], n, "; median of %d sweeps %.2f, %.2f to %.2f" % (
                 len(effs[n]), np.median(effs[n]), min(effs[n]), max(effs[n])) if len(effs[n]) > 1 else "")

@@ -16,7 +16,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from fits import loglog_slope, two_rank_efficiency  # noqa: E402  (bench/fits.py)
+from fits import efficiencies, loglog_slope, size_exponent, sweeps, two_rank_efficiency  # noqa: E402
 
 
 def locality(path):
@@ -64,35 +64,18 @@ def locality(path):
     P("")
 
 
-def time_exponents(rows):
-    """style -> exponent of the 1-rank loop time against atoms"""
-    out = {}
-    for s in sorted(set(r["style"] for r in rows)):
-        rr = sorted((r for r in rows if r["style"] == s and float(r["ranks"]) == 1), key=lambda r: float(r["atoms"]))
-        if len(rr) > 1:
-            out[s] = loglog_slope([float(r["atoms"]) for r in rr], [float(r["loop_ms_per_eval"]) for r in rr])
-    return out
-
-
-def efficiencies(rows):
-    """(style, atoms) -> 2-rank parallel efficiency"""
-    t = {(r["style"], float(r["atoms"]), float(r["ranks"])): float(r["loop_ms_per_eval"]) for r in rows}
-    return {(s, n): two_rank_efficiency(t[(s, n, 1.0)], t[(s, n, 2.0)]) for (s, n, nr) in t
-            if nr == 2 and (s, n, 1.0) in t}
-
-
 def repeats(path, rows, styles):
     """the time exponents and 2-rank efficiencies of the repeated sweeps
     beside the table's"""
     if not os.path.exists(path):
         return
-    rep = list(csv.DictReader(open(path), delimiter="\t"))
-    sweeps = [rows] + [[r for r in rep if r["repeat"] == k] for k in dict.fromkeys(r["repeat"] for r in rep)]
-    exps = [time_exponents(w) for w in sweeps]
-    effs = [efficiencies(w) for w in sweeps]
+    runs = sweeps(rows, path)
+    fits = [{s: size_exponent(w, s) for s in styles} for w in runs]
+    exps = [{s: e for s, (e, rr) in f.items() if len(rr) > 1} for f in fits]
+    effs = [efficiencies(w) for w in runs]
     print("Repeats: the table's sweep and %d more right after it (same build, `bench/scaling/repeats.tsv`). "
           "Time exponents: %s. 2-rank efficiencies: %s.\n" % (
-              len(sweeps) - 1,
+              len(runs) - 1,
               "; ".join("%s %s" % (s, ", ".join("%.3f" % e[s] for e in exps if s in e)) for s in styles
                         if s in exps[0]),
               "; ".join("%s at %d atoms %s" % (s, n, ", ".join("%.2f" % e[(s, n)] for e in effs if (s, n) in e))
