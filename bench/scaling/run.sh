@@ -62,19 +62,22 @@ assembly() {
   python3 "$root/tools/make_assembly.py" --fibers "$1" --segments 4 --aspect 20 \
     --box-factor "$(python3 -c "print($side / 20.0)")" --seed 1 -o data.$1
 }
-# every style at every size on the given ranks: rows (after prefix) into
-# file, logs named log.<style>.<fibers>.<ranks> after logprefix
-fiber_sweep() {    # file nps prefix logprefix
-  local nf nstep style np log
+# every style of STYLES at every size on the given ranks, with in.bench's
+# BONDED terms (default fiber; harmonic: style named <style>+harmonic): rows
+# (after prefix) into file, logs named log.<style>.<fibers>.<ranks> after logprefix
+fiber_sweep() {    # file nps prefix logprefix [bonded]
+  local nf nstep style name np log bonded=${5:-fiber}
   for nf in $SIZES; do
     nstep=$(python3 -c "print(max(20, int(25000 // $nf)))")
     [ -f data.$nf ] || assembly "$nf"
     for style in $STYLES; do
+      name=$style
+      [ "$bonded" = fiber ] || name=$style+$bonded
       for np in $2; do
-        log=$4log.$style.$nf.$np
+        log=$4log.$name.$nf.$np
         run "$np" -in in.bench -log $log -screen none -var DATA data.$nf -var L0 $L0 \
-          -var STYLE $style -var NSTEP $nstep
-        echo -e "$3$style\t$nf\t$((5 * nf))\t$np\t$nstep\t$(parse $log $nstep)\t$(cut -d' ' -f1 /proc/loadavg)" >> "$1"
+          -var STYLE $style -var NSTEP $nstep -var BONDED $bonded
+        echo -e "$3$name\t$nf\t$((5 * nf))\t$np\t$nstep\t$(parse $log $nstep)\t$(cut -d' ' -f1 /proc/loadavg)" >> "$1"
         tail -1 "$1"
       done
     done
@@ -83,16 +86,7 @@ fiber_sweep() {    # file nps prefix logprefix
 fiber_sweep "$out" "$NPS" "" ""
 # The bonded terms side by side: fiber/hertz with LAMMPS's bond and angle
 # harmonic in place of fiber/stretch and fiber/bend, 1 rank, every size
-if [ "${BONDED:-1}" = 1 ]; then
-  for nf in $SIZES; do
-    nstep=$(python3 -c "print(max(20, int(25000 // $nf)))")
-    [ -f data.$nf ] || assembly "$nf"
-    run 1 -in in.bench -log log.bonded.$nf.1 -screen none -var DATA data.$nf -var L0 $L0 \
-      -var STYLE hertz -var NSTEP $nstep -var BONDED harmonic
-    echo -e "hertz+harmonic\t$nf\t$((5 * nf))\t1\t$nstep\t$(parse log.bonded.$nf.1 $nstep)\t$(cut -d' ' -f1 /proc/loadavg)" >> "$out"
-    tail -1 "$out"
-  done
-fi
+if [ "${BONDED:-1}" = 1 ]; then STYLES=hertz fiber_sweep "$out" 1 "" "" harmonic; fi
 # Locality: the 1000-fiber assembly replicated 27 times as a 3x3x3 cube, as
 # a column along z and as one along x. Every copy has the same contacts, so
 # the work per atom is the same; only the memory layout differs. LAMMPS sorts
