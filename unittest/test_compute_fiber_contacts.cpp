@@ -103,3 +103,65 @@ TEST(ComputeFiberContacts, BadInput)
   EXPECT_THAT(L.error_of("run 0"), HasSubstr("needs pair style fiber/hertz"));
   EXPECT_THAT(L.error_of("compute bad all fiber/contacts 1"), HasSubstr("takes no arguments"));
 }
+
+/* ---------------------------------------------------------------------- */
+// The pair style changed after a run (issue 23): the compute looks for the
+// pair style defined now at every use. Two crossing fibers of 4 segments,
+// crossing at the middle of a segment of each (overlap 0.1): with none, a
+// named error; with a new fiber/hertz, which has evaluated nothing yet, an
+// error asking for a run 0; after it, the new style's contact.
+namespace {
+
+void crossing_fibers(Lammps &L)
+{
+  fiber_box(L, {-6, -6, -6}, {6, 6, 6}, "p p p");
+  L.cmds({"special_bonds lj 1 1 1", "bond_style fiber/stretch", "bond_coeff * 361 1.0",
+          "angle_style fiber/bend", "angle_coeff * 1", "pair_style fiber/hertz/history",
+          "pair_coeff 1 1 1.0 50 0.5", "compute net all fiber/contacts"});
+  add_fiber(L, {{-2, 0, 0}, {-1, 0, 0}, {0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, 1);
+  add_fiber(L, {{0.5, -1.5, 0.9}, {0.5, -0.5, 0.9}, {0.5, 0.5, 0.9}, {0.5, 1.5, 0.9}}, 2);
+  L.run0();
+}
+
+// write_dump of the compute's rows; a failed write_dump leaves its dump
+std::string write_rows(Lammps &L, const std::string &dir)
+{
+  const std::string e = L.error_of("write_dump all local " + dir + "/d c_net[*]");
+  if (e != "no error") L.cmd("undump WRITE_DUMP");
+  return e;
+}
+
+}    // namespace
+
+TEST(ComputeFiberContacts, PairStyleNone)
+{
+  Lammps L(MPI_COMM_SELF);
+  const std::string dir = temp_dir(MPI_COMM_SELF);
+  crossing_fibers(L);
+  ASSERT_EQ(rows(L).size(), 1u);
+  L.cmd("pair_style none");
+  EXPECT_THAT(write_rows(L, dir),
+              HasSubstr("Compute fiber/contacts needs pair style fiber/hertz or "
+                        "fiber/hertz/history"));
+  remove_dir(dir, MPI_COMM_SELF);
+}
+
+TEST(ComputeFiberContacts, PairStyleRedefined)
+{
+  Lammps L(MPI_COMM_SELF);
+  const std::string dir = temp_dir(MPI_COMM_SELF);
+  crossing_fibers(L);
+  const auto before = rows(L);
+  ASSERT_EQ(before.size(), 1u);
+  L.cmds({"pair_style fiber/hertz", "pair_coeff 1 1 1.0 50"});
+  EXPECT_THAT(write_rows(L, dir), HasSubstr("run 0"));
+  L.run0();
+  EXPECT_EQ(write_rows(L, dir), "no error");
+  const auto after = rows(L);
+  ASSERT_EQ(after.size(), 1u);
+  // the same contact, without the spring of fiber/hertz/history
+  for (int k = 0; k < 8; k++) EXPECT_EQ(after[0][k], before[0][k]) << "column " << k;
+  EXPECT_EQ(before[0][9], 1.0);
+  EXPECT_EQ(after[0][9], 0.0);
+  remove_dir(dir, MPI_COMM_SELF);
+}

@@ -9,6 +9,10 @@
 
 #include "compute_fiber_stats_helper.h"
 
+#include "compute.h"
+#include "fiber_compat.h"
+#include "modify.h"
+
 #include <cmath>
 #include <fstream>
 
@@ -242,4 +246,51 @@ TEST(ComputeFiberStats, PartialGroupCountsOnlyInnerSegments)
   const auto v = stats(L);
   EXPECT_EQ(v[1], 1.0);
   EXPECT_NEAR(v[0], (PI * 0.01 / 4 * 2.0 + PI * 0.001 / 6) / 1000.0, 1e-15);
+}
+
+/* the pair style changed after a run (issue 23): the compute looks for the
+   pair style defined now at every evaluation. A new one, which has
+   evaluated nothing yet, is an error asking for a run 0, and then gives the
+   contact again; with none the contact scene has no contacts (D given),
+   and without D or with fmin it is an error */
+TEST(ComputeFiberStats, PairStyleChangedAfterRun)
+{
+  auto scene = [](Lammps &L, const std::string &args) {
+    fiber_box(L, {0, 0, 0}, {12, 12, 12}, "p p p");
+    L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
+            "special_bonds lj 1 1 1", "pair_style fiber/hertz segmax 2.0",
+            "pair_coeff 1 1 0.5 100.0", "compute s all fiber/stats " + args,
+            "thermo_modify norm no"});
+    add_fiber(L, {{4, 5, 5}, {6, 5, 5}, {8, 5, 5}}, 1);
+    add_fiber(L, {{5, 4, 5.4}, {5, 6, 5.4}, {5, 8, 5.4}}, 2);
+    EXPECT_EQ(stats(L)[2], 1.0) << args;
+  };
+  // the vector evaluated now, outside a run (as write_dump does for local data)
+  auto evaluate = [](Lammps &L) {
+    try {
+      FiberLammps::compute_by_id(L.lmp->modify, "s")->compute_vector();
+    } catch (LAMMPS_NS::LAMMPSException &e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  {
+    Lammps L(MPI_COMM_SELF);
+    scene(L, "0.5");
+    L.cmds({"pair_style fiber/hertz/history segmax 2.0", "pair_coeff 1 1 0.5 100.0 0.0"});
+    EXPECT_THAT(evaluate(L), HasSubstr("run 0"));
+    EXPECT_EQ(stats(L)[2], 1.0);
+    L.cmd("pair_style none");
+    EXPECT_EQ(evaluate(L), "no error");
+    EXPECT_EQ(L.compute_vector("s", 2), 0.0);
+  }
+  for (const std::string args : {"", "0.5 fmin 1.0"}) {
+    Lammps L(MPI_COMM_SELF);
+    scene(L, args);
+    L.cmd("pair_style none");
+    EXPECT_THAT(evaluate(L),
+                HasSubstr(args.empty() ? "needs the fiber diameter D"
+                                       : "fmin needs pair style fiber/hertz"))
+        << args;
+  }
 }

@@ -9,7 +9,6 @@
 #include "compute_fiber_contacts.h"
 
 #include "error.h"
-#include "force.h"
 #include "memory.h"
 #include "pair.h"
 #include "pair_fiber_hertz.h"
@@ -22,7 +21,7 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 ComputeFiberContacts::ComputeFiberContacts(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), pair(nullptr), nmax(0)
+    Compute(lmp, narg, arg), nmax(0)
 {
   if (narg != 3) error->all(FLERR, "Compute fiber/contacts takes no arguments");
   local_flag = 1;
@@ -43,12 +42,21 @@ ComputeFiberContacts::~ComputeFiberContacts()
 
 void ComputeFiberContacts::init()
 {
-  pair = force->pair_match("^fiber/hertz", 0);
   int dim;
-  int *keep = pair ? (int *) pair->extract("keep_contacts", dim) : nullptr;
-  if (!keep)
+  *(int *) fiber_pair(PairFiberHertz::ANY_STEP)->extract("keep_contacts", dim) = 1;
+}
+
+/* ----------------------------------------------------------------------
+   the pair style, looked up at every use: it may have been replaced or
+   removed since init()
+------------------------------------------------------------------------- */
+
+Pair *ComputeFiberContacts::fiber_pair(int need)
+{
+  Pair *pair = PairFiberHertz::defined(lmp, "Compute fiber/contacts", need);
+  if (!pair)
     error->all(FLERR, "Compute fiber/contacts needs pair style fiber/hertz or fiber/hertz/history");
-  *keep = 1;
+  return pair;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -56,6 +64,7 @@ void ComputeFiberContacts::init()
 void ComputeFiberContacts::compute_local()
 {
   invoked_local = update->ntimestep;
+  Pair *pair = fiber_pair(PairFiberHertz::RECORDS);
   int dim;
   const int n = *(int *) pair->extract("nrecord", dim);
   const auto *rows = (const double *) pair->extract("records", dim);

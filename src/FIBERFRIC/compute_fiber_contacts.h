@@ -25,8 +25,8 @@ class ComputeFiberContacts : public Compute {
   double memory_usage() override;
 
  protected:
-  class Pair *pair;
   int nmax;
+  class Pair *fiber_pair(int);
 };
 
 }    // namespace LAMMPS_NS

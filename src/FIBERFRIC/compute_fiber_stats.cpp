@@ -12,7 +12,6 @@
 #include "domain.h"
 #include "error.h"
 #include "fiber_geometry.h"
-#include "force.h"
 #include "math_const.h"
 #include "pair.h"
 #include "pair_fiber_hertz.h"
@@ -29,8 +28,7 @@ enum { RHO, NFIBER, NCONTACT, Z, NSTICK, TXX, TYY, TZZ, TXY, TXZ, TYZ, FNMEAN, N
 /* ---------------------------------------------------------------------- */
 
 ComputeFiberStats::ComputeFiberStats(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), diameter(0.0), fmin(0.0), pair(nullptr), pair_diam(nullptr),
-    pair_ncontact(nullptr), pair_nstick(nullptr)
+    Compute(lmp, narg, arg), diameter(0.0), fmin(0.0)
 {
   int iarg = 3;
   if (iarg < narg && strcmp(arg[iarg], "fmin") != 0) {
@@ -66,25 +64,28 @@ ComputeFiberStats::~ComputeFiberStats()
 
 void ComputeFiberStats::init()
 {
-  // the diameter and contact counts of the fiber pair style, if there is one
-  pair = force->pair_match("^fiber/hertz", 0);
-  pair_diam = nullptr;
-  pair_ncontact = pair_nstick = nullptr;
+  Pair *pair = fiber_pair(PairFiberHertz::ANY_STEP);
+  // contacts are told apart by their force from the pair's contact records
+  int dim;
+  if (fmin > 0.0) *(int *) pair->extract("keep_contacts", dim) = 1;
+}
+
+/* ----------------------------------------------------------------------
+   the fiber pair style (diameter and contacts), nullptr if there is none;
+   looked up at every use: it may have been replaced or removed since init()
+------------------------------------------------------------------------- */
+
+Pair *ComputeFiberStats::fiber_pair(int need)
+{
+  Pair *pair = PairFiberHertz::defined(lmp, "Compute fiber/stats", need);
   if (fmin > 0.0 && !pair)
     error->all(FLERR,
                "Compute fiber/stats fmin needs pair style fiber/hertz or fiber/hertz/history");
-  if (pair) {
-    int dim;
-    pair_diam = (double **) pair->extract("d", dim);
-    pair_ncontact = (int *) pair->extract("ncontact", dim);
-    pair_nstick = (int *) pair->extract("nstick", dim);
-    // contacts are told apart by their force from the pair's contact records
-    if (fmin > 0.0) *(int *) pair->extract("keep_contacts", dim) = 1;
-  }
-  if (diameter == 0.0 && !pair_diam)
+  if (diameter == 0.0 && !pair)
     error->all(FLERR,
                "Compute fiber/stats needs the fiber diameter D: give it, or define pair style "
                "fiber/hertz or fiber/hertz/history");
+  return pair;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -92,6 +93,9 @@ void ComputeFiberStats::init()
 void ComputeFiberStats::compute_vector()
 {
   invoked_vector = update->ntimestep;
+  Pair *pair = fiber_pair(fmin > 0.0 ? PairFiberHertz::RECORDS : PairFiberHertz::CONTACTS);
+  int dim;
+  double **pair_diam = pair ? (double **) pair->extract("d", dim) : nullptr;
 
   // segments are counted by the node with the smaller tag; a linear fiber
   // has one node more than segments
@@ -142,26 +146,38 @@ void ComputeFiberStats::compute_vector()
   for (int k = 0; k < 6; k++)
     vector[TXX + k] = all[NSEG] > 0.0 ? 3.0 * all[SXX + k] / all[NSEG] : 0.0;
 
-  // contacts and sticking springs of the pair's last force evaluation on
-  // this rank; with fmin, only contacts whose normal force exceeds it
-  double counts[3] = {pair_ncontact ? (double) *pair_ncontact : 0.0,
-                      pair_nstick ? (double) *pair_nstick : 0.0, 0.0};
-  if (fmin > 0.0) {
-    int dim;
-    const int n = *(int *) pair->extract("nrecord", dim);
-    const auto *rows = (const double(*)[PairFiberHertz::C_NVALUES]) pair->extract("records", dim);
-    counts[0] = counts[1] = 0.0;
-    for (int k = 0; k < n; k++)
-      if (rows[k][PairFiberHertz::C_FN] > fmin) {
-        counts[0] += 1.0;
-        counts[1] += rows[k][PairFiberHertz::C_STICK];
-        counts[2] += rows[k][PairFiberHertz::C_FN];
-      }
-  }
-  double counts_all[3];
+  double counts[3], counts_all[3];
+  count_contacts(pair, counts);
   MPI_Allreduce(counts, counts_all, 3, MPI_DOUBLE, MPI_SUM, world);
   vector[NCONTACT] = counts_all[0];
   vector[Z] = nfiber > 0.0 ? 2.0 * counts_all[0] / nfiber : 0.0;
   vector[NSTICK] = counts_all[1];
   vector[FNMEAN] = counts_all[0] > 0.0 ? counts_all[2] / counts_all[0] : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   contacts, sticking springs and the sum of the normal forces (with fmin)
+   of the pair's last force evaluation on this rank; with fmin, only the
+   contacts whose normal force exceeds it
+------------------------------------------------------------------------- */
+
+void ComputeFiberStats::count_contacts(Pair *pair, double counts[3])
+{
+  counts[0] = counts[1] = counts[2] = 0.0;
+  if (!pair) return;
+  int dim;
+  if (fmin == 0.0) {
+    counts[0] = *(int *) pair->extract("ncontact", dim);
+    const int *nstick = (int *) pair->extract("nstick", dim);
+    if (nstick) counts[1] = *nstick;
+    return;
+  }
+  const int n = *(int *) pair->extract("nrecord", dim);
+  const auto *rows = (const double(*)[PairFiberHertz::C_NVALUES]) pair->extract("records", dim);
+  for (int k = 0; k < n; k++)
+    if (rows[k][PairFiberHertz::C_FN] > fmin) {
+      counts[0] += 1.0;
+      counts[1] += rows[k][PairFiberHertz::C_STICK];
+      counts[2] += rows[k][PairFiberHertz::C_FN];
+    }
 }

@@ -24,12 +24,10 @@ class ComputeFiberStats : public Compute {
   void compute_vector() override;
 
  protected:
-  double diameter;       // D as given, 0: the pair style's
-  double fmin;           // contacts count if their normal force exceeds this
-  class Pair *pair;      // fiber/hertz or fiber/hertz/history, if defined
-  double **pair_diam;    // its D per type pair
-  int *pair_ncontact;    // its contacts of the last force evaluation (this rank)
-  int *pair_nstick;      // its sticking springs (friction only)
+  double diameter;    // D as given, 0: the pair style's
+  double fmin;        // contacts count if their normal force exceeds this
+  class Pair *fiber_pair(int);
+  void count_contacts(class Pair *, double[3]);
 };
 
 }    // namespace LAMMPS_NS

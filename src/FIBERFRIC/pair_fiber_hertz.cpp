@@ -26,6 +26,7 @@
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "update.h"
 
 #include <cmath>
 #include <cstring>
@@ -42,7 +43,7 @@ static constexpr double SEGMAX_MARGIN = 1.2;
 PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
     Pair(lmp), diam(nullptr), kn(nullptr), model(nullptr), segmax(0.0), segmax_user(0),
     partner_tag(nullptr), partner(nullptr), bound(nullptr), nmax_partner(0), ncontact(0),
-    keep_contacts(0), nrecord(0), records(nullptr), maxrecord(0)
+    keep_contacts(0), contact_step(-1), record_step(-1), nrecord(0), records(nullptr), maxrecord(0)
 {
   single_enable = 1;
   restartinfo = 1;
@@ -104,6 +105,8 @@ void PairFiberHertz::compute(int eflag, int vflag)
   const int *type = atom->type;
   ncontact = 0;
   nrecord = 0;
+  contact_step = update->ntimestep;
+  record_step = keep_contacts ? contact_step : -1;
   for (Candidate &cand : candidates) {
     const int i = cand.i, ia = cand.ia, j = cand.j, jb = cand.jb;
     const FiberContact::Model &m = model[type[i]][type[j]];
@@ -814,6 +817,21 @@ void *PairFiberHertz::extract(const char *str, int &dim)
   if (strcmp(str, "nrecord") == 0) return (void *) &nrecord;
   if (strcmp(str, "records") == 0) return (void *) records;
   return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairFiberHertz *PairFiberHertz::defined(LAMMPS *lmp, const char *who, int need)
+{
+  auto *pair = dynamic_cast<PairFiberHertz *>(lmp->force->pair_match("^fiber/hertz", 0));
+  if (!pair || need == ANY_STEP) return pair;
+  const bigint step = need == RECORDS ? pair->record_step : pair->contact_step;
+  if (step != lmp->update->ntimestep)
+    lmp->error->all(FLERR,
+                    "{}: pair style {} has no contacts of step {} (it or the compute is new since "
+                    "the last run); do a run 0 first",
+                    who, lmp->force->pair_style, lmp->update->ntimestep);
+  return pair;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -117,8 +117,18 @@ class PairFiberHertz : public Pair {
   // columns of the per-contact records for compute fiber/contacts (extract)
   enum { C_ID0, C_ID1, C_ID2, C_ID3, C_S, C_T, C_OVERLAP, C_FN, C_FT, C_STICK, C_NVALUES };
 
+  // the fiber pair style defined now, nullptr if there is none. Computes
+  // look it up at every use (the pair style may have been replaced since
+  // their init()); one that reads its contacts of this timestep (need =
+  // CONTACTS, or RECORDS for the records too) gets an error naming it (who)
+  // if the pair style has none of this timestep
+  enum { ANY_STEP, CONTACTS, RECORDS };
+  static PairFiberHertz *defined(class LAMMPS *, const char *who, int need);
+
  protected:
-  int keep_contacts;    // records are kept only when asked for
+  int keep_contacts;      // records are kept only when asked for
+  bigint contact_step;    // timestep of the last force evaluation, -1 before any
+  bigint record_step;     // the same if it kept records, else -1
   int nrecord;
   double (*records)[C_NVALUES];
   int maxrecord;
