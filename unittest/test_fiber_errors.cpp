@@ -53,6 +53,18 @@ TEST_F(FiberErrors, AngleStiffness)
   EXPECT_THAT(L->error_of("angle_coeff 1 1.0"), HasSubstr("no error"));
 }
 
+// a duplicated node has no bend angle: a named error instead of NaN
+TEST_F(FiberErrors, AngleZeroLengthSegment)
+{
+  L->cmds({"bond_coeff 1 10 1.0", "angle_coeff 1 1.0"});
+  add_fiber(*L, {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {2, 0, 0}}, 1);
+  EXPECT_THAT(L->error_of("run 0 post no"), HasSubstr("zero-length segment in angle 1 2 3"));
+  L->cmd("group two id 3");
+  L->cmd("displace_atoms two move 0 0.5 0 units box");
+  EXPECT_THAT(L->error_of("run 0 post no"), HasSubstr("no error"));
+  EXPECT_TRUE(std::isfinite(L->thermo("eangle")));
+}
+
 TEST_F(FiberErrors, AngleArgumentCount)
 {
   EXPECT_THAT(L->error_of("angle_coeff 1"),

@@ -108,9 +108,10 @@ TEST(PairFiberHertz, CrossedHandValues)
 }
 
 // Parallel segments at distance d, overlapping over part of their length:
-// one point contact at the point of A nearest the middle of B (so the
-// force splits by that point's barycentric weights), F = k_n delta^1.5.
-// A: x in [0, 2]; B: x in [0.5, 1.3] at y = d: middle 0.9 -> s = 0.45, t = 0.5.
+// one point contact at the end of the overlap lowest in x (the nearly
+// parallel limit, segment_closest), so the force splits by that point's
+// barycentric weights, F = k_n delta^1.5.
+// A: x in [0, 2]; B: x in [0.5, 1.3] at y = d: B's end x = 0.5 -> s = 0.25, t = 0.
 TEST(PairFiberHertz, ParallelHandValues)
 {
   Lammps L(MPI_COMM_SELF);
@@ -118,7 +119,119 @@ TEST(PairFiberHertz, ParallelHandValues)
   hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 2.5);
   add_fiber(L, {{0, 0, 0}, {2, 0, 0}}, 1);
   add_fiber(L, {{0.5, d, 0}, {1.3, d, 0}}, 2);
-  expect_point_contact(evaluate(L), kn, D - d, 1, {-0.55, -0.45, 0.5, 0.5});
+  expect_point_contact(evaluate(L), kn, D - d, 1, {-0.75, -0.25, 1.0, 0.0});
+}
+
+/* Two straight 4-segment fibers (segments of length 1), their axes h = 0.1
+   apart along z, D = 1: B is A lifted by h, shifted along x by `shift` and
+   turned by theta about the z axis through the point (X, 0, h). Their
+   distance is then h exactly at the crossing x = X for every theta, and
+   larger everywhere else: one contact of overlap D - h. */
+std::vector<Vec3> turned_fiber(double X, double shift, double h, double theta)
+{
+  std::vector<Vec3> b;
+  for (int k = 0; k < 5; k++) {
+    const double u = k + shift - X;
+    b.push_back({X + u * std::cos(theta), u * std::sin(theta), h});
+  }
+  return b;
+}
+
+// Parallel and nearly parallel fibers: the contact of exactly parallel
+// fibers is the limit of the nearly parallel one. B turned by theta = 0,
+// +-1e-12 .. 1e-2 about the crossing at the middle of segments, at joints
+// of one or both fibers and at free ends (with B shifted by half a segment
+// or not). At every angle: one contact, E = 0.4 k_n (D - h)^2.5 and a total
+// force k_n (D - h)^1.5 on B along z (in-plane: as far as the normal leans
+// where the contact is taken). Tolerance 1e-9 relative: below the
+// parallel threshold (theta < 1e-6) the contact sits at an end of the
+// overlap, up to 4 from the crossing, where the distance exceeds h by at
+// most (4 theta)^2 / (2 h) < 1e-10; the energy moves by 2.5 / 0.9 of that.
+TEST(PairFiberHertz, ParallelIsLimitOfNearlyParallel)
+{
+  const double D = 1.0, kn = 50.0, h = 0.1;
+  const double F = kn * std::pow(D - h, 1.5), E = 0.4 * kn * std::pow(D - h, 2.5);
+  const double pivots[][2] = {{1.5, 0.0}, {2.0, 0.0}, {2.0, 0.5}, {1.5, 0.5},
+                              {0.0, 0.0}, {4.0, 0.0}, {0.5, 0.5}, {0.3, 0.0}};
+  double worst = 0.0;
+  for (const auto &pv : pivots) {
+    Lammps L(MPI_COMM_SELF);
+    hertz_setup(L, {-6, -6, -6}, {10, 6, 6}, "f f f", D, kn, 1.5);
+    add_fiber(L, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}}, 1);
+    add_fiber(L, turned_fiber(pv[0], pv[1], h, 0.0), 2);
+    std::vector<double> x = L.gather3("x");
+    for (int sign = -1; sign <= 1; sign += 2)
+      for (int e = -13; e <= -2; e++) {
+        const double theta = (e == -13) ? 0.0 : sign * std::pow(10.0, e);
+        const std::vector<Vec3> b = turned_fiber(pv[0], pv[1], h, theta);
+        for (int k = 0; k < 5; k++)
+          for (int d = 0; d < 3; d++) x[3 * (5 + k) + d] = b[k][d];
+        L.scatter_x(x);
+        const Eval r = evaluate(L);
+        const Vec3 fb = sum_force(r.f, 6, 5);
+        const std::string where = fmt::format("pivot {} shift {} theta {:g}", pv[0], pv[1], theta);
+        EXPECT_EQ(r.ncontact, 1.0) << where;
+        EXPECT_NEAR(r.e, E, 1e-9 * E) << where;
+        EXPECT_NEAR(fb[2], F, 1e-9 * F) << where;
+        // an end of the overlap is up to 4 from the crossing: n leans by 4 theta / h
+        EXPECT_NEAR(std::hypot(fb[0], fb[1]), 0.0, F * (4.0 * std::fabs(theta) / h + 1e-9))
+            << where;
+        worst = std::max(worst, std::fabs(r.e - E) / E);
+      }
+  }
+  std::printf("  parallel limit: max relative energy deviation %.3g\n", worst);
+}
+
+// Turned in the plane of the two axes instead (B lifted by h along y, turned
+// about z through its middle): the distance now varies along the fibers and
+// the energy with theta, continuously: |E(theta) - E(0)| is at most the
+// largest contact force times the largest displacement of a point of B,
+// 2 |theta|, and the contact count stays 1.
+TEST(PairFiberHertz, ParallelInPlaneContinuous)
+{
+  const double D = 1.0, kn = 50.0, h = 0.1;
+  const double Fmax = kn * std::pow(D - h + 0.1, 1.5);
+  Lammps L(MPI_COMM_SELF);
+  hertz_setup(L, {-6, -6, -6}, {10, 6, 6}, "f f f", D, kn, 1.5);
+  add_fiber(L, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}}, 1);
+  add_fiber(L, {{0, h, 0}, {1, h, 0}, {2, h, 0}, {3, h, 0}, {4, h, 0}}, 2);
+  std::vector<double> x = L.gather3("x");
+  const double E0 = evaluate(L).e;
+  for (int sign = -1; sign <= 1; sign += 2)
+    for (int e = -12; e <= -2; e++) {
+      const double theta = sign * std::pow(10.0, e);
+      for (int k = 0; k < 5; k++) {
+        x[3 * (5 + k) + 0] = 2.0 + (k - 2) * std::cos(theta);
+        x[3 * (5 + k) + 1] = h + (k - 2) * std::sin(theta);
+      }
+      L.scatter_x(x);
+      const Eval r = evaluate(L);
+      EXPECT_EQ(r.ncontact, 1.0) << theta;
+      EXPECT_LE(std::fabs(r.e - E0), Fmax * 2.0 * std::fabs(theta) + 1e-12 * E0) << theta;
+    }
+}
+
+// Coincident collinear fibers pushed apart without friction conserve energy
+// (the contact count no longer drops from one per segment pair to one as
+// they leave exact alignment): fix nve, timestep 1e-4, total energy at the
+// end within 1% of the start (the Verlet error of this step is far smaller).
+TEST(PairFiberHertz, CoincidentFibersConserveEnergy)
+{
+  Lammps L(MPI_COMM_SELF);
+  fiber_box(L, {-6, -6, -6}, {10, 6, 6}, "f f f");
+  fiber_styles(L, 361.0, 1.0, 1.0);
+  L.cmds({"special_bonds lj 1 1 1", "pair_style fiber/hertz", "pair_coeff 1 1 1.0 50"});
+  add_fiber(L, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}}, 1);
+  add_fiber(L, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}}, 2);
+  L.cmds({"thermo_style custom step pe ke etotal", "thermo_modify norm no", "fix nve all nve",
+          "timestep 1.0e-4",
+          "run 0 post no"});
+  const double e0 = L.thermo("etotal");
+  EXPECT_NEAR(e0, 0.4 * 50.0, 1e-12 * 20.0);    // one contact of overlap D
+  L.cmd("run 20000 post no");
+  const double e1 = L.thermo("etotal");
+  EXPECT_NEAR(e1, e0, 0.01 * e0);
+  EXPECT_GT(L.thermo("ke"), 0.5 * e0);    // they did fly apart
 }
 
 // End of B (a segment along z ending 0.3 above the middle of A, tilted):
@@ -646,6 +759,24 @@ TEST_F(PairFiberHertzErrors, SegmentLongerThanSegmax)
   add_fiber(*L, {{1, 1, 1}, {2.5, 1, 1}}, 1);    // 1.5 > default segmax 1.2
   L->cmds({"pair_style fiber/hertz", "pair_coeff 1 1 0.5 10"});
   EXPECT_THAT(L->error_of("run 0 post no"), HasSubstr("longer than segmax 1.2"));
+}
+
+// Two consecutive nodes at one place: the segment between them has no
+// direction, which the joint rule needs; refused at setup and at every
+// neighbor list build (with angle_style zero, so that fiber/bend does not
+// refuse it first), and so is a segment shorter than 1e-9 segmax
+TEST_F(PairFiberHertzErrors, ZeroLengthSegment)
+{
+  L->cmds({"angle_style zero", "angle_coeff 1"});
+  add_fiber(*L, {{1, 1, 1}, {2, 1, 1}, {2, 1, 1}, {3, 1, 1}}, 1);
+  add_fiber(*L, {{2, 0.5, 1.3}, {2, 1.5, 1.3}}, 2);
+  L->cmds({"pair_style fiber/hertz", "pair_coeff 1 1 0.5 10"});
+  EXPECT_THAT(L->error_of("run 0 post no"), HasSubstr("zero-length segments are not supported"));
+  L->cmd("group two id 3");
+  L->cmd("displace_atoms two move 1.0e-12 0 0 units box");
+  EXPECT_THAT(L->error_of("run 0 post no"), HasSubstr("is shorter than 1e-09 segmax"));
+  L->cmd("displace_atoms two move 0.3 0 0 units box");
+  EXPECT_THAT(L->error_of("run 0 post no"), HasSubstr("no error"));
 }
 
 TEST(PairFiberHertzErrorsStyle, AtomStyleAtomicAndNoBondStyle)

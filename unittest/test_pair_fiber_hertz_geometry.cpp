@@ -167,7 +167,8 @@ TEST(FiberGeometrySegments, RandomPairsMatchBruteForce)
 }
 
 // Exactly parallel segments: distance is the line distance where they
-// overlap, and the contact point on p is the point nearest the middle of q.
+// overlap, and the contact is the end of the overlap lowest in x (then y,
+// z), whichever segment comes first and whichever way it points.
 TEST(FiberGeometrySegments, ParallelOverlapping)
 {
   const double p0[3] = {0, 0, 0}, p1[3] = {2, 0, 0};
@@ -175,15 +176,23 @@ TEST(FiberGeometrySegments, ParallelOverlapping)
   SegmentPair c = segment_closest(p0, p1, q0, q1);
   expect_consistent(c, p0, p1, q0, q1, "parallel");
   EXPECT_DOUBLE_EQ(c.dist, 0.3);
-  EXPECT_DOUBLE_EQ(c.s, 0.5);    // p(0.5) = (1,0,0), below the middle of q
-  EXPECT_DOUBLE_EQ(c.t, 0.5);
+  EXPECT_DOUBLE_EQ(c.s, 0.25);    // p(0.25) = (0.5,0,0), below q0
+  EXPECT_DOUBLE_EQ(c.t, 0.0);
   EXPECT_DOUBLE_EQ(c.n[1], -1.0);
-  // antiparallel, shifted: p(s) nearest the middle (1.25,..) of q
+  c = segment_closest(q1, q0, p1, p0);    // the same pair, both reversed and swapped
+  EXPECT_DOUBLE_EQ(c.s, 1.0);
+  EXPECT_DOUBLE_EQ(c.t, 0.75);
+  // antiparallel, shifted: the overlap is x in [1, 1.5], its end x = 1
   const double r0[3] = {1.5, 0.3, 0}, r1[3] = {1.0, 0.3, 0};
   c = segment_closest(p0, p1, r0, r1);
   EXPECT_DOUBLE_EQ(c.dist, 0.3);
-  EXPECT_NEAR(c.s, 0.625, 1e-15);
-  EXPECT_NEAR(c.t, 0.5, 1e-15);
+  EXPECT_NEAR(c.s, 0.5, 1e-15);
+  EXPECT_NEAR(c.t, 1.0, 1e-15);
+  // along y and along z the same rule picks the lowest y, z
+  const double y0[3] = {0, 0, 0}, y1[3] = {0, 2, 0}, w0[3] = {0.3, 1.5, 0}, w1[3] = {0.3, 0.5, 0};
+  c = segment_closest(y1, y0, w0, w1);
+  EXPECT_NEAR(c.s, 0.75, 1e-15);    // y = 0.5
+  EXPECT_NEAR(c.t, 1.0, 1e-15);
   // parallel, not overlapping along the axis: end to end
   const double e0[3] = {3, 0.4, 0}, e1[3] = {4, 0.4, 0};
   c = segment_closest(p0, p1, e0, e1);
@@ -203,8 +212,8 @@ TEST(FiberGeometrySegments, ParallelOverlapping)
 // self-consistent, and dist is never below the true minimum and never above
 // it by more than L sin(theta): the true minimum is at an end of the
 // overlap, while below the parallel threshold (sin^2 < 1e-12) the kernel
-// picks the point nearest the middle, where the distance differs by at most
-// the tilt over the segment length. Above theta = 1e-5 (sin^2 = 1e-10, far
+// picks the end lowest in x, where the distance differs by at most the tilt
+// over the segment length. Above theta = 1e-5 (sin^2 = 1e-10, far
 // from the threshold) dist equals the true minimum to 1e-12. The largest
 // jump of dist between neighbouring angles of the sweep is reported and
 // bounded by 2 L theta.

@@ -60,6 +60,7 @@ void AngleFiberBend::compute(int eflag, int vflag)
     const double b[3] = {x[i3][0] - x[i2][0], x[i3][1] - x[i2][1], x[i3][2] - x[i2][2]};
     double ga[3], gb[3];
     const double theta = FiberGeometry::bend_angle(a, b, ga, gb);
+    if (theta < 0.0) zero_length(i1, i2, i3);
 
     // E = K_B theta^2/2 and a = x2 - x1, b = x3 - x2: f1 = K_B ga, f3 = -K_B gb
     double f1[3], f3[3];
@@ -159,5 +160,18 @@ double AngleFiberBend::single(int type, int i1, int i2, int i3)
   domain->minimum_image(b);
   double ga[3], gb[3];
   const double theta = FiberGeometry::bend_angle(a, b, ga, gb);
+  if (theta < 0.0) zero_length(i1, i2, i3);
   return 0.5 * kb[type] * theta * theta;
+}
+
+/* ----------------------------------------------------------------------
+   a bend angle needs two segments of nonzero length
+------------------------------------------------------------------------- */
+
+void AngleFiberBend::zero_length(int i1, int i2, int i3)
+{
+  error->one(FLERR,
+             "Angle fiber/bend: zero-length segment in angle {} {} {} (two consecutive nodes "
+             "of a fiber at one place)",
+             atom->tag[i1], atom->tag[i2], atom->tag[i3]);
 }

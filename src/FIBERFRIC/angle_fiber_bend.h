@@ -32,6 +32,7 @@ class AngleFiberBend : public Angle {
   double *kb;
 
   void allocate();
+  void zero_length(int, int, int);
 };
 
 }    // namespace LAMMPS_NS

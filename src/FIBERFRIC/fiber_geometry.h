@@ -10,6 +10,7 @@
 #define LMP_FIBER_GEOMETRY_H
 
 #include <cmath>
+#include <limits>
 
 namespace FiberGeometry {
 
@@ -30,11 +31,16 @@ inline void cross(const double a[3], const double b[3], double c[3])
    a and b. theta comes from atan2(|a x b|, a.b), accurate at every angle; the
    gradients use theta/sin(theta) by its series near 0, so they are smooth
    through the straight configuration. At theta = pi exactly the bending
-   direction is undefined and the gradients are set to zero. */
+   direction is undefined and the gradients are set to zero. A zero-length
+   segment has no direction: the result is -1 with zero gradients. */
 inline double bend_angle(const double a[3], const double b[3], double ga[3], double gb[3])
 {
   const double ra = std::sqrt(dot(a, a));
   const double rb = std::sqrt(dot(b, b));
+  if (ra == 0.0 || rb == 0.0) {
+    for (int d = 0; d < 3; d++) ga[d] = gb[d] = 0.0;
+    return -1.0;
+  }
   double ah[3], bh[3], axb[3];
   for (int d = 0; d < 3; d++) {
     ah[d] = a[d] / ra;
@@ -108,48 +114,38 @@ constexpr double PARALLEL_SIN2 = 1.0e-12;
    point on a joint is seen at the joint by both segments that share it. */
 constexpr double END_SNAP = 1.0e-12;
 
-/* Below this distance, relative to the segment lengths, the axes count as
-   meeting and the normal of an interior contact is taken along a x b. */
-constexpr double MEET_DIST = 1.0e-8;
+/* The closest point of nearly parallel axes is ill-conditioned: a rounding
+   error eps of the inputs moves it by about eps |r| / sin^2 along the axes
+   (below the parallel threshold, the tilt moves the partner point by
+   sin |r|). Parameters within that error (times this safety factor) of an
+   end are snapped to it as well, so that two segments meeting at a joint
+   never both see the point on their own side of it. */
+constexpr double SNAP_SAFETY = 16.0;
 
-inline double snap_end(double x)
+/* Parallel segments have a line of closest points, which ends where one of
+   them ends. Of its two ends the nearer is taken (the limit of a tilt in the
+   plane of the axes); where rounding cannot tell their distances apart
+   (within PARALLEL_TIE eps of the size of the pair), the end lowest in x,
+   then y, then z, which is the limit of the distance tilted by a vanishing
+   linear function of position. Either way every pair of segments of two
+   parallel polylines picks its point as one nearly parallel configuration
+   would, and the joint rule sees one contact. */
+constexpr double PARALLEL_TIE = 8.0;
+
+// a points towards larger (x, then y, then z)
+inline bool leads_forward(const double a[3])
 {
-  return x < END_SNAP ? 0.0 : (x > 1.0 - END_SNAP ? 1.0 : x);
+  return a[0] != 0.0 ? a[0] > 0.0 : (a[1] != 0.0 ? a[1] > 0.0 : a[2] > 0.0);
 }
 
-/* Closest points of segments [p0,p1] and [q0,q1]. Robust for parallel,
-   intersecting and zero-length segments; parameters at an end are exactly 0
-   or 1. Parallel segments get the point of p nearest the middle of q. Where
-   the axes meet inside both segments the normal is along a x b; where an end
-   touches the other axis exactly, any direction perpendicular to the axes. */
-inline SegmentPair segment_closest(const double p0[3], const double p1[3], const double q0[3],
-                                   const double q1[3])
-{
+// two segments p0 + s a and q0 + t b, r = p0 - q0
+struct SegmentAxes {
   double a[3], b[3], r[3];
-  for (int k = 0; k < 3; k++) {
-    a[k] = p1[k] - p0[k];
-    b[k] = q1[k] - q0[k];
-    r[k] = p0[k] - q0[k];
-  }
-  const double aa = dot(a, a), bb = dot(b, b), ab = dot(a, b);
-  const double ar = dot(a, r), br = dot(b, r);
-  double s = 0.0, t = 0.0;
-  if (aa <= 0.0 && bb <= 0.0) {
-    s = t = 0.0;
-  } else if (aa <= 0.0) {
-    t = clamp01(br / bb);
-  } else if (bb <= 0.0) {
-    s = clamp01(-ar / aa);
-  } else {
-    const double denom = aa * bb - ab * ab;
-    if (denom > PARALLEL_SIN2 * aa * bb) {
-      s = clamp01((ab * br - ar * bb) / denom);
-    } else {
-      // parallel: the point of p nearest the middle of q, so that a contact
-      // slid along a straight polyline passes from segment to segment at the
-      // joint instead of being found on both
-      s = clamp01((0.5 * ab - ar) / aa);
-    }
+  double aa, bb, ab, ar, br;
+
+  // the partner t of s, and s again where t had to be clamped to the segment
+  void partner(double &s, double &t) const
+  {
     t = (ab * s + br) / bb;
     if (t < 0.0) {
       t = 0.0;
@@ -159,10 +155,86 @@ inline SegmentPair segment_closest(const double p0[3], const double p1[3], const
       s = clamp01((ab - ar) / aa);
     }
   }
+  double gap(double s, double t) const
+  {
+    double g2 = 0.0;
+    for (int k = 0; k < 3; k++) {
+      const double g = r[k] + s * a[k] - t * b[k];
+      g2 += g * g;
+    }
+    return std::sqrt(g2);
+  }
+  // closest points of parallel segments (see PARALLEL_TIE), size: |r| + |a| + |b|
+  void parallel_end(double size, double &s, double &t) const
+  {
+    double s0 = 0.0, t0, s1 = 1.0, t1;
+    partner(s0, t0);
+    partner(s1, t1);
+    const double g0 = gap(s0, t0), g1 = gap(s1, t1);
+    const bool first = std::fabs(g0 - g1) <= PARALLEL_TIE * std::numeric_limits<double>::epsilon() * size
+        ? leads_forward(a)
+        : g0 < g1;
+    s = first ? s0 : s1;
+    t = first ? t0 : t1;
+  }
+};
+
+/* Below this distance, relative to the segment lengths, the axes count as
+   meeting and the normal of an interior contact is taken along a x b. */
+constexpr double MEET_DIST = 1.0e-8;
+
+inline double snap_end(double x, double tol = END_SNAP)
+{
+  return x < tol ? 0.0 : (x > 1.0 - tol ? 1.0 : x);
+}
+
+/* Closest points of segments [p0,p1] and [q0,q1]. Robust for parallel,
+   intersecting and zero-length segments; parameters at an end are exactly 0
+   or 1. Parallel segments get an end of their line of closest points (the
+   nearly parallel limit, PARALLEL_TIE). Where
+   the axes meet inside both segments the normal is along a x b; where an end
+   touches the other axis exactly, any direction perpendicular to the axes. */
+inline SegmentPair segment_closest(const double p0[3], const double p1[3], const double q0[3],
+                                   const double q1[3])
+{
+  SegmentAxes ax;
+  double *a = ax.a, *b = ax.b, *r = ax.r;
+  for (int k = 0; k < 3; k++) {
+    a[k] = p1[k] - p0[k];
+    b[k] = q1[k] - q0[k];
+    r[k] = p0[k] - q0[k];
+  }
+  const double aa = ax.aa = dot(a, a), bb = ax.bb = dot(b, b);
+  ax.ab = dot(a, b);
+  const double ar = ax.ar = dot(a, r), br = ax.br = dot(b, r);
+  const double denom = aa * bb - ax.ab * ax.ab;    // |a x b|^2
+  const bool parallel = !(denom > PARALLEL_SIN2 * aa * bb);
+  double s = 0.0, t = 0.0, tol_s = END_SNAP, tol_t = END_SNAP;
+  if (aa <= 0.0 && bb <= 0.0) {
+    s = t = 0.0;
+  } else if (aa <= 0.0) {
+    t = clamp01(br / bb);
+  } else if (bb <= 0.0) {
+    s = clamp01(-ar / aa);
+  } else {
+    const double size = std::sqrt(dot(r, r)) + std::sqrt(aa) + std::sqrt(bb);
+    double err;    // how far the closest points may be off along the axes
+    if (!parallel) {
+      s = clamp01((ax.ab * br - ar * bb) / denom);
+      ax.partner(s, t);
+      err = SNAP_SAFETY * std::numeric_limits<double>::epsilon() * size * aa * bb / denom;
+    } else {
+      ax.parallel_end(size, s, t);
+      // the partner point is a foot of a perpendicular, moved by the tilt
+      err = 2.0 * std::sqrt(std::fmax(denom, 0.0) / (aa * bb)) * size;
+    }
+    tol_s += err / std::sqrt(aa);
+    tol_t += err / std::sqrt(bb);
+  }
 
   SegmentPair c;
-  c.s = s = snap_end(s);
-  c.t = t = snap_end(t);
+  c.s = s = snap_end(s, tol_s);
+  c.t = t = snap_end(t, tol_t);
   double d2 = 0.0;
   for (int k = 0; k < 3; k++) {
     c.n[k] = r[k] + s * a[k] - t * b[k];
@@ -170,8 +242,7 @@ inline SegmentPair segment_closest(const double p0[3], const double p1[3], const
   }
   c.dist = std::sqrt(d2);
   const double tiny = MEET_DIST * (std::sqrt(aa) + std::sqrt(bb));
-  if (c.dist < tiny && s > 0.0 && s < 1.0 && t > 0.0 && t < 1.0 &&
-      aa * bb - ab * ab > PARALLEL_SIN2 * aa * bb) {
+  if (c.dist < tiny && s > 0.0 && s < 1.0 && t > 0.0 && t < 1.0 && !parallel) {
     // inside both segments p - q lies along a x b: where the axes (nearly)
     // meet, p - q is rounding noise but that direction is exact
     double axb[3];

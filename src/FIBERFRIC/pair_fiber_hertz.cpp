@@ -37,6 +37,8 @@ using FiberGeometry::SegmentPair;
 
 // default segmax, relative to the longest equilibrium bond length
 static constexpr double SEGMAX_MARGIN = 1.2;
+// shorter segments, relative to segmax, have no reliable direction
+static constexpr double SEGMIN_RELATIVE = 1.0e-9;
 
 /* ---------------------------------------------------------------------- */
 
@@ -223,7 +225,29 @@ bool PairFiberHertz::minimum(int a0, int a1, int b0, int b1, const Joints &jt,
 {
   const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   return polyline_minimum(jt, 0, a0, a1, c.s, x[b0], x[b1]) &&
-      polyline_minimum(jt, 2, b0, b1, c.t, x[a0], x[a1]);
+      polyline_minimum(jt, 2, b0, b1, c.t, x[a0], x[a1]) && corner_minimum(jt, a0, a1, b0, b1, c);
+}
+
+/* ----------------------------------------------------------------------
+   closest points on a joint of each fiber (a corner of the four segment
+   pairs around it): the distance is convex on each pair, polyline_minimum
+   checked the pairs with one segment beyond a joint, so the corner is a
+   local minimum if the pair of the two segments beyond both joints has its
+   closest points there too. Nearly parallel fibers fall towards their
+   crossing along that diagonal only.
+------------------------------------------------------------------------- */
+
+bool PairFiberHertz::corner_minimum(const Joints &jt, int a0, int a1, int b0, int b1,
+                                    const SegmentPair &c) const
+{
+  if ((c.s > 0.0 && c.s < 1.0) || (c.t > 0.0 && c.t < 1.0)) return true;
+  const int sa = (c.s == 0.0) ? 0 : 1, sb = (c.t == 0.0) ? 2 : 3;
+  if (jt.state[sa] != OWN_JOINT || jt.state[sb] != OWN_JOINT) return true;
+  const int ja = sa == 0 ? a0 : a1, jb = sb == 2 ? b0 : b1;
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
+  const SegmentPair d = FiberGeometry::segment_closest(x[beyond_atom(jt, sa, ja)], x[ja],
+                                                       x[beyond_atom(jt, sb, jb)], x[jb]);
+  return d.s == 1.0 && d.t == 1.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -551,29 +575,39 @@ void PairFiberHertz::check_box()
 }
 
 /* ----------------------------------------------------------------------
-   the cutoffs assume no segment is longer than segmax
+   the cutoffs assume no segment is longer than segmax; the joint rule needs
+   every segment to have a direction (no two consecutive nodes at one place)
 ------------------------------------------------------------------------- */
 
 void PairFiberHertz::check_segment_lengths()
 {
   const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   const tagint *tag = atom->tag;
-  double lmax = 0.0;
+  // squared lengths: the largest, and minus the smallest (one MPI_MAX)
+  double ext[2] = {0.0, -HUGE_VAL};
   for (int i = 0; i < atom->nlocal; i++)
     for (int k = 0; k < 2; k++) {
       if (partner_tag[i][k] <= tag[i]) continue;
       const int j = partner[i][k];
       const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-      lmax = std::fmax(lmax, FiberGeometry::dot(d, d));
+      const double l2 = FiberGeometry::dot(d, d);
+      ext[0] = std::fmax(ext[0], l2);
+      ext[1] = std::fmax(ext[1], -l2);
     }
-  double lmaxall;
-  MPI_Allreduce(&lmax, &lmaxall, 1, MPI_DOUBLE, MPI_MAX, world);
-  lmaxall = std::sqrt(lmaxall);
-  if (lmaxall > segmax)
+  double extall[2];
+  MPI_Allreduce(ext, extall, 2, MPI_DOUBLE, MPI_MAX, world);
+  const double lmax = std::sqrt(extall[0]), lmin = std::sqrt(std::fmax(-extall[1], 0.0));
+  if (lmax > segmax)
     error->all(FLERR,
                "Pair fiber/hertz: a segment of length {:.6g} is longer than segmax {:.6g}; "
                "set a larger segmax in pair_style",
-               lmaxall, segmax);
+               lmax, segmax);
+  if (lmin <= SEGMIN_RELATIVE * segmax)
+    error->all(FLERR,
+               "Pair fiber/hertz: a segment of length {:.6g} is shorter than {:.3g} segmax "
+               "(two consecutive nodes of a fiber at one place); zero-length segments are "
+               "not supported",
+               lmin, SEGMIN_RELATIVE);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -87,6 +87,7 @@ class PairFiberHertz : public Pair {
   bool minimum(int, int, int, int, const Joints &, const FiberGeometry::SegmentPair &) const;
   bool polyline_minimum(const Joints &, int, int, int, double, const double *,
                         const double *) const;
+  bool corner_minimum(const Joints &, int, int, int, int, const FiberGeometry::SegmentPair &) const;
   int beyond(int, int) const;
   int beyond_atom(const Joints &, int, int) const;
   // a saddle (sign -1) or maximum (sign +1) of the distance between two
