@@ -3,13 +3,16 @@
    This software is distributed under the GNU General Public License.
 
    Same energies, forces and virial on any number of MPI ranks, and after
-   write_restart/read_restart and write_data/read_data. Run by CTest both
+   write_restart/read_restart and write_data/read_data (pair coefficients
+   of both fiber pair styles included). Run by CTest both
    serially and under mpirun -np 2; every rank builds a serial reference on
    MPI_COMM_SELF in the same process and compares with the instance on
    MPI_COMM_WORLD.
 ------------------------------------------------------------------------- */
 
 #include "lammps_fixture.h"
+
+#include "pair.h"
 
 using namespace FiberTest;
 
@@ -161,6 +164,106 @@ TEST(FiberParallel, RestartAndDataFiles)
             "read_data " + dir + "/fibers.data", "special_bonds lj/coul 0.0 1.0 1.0",
             "thermo_style custom step pe ebond eangle press", "thermo_modify norm no"});
     expect_same(r, evaluate(L), "after read_data");
+  }
+  remove_dir(dir);
+}
+
+/* ---------------------------------------------------------------------- */
+// Pair coefficients through write_data and read_data (issue 23: neither
+// pair style wrote them). The random fibers of build() on two atom types
+// (even fibers of type 2), the 1-2 coefficients mixed, k_t given for type
+// 1 only; the data file's Pair Coeffs (pair ii) or PairIJ Coeffs (pair ij).
+// After read_data: the same coefficients (1e-14 relative: 15 digits in the
+// file), energy and forces to 1e-12, also once a shift of fiber 1 has
+// loaded the friction springs (k_t and gamma_S enter).
+namespace {
+
+void build_two_types(Lammps &L, const std::string &pair_style,
+                     const std::vector<std::string> &coeffs)
+{
+  L.cmds({"units lj", "atom_style angle", "atom_modify map array", "boundary p p p",
+          "comm_modify cutoff 4.0", "region box block 0 8 0 7 0 6",
+          "create_box 2 box bond/types 1 angle/types 1 extra/bond/per/atom 2 "
+          "extra/angle/per/atom 3 extra/special/per/atom 6",
+          "mass * 1.0", "neighbor 0.3 bin", "neigh_modify every 1 delay 0 check yes"});
+  fiber_styles(L, 50.0, 1.0, 3.0);
+  L.cmds({"special_bonds lj 1 1 1", "pair_style " + pair_style});
+  L.cmds(coeffs);
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int m = 1; m <= 12; m++) {
+    const Vec3 start = {8 * u(rng), 7 * u(rng), 6 * u(rng)};
+    add_fiber(L, random_fiber(rng, start, 4 + m % 3, 1.0, 0.15, m % 4 == 0 ? 0.0 : 2.0), m);
+  }
+  L.cmds({"group even molecule 2 4 6 8 10 12", "set group even type 2",
+          "thermo_style custom step pe ebond eangle press", "thermo_modify norm no"});
+}
+
+std::vector<double> pair_coeffs(Lammps &L, const std::vector<std::string> &names)
+{
+  std::vector<double> c;
+  for (const auto &name : names) {
+    int dim;
+    auto **m = (double **) L.lmp->force->pair->extract(name.c_str(), dim);
+    for (int i = 1; i <= 2; i++)
+      for (int j = 1; j <= 2; j++) c.push_back(m[i][j]);
+  }
+  return c;
+}
+
+void expect_same_to_1e12(const Result &a, const Result &b, const std::string &what)
+{
+  EXPECT_NEAR(a.pe, b.pe, 1e-12 * std::fabs(a.pe)) << what;
+  ASSERT_EQ(a.f.size(), b.f.size()) << what;
+  EXPECT_LT(max_abs_diff(a.f, b.f), 1e-12) << what;
+}
+
+}    // namespace
+
+TEST(FiberParallel, PairCoeffsInDataFiles)
+{
+  const std::string dir = temp_dir();
+  ASSERT_FALSE(dir.empty());
+  const std::vector<std::string> hertz = {"pair_coeff 1 1 0.5 50", "pair_coeff 2 2 0.4 80"},
+                                 history = {"pair_coeff 1 1 0.5 50 0.5 20",
+                                            "pair_coeff 2 2 0.4 80 0.3"};
+  const std::vector<std::string> shift = {"group one molecule 1",
+                                          "displace_atoms one move 0.02 0.01 0 units box"};
+  for (const std::string style : {"fiber/hertz", "fiber/hertz/history"}) {
+    const bool friction = style == "fiber/hertz/history";
+    const std::vector<std::string> names = friction
+        ? std::vector<std::string>{"d", "kn", "gamma", "kt"}
+        : std::vector<std::string>{"d", "kn"};
+    for (const std::string mode : {"ii", "ij"}) {
+      const std::string what = style + ", pair " + mode, file = dir + "/pair.data";
+      Result r0, r1;
+      std::vector<double> c;
+      {
+        Lammps L(MPI_COMM_WORLD);
+        build_two_types(L, style, friction ? history : hertz);
+        r0 = evaluate(L);
+        c = pair_coeffs(L, names);
+        L.cmd("write_data " + file + " pair " + mode);
+        L.cmds(shift);
+        r1 = evaluate(L);
+      }
+      ASSERT_GT(r0.pe - r0.ebond - r0.eangle, 1.0) << what;    // contacts to compare
+      Lammps L(MPI_COMM_WORLD);
+      L.cmds({"units lj", "atom_style angle", "atom_modify map array", "comm_modify cutoff 4.0",
+              "bond_style fiber/stretch", "angle_style fiber/bend", "special_bonds lj 1 1 1",
+              "pair_style " + style, "read_data " + file, "neighbor 0.3 bin",
+              "neigh_modify every 1 delay 0 check yes",
+              "thermo_style custom step pe ebond eangle press", "thermo_modify norm no"});
+      const Result s0 = evaluate(L);
+      const std::vector<double> cr = pair_coeffs(L, names);
+      ASSERT_EQ(cr.size(), c.size());
+      for (size_t k = 0; k < c.size(); k++) EXPECT_NEAR(cr[k], c[k], 1e-14 * c[k]) << what << k;
+      expect_same_to_1e12(r0, s0, what);
+      L.cmds(shift);
+      expect_same_to_1e12(r1, evaluate(L), what + ", springs loaded");
+      // the energy in the springs (pvector[4]) is what k_t acts on
+      if (friction) EXPECT_GT(L.lmp->force->pair->pvector[4], 0.0) << what;
+    }
   }
   remove_dir(dir);
 }

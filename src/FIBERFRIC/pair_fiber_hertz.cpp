@@ -49,6 +49,7 @@ PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
 {
   single_enable = 1;
   restartinfo = 1;
+  writedata = 1;
   // contact forces act at points between the atoms: virial tallied per contact
   no_virial_fdotr_compute = 1;
   comm_forward = 2;

@@ -586,8 +586,11 @@ void PairFiberHertzHistory::write_data(FILE *fp)
 
 void PairFiberHertzHistory::write_data_all(FILE *fp)
 {
+  // k_t as pair_coeff takes it: only where it was given
   for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
-      fprintf(fp, "%d %d %.15g %.15g %.15g %.15g\n", i, j, diam[i][j], kn[i][j], mu[i][j],
-              kt[i][j]);
+    for (int j = i; j <= atom->ntypes; j++) {
+      fprintf(fp, "%d %d %.15g %.15g %.15g", i, j, diam[i][j], kn[i][j], mu[i][j]);
+      if (kt_set[i][j] > 0.0) fprintf(fp, " %.15g", kt_set[i][j]);
+      fprintf(fp, "\n");
+    }
 }
