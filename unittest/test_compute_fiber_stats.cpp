@@ -156,6 +156,8 @@ TEST(ComputeFiberStats, BadInput)
   Lammps L(MPI_COMM_SELF);
   fiber_box(L, {0, 0, 0}, {5, 5, 5}, "p p p");
   EXPECT_THAT(L.error_of("compute s all fiber/stats 0.5 1"), HasSubstr("unknown keyword 1"));
+  EXPECT_THAT(L.error_of("compute s all fiber/stats dmin 1"),
+              HasSubstr("unknown keyword dmin (allowed: fmin)"));
   EXPECT_THAT(L.error_of("compute s all fiber/stats 0.5 fmin"), HasSubstr("fmin needs a value"));
   EXPECT_THAT(L.error_of("compute s all fiber/stats fmin -1"), HasSubstr("must be >= 0"));
   EXPECT_THAT(L.error_of("compute s all fiber/stats -1"), HasSubstr("must be > 0"));

@@ -690,6 +690,27 @@ TEST(PairFiberFriction, BadInput)
   }
 }
 
+// two fiber/hertz/history sub-styles of pair_style hybrid would share the
+// one history fix (FIBER_SPRINGS): refused by name when the second is made
+// (issue 23); one sub-style, and defining the hybrid style again, are fine
+TEST(PairFiberFriction, OnlyOnceInHybrid)
+{
+  Lammps L(MPI_COMM_SELF);
+  fiber_box(L, {-5, -5, -5}, {5, 5, 5}, "f f f");
+  L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
+          "special_bonds lj 1 1 1"});
+  EXPECT_THAT(L.error_of("pair_style hybrid fiber/hertz/history fiber/hertz/history"),
+              HasSubstr("Pair style fiber/hertz/history can be used only once in pair_style "
+                        "hybrid"));
+  EXPECT_EQ(L.error_of("pair_style hybrid/overlay fiber/hertz/history zero 2.0"), "no error");
+  EXPECT_EQ(L.error_of("pair_style hybrid/overlay fiber/hertz/history zero 2.0"), "no error");
+  L.cmds({"pair_coeff 1 1 fiber/hertz/history 1.0 100.0 0.5", "pair_coeff 1 1 zero"});
+  add_fiber(L, {{-0.5, 0, 0}, {0.5, 0, 0}}, 1);
+  add_fiber(L, {{0, -0.5, 0.9}, {0, 0.5, 0.9}}, 2);
+  EXPECT_EQ(L.error_of("run 0 post no"), "no error");
+  EXPECT_EQ(L.error_of("pair_style fiber/hertz/history"), "no error");
+}
+
 /* ---------------------------------------------------------------------- */
 // Stick across a joint. Fixed fiber A along x, fiber B across it along y at
 // the Hertz height for F_n = 1, pulled by T = 0.9 gamma_S F_n along dir (in

@@ -31,7 +31,7 @@ ComputeFiberStats::ComputeFiberStats(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), diameter(0.0), fmin(0.0)
 {
   int iarg = 3;
-  if (iarg < narg && strcmp(arg[iarg], "fmin") != 0) {
+  if (iarg < narg && utils::is_double(arg[iarg])) {
     diameter = utils::numeric(FLERR, arg[iarg], false, lmp);
     if (diameter <= 0.0) error->all(FLERR, "Compute fiber/stats: D = {} must be > 0", diameter);
     iarg++;

@@ -52,6 +52,12 @@ PairFiberHertzHistory::PairFiberHertzHistory(LAMMPS *lmp) :
   pvector = new double[nextra];
   for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
 
+  // the springs are one fix of a fixed ID, so there can be one such style
+  // (the style it replaces is deleted before it is made)
+  if (FiberLammps::fix_by_id(modify, HISTORY_ID) ||
+      FiberLammps::fix_by_id(modify, std::string(HISTORY_ID) + "_DUMMY"))
+    error->all(FLERR, "Pair style fiber/hertz/history can be used only once in pair_style hybrid");
+
   // placeholder for the history fix so that fixes keep the input's order
   modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY");
 }
