@@ -42,7 +42,11 @@ namespace FiberTest {
 
 using Vec3 = std::array<double, 3>;
 
-/* One LAMMPS instance on a communicator, silent (no log, no screen). */
+/* One LAMMPS instance on a communicator, silent (no log, no screen). With
+   FIBERFRIC_TEST_PLUGIN=<path of a fiberfricplugin.so> in the environment
+   the instance first loads that plugin, whose styles replace the built-in
+   ones: the tests then run against another build of the package (an older
+   commit's, to see a new test fail there). */
 class Lammps {
  public:
   LAMMPS_NS::LAMMPS *lmp;
@@ -53,6 +57,8 @@ class Lammps {
                           "none",           "-screen", "none", "-nocite"};
     int argc = sizeof(args) / sizeof(args[0]);
     lmp = new LAMMPS_NS::LAMMPS(argc, (char **) args, comm);
+    if (const char *plugin = std::getenv("FIBERFRIC_TEST_PLUGIN"))
+      cmd(std::string("plugin load ") + plugin);
   }
   ~Lammps() { delete lmp; }
   Lammps(const Lammps &) = delete;
