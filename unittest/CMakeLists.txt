@@ -27,6 +27,7 @@ function(fiberfric_gtest name)
 endfunction()
 
 fiberfric_gtest(test_fiber_geometry)
+fiberfric_gtest(test_fiber_hessian)
 fiberfric_gtest(test_fiber_contact_laws)
 fiberfric_gtest(test_fiber_elastic)
 fiberfric_gtest(test_fiber_mechanics)

@@ -1,0 +1,188 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
+   This software is distributed under the GNU General Public License.
+
+   Second derivatives of the fiber model's energy terms, beside the terms
+   they derive from (fiber_geometry.h, fiber_contact_laws.h): stretching of
+   a segment, bending at a node, and the Hertz term of a pair of closest
+   points (a contact, a joint's saddle or a facing-joint maximum). Each is a
+   dense block over the few nodes of the term, row-major in (node, x y z),
+   to be added into the system's sparse Hessian. Pure functions, no LAMMPS
+   types.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_FIBER_HESSIAN_H
+#define LMP_FIBER_HESSIAN_H
+
+#include "fiber_geometry.h"
+
+#include <cmath>
+
+namespace FiberHessian {
+
+/* E = 1/2 K_S ((l - l0)/l0)^2 of the segment d = x2 - x1: H over (x1, x2),
+   from the block K = k (d^ d^T + (l - l0)/l (I - d^ d^T)), k = K_S/l0^2 */
+inline void stretch(const double d[3], double ks, double l0, double H[6][6])
+{
+  const double l = std::sqrt(FiberGeometry::dot(d, d));
+  const double k = ks / (l0 * l0);
+  const double tension = l > 0.0 ? (l - l0) / l : 0.0;
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      const double dd = l > 0.0 ? d[i] * d[j] / (l * l) : 0.0;
+      const double K = k * (dd + tension * ((i == j ? 1.0 : 0.0) - dd));
+      H[i][j] = H[i + 3][j + 3] = K;
+      H[i][j + 3] = H[i + 3][j] = -K;
+    }
+}
+
+/* E = 1/2 K_B theta^2 at the node between a = x2 - x1 and b = x3 - x2: H
+   over (x1, x2, x3). E = F(c) of c = cos(theta) = a^.b^, so its Hessian in
+   (a, b) is K_B (F'(c) grad^2 c + F''(c) grad c grad c^T) with F'(c) =
+   -theta/sin(theta) and F''(c) = (sin(theta) - theta cos(theta)) /
+   sin^3(theta), both taken by their series near theta = 0 (where grad c
+   vanishes and the energy is smooth). At theta = pi (a fiber folded back)
+   the bending direction is undefined and H is zero, as the force. */
+inline void bend(const double a[3], const double b[3], double kb, double H[9][9])
+{
+  for (int i = 0; i < 9; i++)
+    for (int j = 0; j < 9; j++) H[i][j] = 0.0;
+  const double ra = std::sqrt(FiberGeometry::dot(a, a)), rb = std::sqrt(FiberGeometry::dot(b, b));
+  if (ra == 0.0 || rb == 0.0) return;
+  double ah[3], bh[3], axb[3];
+  for (int d = 0; d < 3; d++) {
+    ah[d] = a[d] / ra;
+    bh[d] = b[d] / rb;
+  }
+  FiberGeometry::cross(ah, bh, axb);
+  const double sn = std::sqrt(FiberGeometry::dot(axb, axb));
+  const double c = FiberGeometry::dot(ah, bh);
+  const double theta = std::atan2(sn, c);
+  const double t2 = theta * theta;
+  double f1, f2;
+  if (theta < 1.0e-3) {
+    f1 = -(1.0 + t2 / 6.0 + 7.0 * t2 * t2 / 360.0);
+    f2 = 1.0 / 3.0 + 2.0 * t2 / 15.0;
+  } else if (sn > 0.0) {
+    f1 = -theta / sn;
+    f2 = (sn - theta * c) / (sn * sn * sn);
+  } else
+    return;
+
+  // grad c and grad^2 c in (a, b)
+  double g[6], C[6][6];
+  for (int i = 0; i < 3; i++) {
+    g[i] = (bh[i] - c * ah[i]) / ra;
+    g[i + 3] = (ah[i] - c * bh[i]) / rb;
+  }
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      const double id = (i == j) ? 1.0 : 0.0;
+      C[i][j] = -(ah[i] * (bh[j] - c * ah[j]) + (bh[i] - c * ah[i]) * ah[j] +
+                  c * (id - ah[i] * ah[j])) /
+          (ra * ra);
+      C[i + 3][j + 3] = -(bh[i] * (ah[j] - c * bh[j]) + (ah[i] - c * bh[i]) * bh[j] +
+                          c * (id - bh[i] * bh[j])) /
+          (rb * rb);
+      C[i][j + 3] = ((id - bh[i] * bh[j]) - ah[i] * (ah[j] - c * bh[j])) / (ra * rb);
+      C[j + 3][i] = C[i][j + 3];
+    }
+
+  // (a, b) = M (x1, x2, x3): a = x2 - x1, b = x3 - x2
+  static constexpr double M[2][3] = {{-1.0, 1.0, 0.0}, {0.0, -1.0, 1.0}};
+  for (int p = 0; p < 2; p++)
+    for (int q = 0; q < 2; q++)
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+          const double hab = kb * (f1 * C[3 * p + i][3 * q + j] + f2 * g[3 * p + i] * g[3 * q + j]);
+          for (int m = 0; m < 3; m++)
+            for (int n = 0; n < 3; n++)
+              if (M[p][m] != 0.0 && M[q][n] != 0.0)
+                H[3 * m + i][3 * n + j] += M[p][m] * M[q][n] * hab;
+        }
+}
+
+/* sign E(delta) of the closest points c of segments (p0,p1) and (q0,q1),
+   E = 2/5 k_n delta^(5/2), delta = D - d: H over (p0, p1, q0, q1). The
+   closest points move with the nodes: with g = p(s) - q(t), n = g/d and
+   P = I - n n^T, the distance's Hessian is d_uu - d_uw d_ww^-1 d_wu over the
+   parameters w that are free (inside their segment, free_s, free_t); a
+   parameter at a segment end stays there (a joint, a fiber end, or a point
+   given as p0 = p1 with free_s false). Then H = sign (E''(d) grad d grad d^T
+   + E'(d) grad^2 d), E'(d) = -k_n delta^(3/2), E''(d) = 3/2 k_n delta^(1/2).
+   Where the axes meet (d = 0) the normal has no derivative: only the
+   E'' term is kept. */
+inline void hertz(const double p0[3], const double p1[3], const double q0[3], const double q1[3],
+                  const FiberGeometry::SegmentPair &c, bool free_s, bool free_t, double kn,
+                  double diam, double sign, double H[12][12])
+{
+  const double d = c.dist, delta = diam - d;
+  for (int i = 0; i < 12; i++)
+    for (int j = 0; j < 12; j++) H[i][j] = 0.0;
+  if (delta <= 0.0) return;
+  const double w[4] = {1.0 - c.s, c.s, -(1.0 - c.t), -c.t};
+  const double e1 = -kn * delta * std::sqrt(delta), e2 = 1.5 * kn * std::sqrt(delta);
+  const double *n = c.n;
+
+  // the E'' term: grad d = w_k n at node k
+  for (int k = 0; k < 4; k++)
+    for (int l = 0; l < 4; l++)
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) H[3 * k + i][3 * l + j] = sign * e2 * w[k] * w[l] * n[i] * n[j];
+  if (d <= 0.0) return;
+
+  double P[3][3];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) P[i][j] = (i == j ? 1.0 : 0.0) - n[i] * n[j];
+
+  // free parameters: dg/dw and d(w_k)/dw
+  double jw[2][3], dwk[2][4];
+  int m = 0;
+  if (free_s) {
+    for (int i = 0; i < 3; i++) jw[m][i] = p1[i] - p0[i];
+    const double e[4] = {-1.0, 1.0, 0.0, 0.0};
+    for (int k = 0; k < 4; k++) dwk[m][k] = e[k];
+    m++;
+  }
+  if (free_t) {
+    for (int i = 0; i < 3; i++) jw[m][i] = -(q1[i] - q0[i]);
+    const double e[4] = {0.0, 0.0, 1.0, -1.0};
+    for (int k = 0; k < 4; k++) dwk[m][k] = e[k];
+    m++;
+  }
+
+  // d_uw (12 x m), d_ww (m x m) and its inverse
+  double duw[12][2], dww[2][2], Pjw[2][3];
+  for (int a = 0; a < m; a++)
+    for (int i = 0; i < 3; i++) Pjw[a][i] = FiberGeometry::dot(P[i], jw[a]);
+  for (int k = 0; k < 4; k++)
+    for (int i = 0; i < 3; i++)
+      for (int a = 0; a < m; a++) duw[3 * k + i][a] = w[k] * Pjw[a][i] / d + dwk[a][k] * n[i];
+  for (int a = 0; a < m; a++)
+    for (int b = 0; b < m; b++) dww[a][b] = FiberGeometry::dot(jw[a], Pjw[b]) / d;
+  double inv[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
+  if (m == 1 && dww[0][0] > 0.0) inv[0][0] = 1.0 / dww[0][0];
+  if (m == 2) {
+    const double det = dww[0][0] * dww[1][1] - dww[0][1] * dww[1][0];
+    if (det > 0.0) {
+      inv[0][0] = dww[1][1] / det;
+      inv[1][1] = dww[0][0] / det;
+      inv[0][1] = inv[1][0] = -dww[0][1] / det;
+    }
+  }
+
+  // the E' term: d_uu - d_uw d_ww^-1 d_wu, d_uu = w_k w_l P / d
+  for (int k = 0; k < 4; k++)
+    for (int l = 0; l < 4; l++)
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+          double h = w[k] * w[l] * P[i][j] / d;
+          for (int a = 0; a < m; a++)
+            for (int b = 0; b < m; b++) h -= duw[3 * k + i][a] * inv[a][b] * duw[3 * l + j][b];
+          H[3 * k + i][3 * l + j] += sign * e1 * h;
+        }
+}
+
+}    // namespace FiberHessian
+
+#endif
