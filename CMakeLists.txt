@@ -86,7 +86,9 @@ target_include_directories(fiberfric_objects PRIVATE ${FIBERFRIC_DIR} ${FIBERFRI
                            $<TARGET_PROPERTY:lammps,INCLUDE_DIRECTORIES>)
 target_compile_definitions(fiberfric_objects PRIVATE $<TARGET_PROPERTY:lammps,COMPILE_DEFINITIONS>)
 target_compile_options(fiberfric_objects PRIVATE $<TARGET_PROPERTY:lammps,COMPILE_OPTIONS>)
-target_link_libraries(fiberfric_objects PRIVATE MPI::MPI_CXX)
+# min_style fiber/newton factorises the sparse Hessian with Eigen (header only)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(fiberfric_objects PRIVATE MPI::MPI_CXX Eigen3::Eigen)
 
 # Register FIBERFRIC like a LAMMPS package, without patching LAMMPS.
 if(FIBERFRIC_BUILTIN)

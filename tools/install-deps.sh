@@ -2,7 +2,7 @@
 # Install the Debian packages FIBERFRIC needs, only those that are missing.
 # As root they are installed directly; otherwise the exact apt-get line is printed.
 set -eu
-pkgs="g++ cmake make openmpi-bin libopenmpi-dev libgtest-dev libpng-dev ccache xz-utils python3-numpy python3-matplotlib"
+pkgs="g++ cmake make openmpi-bin libopenmpi-dev libgtest-dev libeigen3-dev libpng-dev ccache xz-utils python3-numpy python3-matplotlib"
 missing=""
 for p in $pkgs; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

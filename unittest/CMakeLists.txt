@@ -28,6 +28,7 @@ endfunction()
 
 fiberfric_gtest(test_fiber_geometry)
 fiberfric_gtest(test_fiber_hessian)
+fiberfric_gtest(test_fiber_hessian_system)
 fiberfric_gtest(test_fiber_contact_laws)
 fiberfric_gtest(test_fiber_elastic)
 fiberfric_gtest(test_fiber_mechanics)
@@ -67,6 +68,15 @@ add_test(NAME mpi2.test_pair_fiber_friction_parallel
          COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_pair_fiber_friction_parallel>)
 set_tests_properties(mpi2.test_pair_fiber_friction_parallel PROPERTIES TIMEOUT 120 PROCESSORS 2
                      LABELS mpi)
+
+# the assembled Hessian on 2 and 4 ranks, against a serial instance
+add_test(NAME mpi2.test_fiber_hessian_system
+         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_fiber_hessian_system>)
+add_test(NAME mpi4.test_fiber_hessian_system
+         COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 4
+                 $<TARGET_FILE:test_fiber_hessian_system>)
+set_tests_properties(mpi2.test_fiber_hessian_system mpi4.test_fiber_hessian_system PROPERTIES
+                     TIMEOUT 300 PROCESSORS 2 LABELS mpi)
 
 # the recorded reference physics on 2 and 4 ranks
 add_test(NAME mpi2.test_pair_fiber_reference

@@ -55,6 +55,15 @@ else
   fi
 fi
 
+# min_style fiber/newton needs the Eigen headers (Debian's libeigen3-dev)
+
+if (test -e ../Makefile.package) then
+  sed -i -e 's| -I/usr/include/eigen3||' ../Makefile.package
+  if (test $mode = 1 || test $mode = 2) then
+    sed -i -e 's|^PKG_INC =[ \t]*|& -I/usr/include/eigen3|' ../Makefile.package
+  fi
+fi
+
 # fibers need atom styles with bonds and angles (MOLECULE package)
 
 if (test $mode = 1) then

@@ -13,6 +13,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fiber_geometry.h"
+#include "fiber_hessian.h"
 #include "fiber_rows.h"
 #include "force.h"
 #include "math_const.h"
@@ -174,4 +175,26 @@ void AngleFiberBend::zero_length(int i1, int i2, int i3)
              "Angle fiber/bend: zero-length segment in angle {} {} {} (two consecutive nodes "
              "of a fiber at one place)",
              atom->tag[i1], atom->tag[i2], atom->tag[i3]);
+}
+
+/* ----------------------------------------------------------------------
+   each angle once: on the rank of its middle atom when newton_bond is off
+------------------------------------------------------------------------- */
+
+void AngleFiberBend::add_hessian(FiberHessianSink &sink)
+{
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
+  int **anglelist = neighbor->anglelist;
+  const int nlocal = atom->nlocal;
+  for (int n = 0; n < neighbor->nanglelist; n++) {
+    const int node[3] = {anglelist[n][0], anglelist[n][1], anglelist[n][2]};
+    if (!force->newton_bond && node[1] >= nlocal) continue;
+    const double a[3] = {x[node[1]][0] - x[node[0]][0], x[node[1]][1] - x[node[0]][1],
+                         x[node[1]][2] - x[node[0]][2]};
+    const double b[3] = {x[node[2]][0] - x[node[1]][0], x[node[2]][1] - x[node[1]][1],
+                         x[node[2]][2] - x[node[1]][2]};
+    double H[9][9];
+    FiberHessian::bend(a, b, kb[anglelist[n][3]], H);
+    sink.add(node, H);
+  }
 }

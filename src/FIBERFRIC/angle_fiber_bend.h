@@ -13,10 +13,11 @@ AngleStyle(fiber/bend,AngleFiberBend);
 #define LMP_ANGLE_FIBER_BEND_H
 
 #include "angle.h"
+#include "fiber_hessian_terms.h"
 
 namespace LAMMPS_NS {
 
-class AngleFiberBend : public Angle {
+class AngleFiberBend : public Angle, public FiberHessianTerms {
  public:
   AngleFiberBend(class LAMMPS *);
   ~AngleFiberBend() override;
@@ -27,6 +28,7 @@ class AngleFiberBend : public Angle {
   void read_restart(FILE *) override;
   void write_data(FILE *) override;
   double single(int, int, int, int) override;
+  void add_hessian(FiberHessianSink &) override;
 
  protected:
   double *kb;

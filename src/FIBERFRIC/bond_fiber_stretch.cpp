@@ -10,6 +10,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fiber_hessian.h"
 #include "fiber_rows.h"
 #include "force.h"
 #include "memory.h"
@@ -175,4 +176,25 @@ void *BondFiberStretch::extract(const char *str, int &dim)
   if (strcmp(str, "K_S") == 0) return (void *) ks;
   if (strcmp(str, "l0") == 0) return (void *) l0;
   return nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   each bond once: on the rank of its first atom when newton_bond is off
+------------------------------------------------------------------------- */
+
+void BondFiberStretch::add_hessian(FiberHessianSink &sink)
+{
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
+  int **bondlist = neighbor->bondlist;
+  const int nlocal = atom->nlocal;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    const int node[2] = {bondlist[n][0], bondlist[n][1]};
+    if (!force->newton_bond && node[0] >= nlocal) continue;
+    const int type = bondlist[n][2];
+    const double d[3] = {x[node[1]][0] - x[node[0]][0], x[node[1]][1] - x[node[0]][1],
+                         x[node[1]][2] - x[node[0]][2]};
+    double H[6][6];
+    FiberHessian::stretch(d, ks[type], l0[type], H);
+    sink.add(node, H);
+  }
 }

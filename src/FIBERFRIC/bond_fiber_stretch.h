@@ -13,10 +13,11 @@ BondStyle(fiber/stretch,BondFiberStretch);
 #define LMP_BOND_FIBER_STRETCH_H
 
 #include "bond.h"
+#include "fiber_hessian_terms.h"
 
 namespace LAMMPS_NS {
 
-class BondFiberStretch : public Bond {
+class BondFiberStretch : public Bond, public FiberHessianTerms {
  public:
   BondFiberStretch(class LAMMPS *);
   ~BondFiberStretch() override;
@@ -28,6 +29,7 @@ class BondFiberStretch : public Bond {
   void write_data(FILE *) override;
   double single(int, double, int, int, double &) override;
   void *extract(const char *, int &) override;
+  void add_hessian(FiberHessianSink &) override;
 
  protected:
   double *ks, *l0;

@@ -21,6 +21,7 @@
 #include "fiber_compat.h"
 #include "fiber_contact_laws.h"
 #include "fiber_geometry.h"
+#include "fiber_hessian.h"
 #include "fiber_rows.h"
 #include "force.h"
 #include "memory.h"
@@ -80,6 +81,34 @@ PairFiberHertz::~PairFiberHertz()
   }
 }
 
+/* ----------------------------------------------------------------------
+   the energy terms of the candidate pairs, the one loop behind the forces
+   and the Hessian: term(candidate, model, contact, sign, is_contact) for
+   every joint saddle (sign -1) or maximum (+1) and every contact (+1, true)
+------------------------------------------------------------------------- */
+
+template <class Term> void PairFiberHertz::visit_terms(Term &&term)
+{
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
+  const int *type = atom->type;
+  for (Candidate &cand : candidates) {
+    const int i = cand.i, ia = cand.ia, j = cand.j, jb = cand.jb;
+    const FiberContact::Model &m = model[type[i]][type[j]];
+    const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
+    const double delta = m.diam - c.dist;
+    if (delta <= 0.0) continue;
+    const Joints &jt = joints[&cand - candidates.data()];
+    JointOverlap jo[8];
+    const int njo = joint_overlaps(i, ia, j, jb, jt, c, m.diam, jo);
+    for (int k = 0; k < njo; k++)
+      term(cand, m,
+           FiberContact::joint_contact(jo[k].joint, jo[k].q0, jo[k].q1, jo[k].c, jo[k].delta),
+           jo[k].sign, false);
+    if (minimum(i, ia, j, jb, jt, c))
+      term(cand, m, FiberContact::segment_contact(i, ia, j, jb, c, delta), 1.0, true);
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 void PairFiberHertz::compute(int eflag, int vflag)
@@ -104,35 +133,19 @@ void PairFiberHertz::compute(int eflag, int vflag)
     candidates_built();
   }
 
-  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
-  const int *type = atom->type;
   ncontact = 0;
   nrecord = 0;
   contact_step = update->ntimestep;
   record_step = keep_contacts ? contact_step : -1;
-  for (Candidate &cand : candidates) {
-    const int i = cand.i, ia = cand.ia, j = cand.j, jb = cand.jb;
-    const FiberContact::Model &m = model[type[i]][type[j]];
-    const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
-    const double delta = m.diam - c.dist;
-    const bool touch = delta > 0.0;
-    const Joints &jt = joints[&cand - candidates.data()];
-    if (touch) {
-      JointOverlap jo[8];
-      const int njo = joint_overlaps(i, ia, j, jb, jt, c, m.diam, jo);
-      for (int k = 0; k < njo; k++)
-        normal_force(
-            FiberContact::joint_contact(jo[k].joint, jo[k].q0, jo[k].q1, jo[k].c, jo[k].delta), m,
-            jo[k].sign, eflag);
-    }
-    if (!touch || !minimum(i, ia, j, jb, jt, c)) continue;
-    const Contact contact = FiberContact::segment_contact(i, ia, j, jb, c, delta);
+  visit_terms([&](Candidate &cand, const FiberContact::Model &m, const Contact &k, double sign,
+                  bool contact) {
+    const double fn = normal_force(k, m, sign, eflag);
+    if (!contact) return;
     ncontact++;
-    const double fn = normal_force(contact, m, 1.0, eflag);
     double ft = 0.0;
-    const int stick = tangential(cand, contact, m, fn, ft);
-    if (keep_contacts) record(contact, fn, ft, stick);
-  }
+    const int stick = tangential(cand, k, m, fn, ft);
+    if (keep_contacts) record(k, fn, ft, stick);
+  });
   contacts_done();
   pvector[0] = ncontact;
 
@@ -931,4 +944,23 @@ double PairFiberHertz::memory_usage()
       (double) nmax_partner * (sizeof(tagint[2]) + sizeof(int[2]) + sizeof(double[4])) +
       (double) candidates.capacity() * sizeof(Candidate) +
       (double) joints.capacity() * sizeof(Joints);
+}
+
+/* ----------------------------------------------------------------------
+   the Hessian of the Hertz terms at the configuration of the last force
+   evaluation: each term's closest points move with its nodes, a point on a
+   segment end (joint, fiber end) stays there
+------------------------------------------------------------------------- */
+
+void PairFiberHertz::add_hessian(FiberHessianSink &sink)
+{
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
+  visit_terms([&](Candidate &, const FiberContact::Model &m, const Contact &k, double sign, bool) {
+    const bool point = k.node[0] == k.node[1];
+    const bool free_s = !point && k.c.s > 0.0 && k.c.s < 1.0, free_t = k.c.t > 0.0 && k.c.t < 1.0;
+    double H[12][12];
+    FiberHessian::hertz(x[k.node[0]], x[k.node[1]], x[k.node[2]], x[k.node[3]], k.c, free_s, free_t,
+                        m.normal.kn, m.diam, sign, H);
+    sink.add(k.node, H);
+  });
 }

@@ -14,13 +14,14 @@ PairStyle(fiber/hertz,PairFiberHertz);
 
 #include "fiber_contact_laws.h"
 #include "fiber_geometry.h"
+#include "fiber_hessian_terms.h"
 #include "pair.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class PairFiberHertz : public Pair {
+class PairFiberHertz : public Pair, public FiberHessianTerms {
  public:
   PairFiberHertz(class LAMMPS *);
   ~PairFiberHertz() override;
@@ -42,6 +43,7 @@ class PairFiberHertz : public Pair {
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
+  void add_hessian(FiberHessianSink &) override;
 
  protected:
   double **diam, **kn;            // per type pair: fiber diameter D, Hertz stiffness k_n
@@ -81,6 +83,7 @@ class PairFiberHertz : public Pair {
   };
   std::vector<Joints> joints;
   void build_candidates();
+  template <class Term> void visit_terms(Term &&);
   virtual void candidates_built() {}
   virtual void contacts_done() {}
   void joints_at(int, int, int, int, Joints &) const;

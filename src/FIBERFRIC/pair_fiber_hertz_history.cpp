@@ -600,3 +600,16 @@ void PairFiberHertzHistory::write_data_all(FILE *fp)
       fprintf(fp, "\n");
     }
 }
+
+/* ----------------------------------------------------------------------
+   the Hessian of the normal terms; the springs have none yet
+------------------------------------------------------------------------- */
+
+void PairFiberHertzHistory::add_hessian(FiberHessianSink &sink)
+{
+  if (springs)
+    error->all(FLERR,
+               "Min style fiber/newton: pair fiber/hertz/history with gamma_S > 0 has no Hessian "
+               "of its tangential springs yet; minimize it with cg or fire (tools/relax.lmp)");
+  PairFiberHertz::add_hessian(sink);
+}

@@ -31,6 +31,7 @@ class PairFiberHertzHistory : public PairFiberHertz {
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
   void *extract(const char *, int &) override;
+  void add_hessian(FiberHessianSink &) override;
 
  protected:
   double **mu;                       // static friction coefficient gamma_S

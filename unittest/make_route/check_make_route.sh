@@ -23,11 +23,15 @@ got=$(sed -n 's/^#define FIBERFRIC_LAMMPS_VERSION //p' "$src/fiber_lammps_versio
 [ -n "$expect" ] && [ "$got" = "$expect" ] || fail "fiber_lammps_version.h says '$got', version.h '$expect'"
 echo "installed: FIBERFRIC_LAMMPS_VERSION $got"
 
+# the include paths Install.sh gave the package (Eigen) in Makefile.package
+pkg_inc=$(sed -n 's/^PKG_INC =//p' "$src/Makefile.package")
+case "$pkg_inc" in *-I/usr/include/eigen3*) ;; *) fail "Makefile.package has no Eigen include: $pkg_inc" ;; esac
 n=0
 for f in "$repo"/src/FIBERFRIC/*.cpp; do
   b=$(basename "$f")
   cmp -s "$f" "$src/$b" || fail "$b not installed in src/"
-  (cd "$src" && "$cxx" -std=c++17 -DLAMMPS_SMALLBIG -I. -c "$b" -o "$work/${b%.cpp}.o") ||
+  # shellcheck disable=SC2086
+  (cd "$src" && "$cxx" -std=c++17 -DLAMMPS_SMALLBIG -I. $pkg_inc -c "$b" -o "$work/${b%.cpp}.o") ||
     fail "$b does not compile in the make-route tree"
   n=$((n + 1))
 done
@@ -39,4 +43,5 @@ for f in "$repo"/src/FIBERFRIC/*.cpp "$repo"/src/FIBERFRIC/*.h fiber_lammps_vers
   [ ! -e "$src/$(basename "$f")" ] || fail "$(basename "$f") left in src/ after uninstall"
 done
 [ ! -d "$src/FIBERFRIC" ] || fail "src/FIBERFRIC left after uninstall"
+! grep -q eigen3 "$src/Makefile.package" || fail "the Eigen include left in Makefile.package after uninstall"
 echo "make route: install, version header, $n compiles, uninstall all passed"

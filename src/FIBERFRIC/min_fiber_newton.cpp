@@ -1,0 +1,307 @@
+/* ----------------------------------------------------------------------
+   FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
+   This software is distributed under the GNU General Public License.
+------------------------------------------------------------------------- */
+
+// Newton minimisation with the exact sparse Hessian of the fiber model,
+// damped by a Levenberg-Marquardt shift. Each iteration assembles the
+// Hessian blocks of the bond, angle and pair styles (FiberHessianTerms),
+// gathers them by atom ID on rank 0, factorises H + lambda <diag H> I there
+// (Eigen's SimplicialLDLT) and solves for the step; lambda grows until the
+// factor is positive definite (a descent direction: rattlers and free
+// fibers have zero modes, compressed contacts negative curvature) and
+// shrinks after every accepted step, so that Newton's quadratic
+// convergence takes over near a minimum. A step is accepted when the
+// energy decreases, or, once the energy no longer resolves the change, when
+// the force norm does. The force evaluations stay LAMMPS's own (and
+// parallel); only the factorisation is gathered.
+
+#include "min_fiber_newton.h"
+
+#include "angle.h"
+#include "atom.h"
+#include "bond.h"
+#include "comm.h"
+#include "error.h"
+#include "fiber_hessian_terms.h"
+#include "fix_minimize.h"
+#include "force.h"
+#include "output.h"
+#include "pair.h"
+#include "timer.h"
+#include "update.h"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+static constexpr double LAMBDA_START = 1.0e-4;
+static constexpr double LAMBDA_MIN = 1.0e-12;
+static constexpr double LAMBDA_MAX = 1.0e12;
+static constexpr double LAMBDA_UP = 8.0;    // while the factor is not positive definite
+// smallest shift scale of a coordinate, relative to the mean diagonal
+static constexpr double DIAG_FLOOR = 1.0e-6;
+// relative energy change below which the force norm decides a step
+static constexpr double ENERGY_RESOLUTION = 1.0e-12;
+
+/* ---------------------------------------------------------------------- */
+
+MinFiberNewton::MinFiberNewton(LAMMPS *lmp) :
+    Min(lmp), lambda(LAMBDA_START), nu(2.0), fdx(0.0), shift_dx2(0.0), x0(nullptr), dx(nullptr),
+    nfactor(0)
+{
+}
+
+/* ---------------------------------------------------------------------- */
+
+void MinFiberNewton::init()
+{
+  Min::init();
+  terms.clear();
+  // every style that contributes to the energy must provide its Hessian
+  auto need = [&](FiberHessianTerms *t, const void *style, const char *kind, const char *name) {
+    if (!style) return;
+    if (!t)
+      error->all(FLERR,
+                 "Min style fiber/newton needs the Hessian of every force style: {} style {} has "
+                 "none (allowed: bond fiber/stretch, angle fiber/bend, pair fiber/hertz)",
+                 kind, name);
+    terms.push_back(t);
+  };
+  need(dynamic_cast<FiberHessianTerms *>(force->bond), force->bond, "bond", force->bond_style);
+  need(dynamic_cast<FiberHessianTerms *>(force->angle), force->angle, "angle", force->angle_style);
+  need(dynamic_cast<FiberHessianTerms *>(force->pair), force->pair, "pair", force->pair_style);
+  if (force->dihedral || force->improper || force->kspace)
+    error->all(FLERR, "Min style fiber/newton supports no dihedral, improper or kspace style");
+  if (nextra_global || nextra_atom)
+    error->all(FLERR, "Min style fiber/newton supports no extra degrees of freedom (fix box/relax)");
+  if (atom->natoms != atom->map_tag_max)
+    error->all(FLERR, "Min style fiber/newton needs atom IDs 1 to N (reset_atoms id)");
+  lambda = LAMBDA_START;
+  nu = 2.0;
+  nfactor = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void MinFiberNewton::setup_style()
+{
+  fix_minimize->add_vector(3);    // x0
+  fix_minimize->add_vector(3);    // dx
+}
+
+/* ----------------------------------------------------------------------
+   set current vector lengths and pointers, after atoms have migrated
+------------------------------------------------------------------------- */
+
+void MinFiberNewton::reset_vectors()
+{
+  nvec = 3 * atom->nlocal;
+  if (nvec) xvec = atom->x[0];
+  if (nvec) fvec = atom->f[0];
+  x0 = fix_minimize->request_vector(0);
+  dx = fix_minimize->request_vector(1);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int MinFiberNewton::iterate(int maxiter)
+{
+  double fcurrent = force_norm();
+  for (int iter = 0; iter < maxiter; iter++) {
+    if (timer->check_timeout(niter)) return TIMEOUT;
+    if (update->ftol > 0.0 && fcurrent < update->ftol * update->ftol) return FTOL;
+    const bigint ntimestep = ++update->ntimestep;
+    niter++;
+
+    if (!newton_step())
+      error->all(FLERR, "Min style fiber/newton: H + lambda I is not positive definite at lambda {}",
+                 lambda);
+    const double eprevious = ecurrent;
+    fix_minimize->store_box();
+    for (int i = 0; i < nvec; i++) x0[i] = xvec[i];
+    double dmax_atom = 0.0, dmax_all;
+    for (int i = 0; i < nvec; i += 3)
+      dmax_atom = std::fmax(dmax_atom, dx[i] * dx[i] + dx[i + 1] * dx[i + 1] + dx[i + 2] * dx[i + 2]);
+    MPI_Allreduce(&dmax_atom, &dmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
+    const double alpha = std::fmin(1.0, dmax / std::sqrt(std::fmax(dmax_all, 1.0e-300)));
+    trial(alpha);
+    const double ftrial = force_norm();
+    // the quadratic model's decrease along alpha dx: dx^T H dx = f.dx - shift |dx|^2
+    const double predicted = alpha * fdx - 0.5 * alpha * alpha * (fdx - shift_dx2);
+    const double actual = eprevious - ecurrent;
+    const double eres = ENERGY_RESOLUTION * (std::fabs(eprevious) + 1.0);
+    bool accept;
+    if (std::fabs(actual) <= eres && predicted <= eres) {
+      // the energy no longer resolves the step: the force norm decides
+      accept = ftrial < fcurrent;
+      if (accept) lambda = std::fmax(lambda / 3.0, LAMBDA_MIN);
+    } else {
+      // Levenberg-Marquardt after Nielsen: shrink by how well the model predicted
+      const double rho = predicted > 0.0 ? actual / predicted : -1.0;
+      accept = rho > 0.0;
+      if (accept) {
+        const double q = 2.0 * rho - 1.0;
+        lambda = std::fmax(lambda * std::fmax(1.0 / 3.0, 1.0 - q * q * q), LAMBDA_MIN);
+        nu = 2.0;
+      }
+    }
+    if (accept)
+      fcurrent = ftrial;
+    else {
+      restore();
+      lambda = std::fmin(lambda * nu, LAMBDA_MAX);
+      nu *= 2.0;
+    }
+    if (neval >= update->max_eval) return MAXEVAL;
+    if (update->etol > 0.0 && ecurrent != eprevious &&
+        std::fabs(ecurrent - eprevious) <
+            update->etol * 0.5 * (std::fabs(ecurrent) + std::fabs(eprevious) + 1.0e-8))
+      return ETOL;
+
+    if (output->next == ntimestep) {
+      timer->stamp();
+      output->write(ntimestep);
+      timer->stamp(Timer::OUTPUT);
+    }
+  }
+  return MAXITER;
+}
+
+/* ----------------------------------------------------------------------
+   the force norm of the minimizer's norm style, squared
+------------------------------------------------------------------------- */
+
+double MinFiberNewton::force_norm()
+{
+  if (normstyle == MAX) return fnorm_max();
+  if (normstyle == INF) return fnorm_inf();
+  return fnorm_sqr();
+}
+
+/* ----------------------------------------------------------------------
+   x = x0 + alpha dx and its energy and forces
+------------------------------------------------------------------------- */
+
+void MinFiberNewton::trial(double alpha)
+{
+  for (int i = 0; i < nvec; i++) xvec[i] = x0[i] + alpha * dx[i];
+  ecurrent = energy_force(1);
+  neval++;
+}
+
+/* ----------------------------------------------------------------------
+   back to x0 (the step was rejected)
+------------------------------------------------------------------------- */
+
+void MinFiberNewton::restore()
+{
+  for (int i = 0; i < nvec; i++) xvec[i] = x0[i];
+  ecurrent = energy_force(1);
+  neval++;
+}
+
+/* ----------------------------------------------------------------------
+   every rank's values, concatenated on rank 0
+------------------------------------------------------------------------- */
+
+static std::vector<double> gather_on_root(const std::vector<double> &mine, MPI_Comm world)
+{
+  int nprocs, me;
+  MPI_Comm_size(world, &nprocs);
+  MPI_Comm_rank(world, &me);
+  int n = (int) mine.size();
+  std::vector<int> counts(nprocs), displs(nprocs, 0);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<double> all(me == 0 ? displs[nprocs - 1] + counts[nprocs - 1] : 0);
+  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
+              world);
+  return all;
+}
+
+/* ----------------------------------------------------------------------
+   dx = (H + lambda <diag H> I)^-1 f, solved on rank 0 from the blocks of
+   every rank. Returns false if H + lambda I is not positive definite even
+   at LAMBDA_MAX.
+------------------------------------------------------------------------- */
+
+bool MinFiberNewton::newton_step()
+{
+  FiberHessianSink sink(atom->tag);
+  for (FiberHessianTerms *t : terms) t->add_hessian(sink);
+  const int nlocal = atom->nlocal;
+  std::vector<double> mine(4 * nlocal);    // atom ID, f
+  for (int i = 0; i < nlocal; i++) {
+    mine[4 * i] = (double) atom->tag[i];
+    for (int d = 0; d < 3; d++) mine[4 * i + 1 + d] = atom->f[i][d];
+  }
+  const std::vector<double> blocks = gather_on_root(sink.blocks, world);
+  const std::vector<double> forces = gather_on_root(mine, world);
+
+  std::vector<double> step(3 * atom->natoms, 0.0);
+  int ok = (comm->me == 0) ? solve(blocks, forces, step) : 0;
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  MPI_Bcast(&lambda, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&fdx, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&shift_dx2, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&nfactor, 1, MPI_LMP_BIGINT, 0, world);
+  if (!ok) return false;
+  MPI_Bcast(step.data(), (int) step.size(), MPI_DOUBLE, 0, world);
+  for (int i = 0; i < nlocal; i++)
+    for (int d = 0; d < 3; d++) dx[3 * i + d] = step[3 * (atom->tag[i] - 1) + d];
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   on rank 0: H from the gathered blocks (summed where they repeat), the
+   shift raised until the LDL^T factor has positive pivots, then the step
+------------------------------------------------------------------------- */
+
+int MinFiberNewton::solve(const std::vector<double> &blocks, const std::vector<double> &forces,
+                          std::vector<double> &step)
+{
+  const int n = (int) step.size();
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(9 * blocks.size() / FiberHessianSink::BLOCK + n);
+  double trace = 0.0;
+  for (size_t b = 0; b < blocks.size(); b += FiberHessianSink::BLOCK) {
+    const int row = 3 * ((int) blocks[b] - 1), col = 3 * ((int) blocks[b + 1] - 1);
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) {
+        entries.emplace_back(row + i, col + j, blocks[b + 2 + 3 * i + j]);
+        if (row == col && i == j) trace += blocks[b + 2 + 3 * i + j];
+      }
+  }
+  for (int i = 0; i < n; i++) entries.emplace_back(i, i, 0.0);    // every pivot in the pattern
+  Eigen::SparseMatrix<double> H(n, n);
+  H.setFromTriplets(entries.begin(), entries.end());
+  Eigen::VectorXd f(n);
+  for (size_t k = 0; k < forces.size(); k += 4)
+    for (int d = 0; d < 3; d++) f[3 * ((int) forces[k] - 1) + d] = forces[k + 1 + d];
+
+  // Marquardt's scaling: each coordinate shifted by its own stiffness, so
+  // that soft (bending, rattling) directions are not held back by the
+  // stretching ones; zero rows (free fibers' rigid modes) by a floor
+  const double mean = trace > 0.0 ? trace / n : 1.0;
+  Eigen::VectorXd scale(n);
+  for (int i = 0; i < n; i++) scale[i] = std::fmax(H.coeff(i, i), DIAG_FLOOR * mean);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  ldlt.analyzePattern(H);
+  for (; lambda <= LAMBDA_MAX; lambda *= LAMBDA_UP) {
+    Eigen::SparseMatrix<double> A = H;
+    for (int i = 0; i < n; i++) A.coeffRef(i, i) += lambda * scale[i];
+    ldlt.factorize(A);
+    nfactor++;
+    if (ldlt.info() != Eigen::Success || ldlt.vectorD().minCoeff() <= 0.0) continue;
+    const Eigen::VectorXd x = ldlt.solve(f);
+    for (int i = 0; i < n; i++) step[i] = x[i];
+    fdx = f.dot(x);
+    shift_dx2 = lambda * x.dot(scale.cwiseProduct(x));
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,169 @@
+/* ----------------------------------------------------------------------
+   FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
+   This software is distributed under the GNU General Public License.
+
+   The Hessian the styles assemble (FiberHessianTerms: fiber/stretch,
+   fiber/bend, fiber/hertz) against central differences of LAMMPS's forces,
+   H_ij = -d f_i / d x_j, on random bent fibers in a periodic box (contacts
+   on, next to and between joints), the same in a tilted cell, and the joint
+   crossings of the reference scenes. Columns of 60 random coordinates, step
+   h = 1e-6: the truncation error h^2 |E''''| and the rounding error
+   eps |f| / h stay below 1e-8 of the largest entry, so the tolerance is
+   1e-6 of it (the issue's criterion; the largest deviation is printed).
+   Under mpirun the Hessian of 2 or 4 ranks is also compared with the one
+   of a serial instance on each rank: the same to 1e-10 of its largest entry.
+------------------------------------------------------------------------- */
+
+#include "fiber_hessian_terms.h"
+#include "lammps_fixture.h"
+
+#include "angle.h"
+#include "bond.h"
+#include "pair.h"
+
+using namespace FiberTest;
+
+namespace {
+
+/* the dense Hessian (3 natoms)^2 of the instance's styles at its current
+   configuration (after a run 0), summed over all ranks */
+std::vector<double> assembled_hessian(Lammps &L)
+{
+  LAMMPS_NS::Force *force = L.lmp->force;
+  LAMMPS_NS::FiberHessianSink sink(L.lmp->atom->tag);
+  for (auto *t : {dynamic_cast<LAMMPS_NS::FiberHessianTerms *>(force->bond),
+                  dynamic_cast<LAMMPS_NS::FiberHessianTerms *>(force->angle),
+                  dynamic_cast<LAMMPS_NS::FiberHessianTerms *>(force->pair)})
+    if (t) t->add_hessian(sink);
+  const int n = 3 * L.natoms();
+  std::vector<double> H(n * n, 0.0), all(n * n);
+  const int B = LAMMPS_NS::FiberHessianSink::BLOCK;
+  for (size_t b = 0; b < sink.blocks.size(); b += B) {
+    const int row = 3 * ((int) sink.blocks[b] - 1), col = 3 * ((int) sink.blocks[b + 1] - 1);
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) H[(row + i) * n + col + j] += sink.blocks[b + 2 + 3 * i + j];
+  }
+  MPI_Allreduce(H.data(), all.data(), n * n, MPI_DOUBLE, MPI_SUM, L.lmp->world);
+  return all;
+}
+
+void styles(Lammps &L)
+{
+  L.cmds({"bond_style fiber/stretch", "bond_coeff 1 400.0 1.0", "angle_style fiber/bend",
+          "angle_coeff 1 2.0", "special_bonds lj 1 1 1", "pair_style fiber/hertz segmax 1.3",
+          "pair_coeff 1 1 0.6 100.0", "neighbor 0.3 bin", "neigh_modify every 1 delay 0 check yes"});
+}
+
+void bent_fibers(Lammps &L, bool tilted, unsigned seed)
+{
+  const Vec3 box = {7.0, 6.0, 5.0};
+  fiber_box(L, {0, 0, 0}, box, "p p p");
+  if (tilted) L.cmd("change_box all triclinic xy final 1.2 xz final -0.8 yz final 0.5 units box");
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int m = 1; m <= 40; m++) {
+    const Vec3 start = {box[0] * u(rng), box[1] * u(rng), box[2] * u(rng)};
+    add_fiber(L, random_fiber(rng, start, 4, 1.0, 0.1, 0.8), m);
+  }
+  styles(L);
+}
+
+/* a fiber bent at its middle node (the apex, arms down in y) crossed by a
+   nearly straight one along y: over the apex but 0.1 beyond it, so that the
+   closest point sits on the joint and stays there (the separation leans
+   away from both arms), 0.05 beside it as well, and inside the bend. A
+   crossing exactly over the apex with the separation normal to both arms
+   is left out: there the closest point may leave the joint to either arm
+   at first order, and the energy has no second derivative. */
+void joint_crossings(Lammps &L)
+{
+  fiber_box(L, {-10, -10, -10}, {40, 10, 10}, "f f f");
+  int mol = 1;
+  for (int k = 0; k < 3; k++) {
+    const double x0 = 10.0 * k, bend = 0.25 * (k + 1);
+    add_fiber(L, {{x0 - std::cos(bend), -std::sin(bend), 0}, {x0, 0, 0},
+                  {x0 + std::cos(bend), -std::sin(bend), 0}}, mol++);
+    const double xs[3] = {x0, x0 + 0.05, x0 - 0.3}, ys[3] = {0.1, 0.1, -0.2};
+    add_fiber(L, {{xs[k], ys[k] - 1.3, 0.52}, {xs[k], ys[k] - 0.3, 0.5}, {xs[k], ys[k] + 0.7, 0.53}},
+              mol++);
+  }
+  styles(L);
+}
+
+// largest |H_ij + d f_i / d x_j| over random columns j, relative to max |H|
+double fd_deviation(Lammps &L, const std::vector<double> &H, int ncol)
+{
+  const int n = 3 * L.natoms();
+  double scale = 0.0;
+  for (double v : H) scale = std::max(scale, std::fabs(v));
+  const std::vector<double> x0 = L.gather3("x");
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  const double h = 1e-6;
+  double worst = 0.0;
+  for (int c = 0; c < ncol; c++) {
+    const int j = pick(rng);
+    std::vector<double> x = x0;
+    x[j] = x0[j] + h;
+    L.scatter_x(x);
+    L.run0();
+    const std::vector<double> fp = L.gather3("f");
+    x[j] = x0[j] - h;
+    L.scatter_x(x);
+    L.run0();
+    const std::vector<double> fm = L.gather3("f");
+    for (int i = 0; i < n; i++) {
+      const double e = std::fabs(H[i * n + j] + (fp[i] - fm[i]) / (2 * h));
+      worst = std::max(worst, e);
+    }
+  }
+  L.scatter_x(x0);
+  L.run0();
+  return worst / scale;
+}
+
+void check_scene(const char *name, const std::function<void(Lammps &)> &make, int min_contacts)
+{
+  Lammps L;
+  make(L);
+  L.cmds({"compute p all pair fiber/hertz", "thermo_style custom step pe c_p[1]"});
+  L.run0();
+  const double ncontact = L.compute_vector("p", 0);
+  EXPECT_GE(ncontact, min_contacts) << name;
+  const std::vector<double> H = assembled_hessian(L);
+  const double dev = fd_deviation(L, H, 60);
+  EXPECT_LT(dev, 1e-6) << name;
+  int nprocs;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  if (nprocs > 1) {
+    Lammps S(MPI_COMM_SELF);
+    make(S);
+    S.run0();
+    const std::vector<double> HS = assembled_hessian(S);
+    double scale = 0.0, diff = 0.0;
+    for (size_t k = 0; k < H.size(); k++) {
+      scale = std::max(scale, std::fabs(HS[k]));
+      diff = std::max(diff, std::fabs(H[k] - HS[k]));
+    }
+    EXPECT_LT(diff, 1e-10 * scale) << name << " on " << nprocs << " ranks against 1";
+  }
+  if (L.lmp->comm->me == 0)
+    std::printf("  %s: %g contacts, largest |H + df/dx| / max |H| = %.3g\n", name, ncontact, dev);
+}
+
+}    // namespace
+
+TEST(FiberHessianSystem, BentFibers)
+{
+  check_scene("bent fibers", [](Lammps &L) { bent_fibers(L, false, 202); }, 20);
+}
+
+TEST(FiberHessianSystem, TiltedCell)
+{
+  check_scene("tilted cell", [](Lammps &L) { bent_fibers(L, true, 303); }, 20);
+}
+
+TEST(FiberHessianSystem, JointCrossings)
+{
+  check_scene("joint crossings", joint_crossings, 3);
+}
