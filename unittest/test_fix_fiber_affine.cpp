@@ -504,3 +504,235 @@ TEST(FiberAffine, AfterReadRestart)
   EXPECT_LT(e.direction, 1e-12);
   EXPECT_LT(e.rotation, 1e-12);
 }
+
+/* ---------------------------------------------------------------------- */
+// 9. the fix maps back what the box change mapped: a change without remap x
+// (change_box without remap, or remapping another group; fix deform with
+// remap none or v) would distort every fiber, so it is an error
+
+namespace {
+
+void remap_scene(Lammps &L, const Vec3 &tilt = {0, 0, 0})
+{
+  make_box(L, {8, 7, 6}, tilt);
+  add_fibers(L, 10, 22);
+  L.cmds(
+      {"fix aff all fiber/affine", "fix nve all nve", "velocity all set 0 0 0", "run 0 post no"});
+}
+
+}    // namespace
+
+TEST(FiberAffineErrors, BoxChangeWithoutRemap)
+{
+  for (const char *change : {"change_box all x scale 0.9 y scale 0.9 z scale 0.9",
+                             "change_box all x scale 0.9 remap y scale 0.9"}) {
+    Lammps L(MPI_COMM_SELF);
+    remap_scene(L);
+    L.cmd(change);
+    EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("changed without remap")) << change;
+    EXPECT_THAT(L.error_of("minimize 0 0 0 0"), HasSubstr("of group all")) << change;
+  }
+  {
+    // triclinic: change_box wraps the atoms through fractional coordinates
+    // even without remap, so their positions change by roundoff
+    Lammps L(MPI_COMM_SELF);
+    remap_scene(L, {0.6, -0.5, 0.8});
+    L.cmd("change_box all xy delta 0.3");
+    EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("changed without remap"));
+  }
+  {
+    // a remap of only part of the group: the other fibers were not mapped
+    Lammps L(MPI_COMM_SELF);
+    remap_scene(L);
+    L.cmds({"group some molecule 1:4", "change_box some x scale 0.9 remap"});
+    EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("changed without remap"));
+  }
+  for (const char *remap : {"none", "v"}) {
+    Lammps L(MPI_COMM_SELF);
+    remap_scene(L);
+    L.cmd(fmt::format("fix def all deform 1 x scale 0.9 remap {}", remap));
+    EXPECT_THAT(L.error_of("run 10 post no"), HasSubstr("fix deform def must remap x"))
+        << "remap " << remap;
+  }
+  {
+    Lammps L(MPI_COMM_SELF);
+    remap_scene(L);
+    L.cmds({"group some molecule 1:4", "fix def some deform 1 x scale 0.9 remap x"});
+    EXPECT_THAT(L.error_of("run 10 post no"),
+                HasSubstr("fix deform def remaps group some, not all atoms of group all"));
+  }
+}
+
+// no false alarm on the legitimate box changes: with remap (also of atoms
+// that a remap leaves where they were), after runs with fix deform remap x or
+// minimizations with fix box/relax, and a change without remap followed by a
+// new definition of the fix (its reference is the cell it is defined in)
+TEST(FiberAffine, RemappedBoxChangesAreAccepted)
+{
+  Lammps L(MPI_COMM_SELF);
+  remap_scene(L, {0.6, -0.5, 0.8});
+  // a fiber on the line y = ylo, z = zlo: the shear xy moves none of its atoms
+  add_fiber(L, {{1.0, 0.0, 0.0}, {2.0, 0.0, 0.0}, {3.0, 0.0, 0.0}}, 11);
+  L.cmds({"unfix aff", "fix aff all fiber/affine", "run 0 post no"});
+  EXPECT_EQ(L.error_of("change_box all xy delta 0.4 remap"), "no error");
+  EXPECT_EQ(L.error_of("run 0 post no"), "no error");
+  EXPECT_EQ(L.error_of("change_box all x scale 0.98 y scale 1.01 remap"), "no error");
+  EXPECT_EQ(L.error_of("minimize 0 0 0 0"), "no error");
+  L.cmds(
+      {"fix def all deform 1 xy erate 0.01 y scale 0.99 remap x", "run 20 post no", "unfix def"});
+  EXPECT_EQ(L.error_of("change_box all z scale 0.97 remap"), "no error");
+  EXPECT_EQ(L.error_of("run 0 post no"), "no error");
+  L.cmds({"fix rlx all box/relax iso 1.0 vmax 0.001", "min_style cg"});
+  const double vol = L.lmp->domain->xprd * L.lmp->domain->yprd * L.lmp->domain->zprd;
+  EXPECT_EQ(L.error_of("minimize 0 0 5 5"), "no error");
+  EXPECT_NE(L.lmp->domain->xprd * L.lmp->domain->yprd * L.lmp->domain->zprd, vol);
+  L.cmd("unfix rlx");
+  EXPECT_EQ(L.error_of("run 0 post no"), "no error");
+  L.cmds({"unfix aff", "change_box all x scale 0.9", "fix aff all fiber/affine"});
+  EXPECT_EQ(L.error_of("run 0 post no"), "no error");
+  EXPECT_EQ(fix_scalar(L, "aff"), 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+// 10. every molecule of the group is one linear chain, and molecule IDs are
+// only labels: any positive values, not necessarily 1..Nf
+
+namespace {
+
+// n nodes 1 apart along x from (x0, y, z)
+std::vector<Vec3> straight(int n, double y, double z, double x0 = 0.5)
+{
+  std::vector<Vec3> p;
+  for (int k = 0; k < n; k++) p.push_back({x0 + k, y, z});
+  return p;
+}
+
+std::string chain_error(const std::vector<std::string> &build)
+{
+  Lammps L(MPI_COMM_SELF);
+  make_box(L, {8, 7, 6}, {0, 0, 0});
+  add_fiber(L, straight(4, 1, 1), 1);    // atoms 1-4
+  add_fiber(L, straight(5, 3, 1), 2);    // atoms 5-9
+  for (const auto &line : build) {
+    if (line.rfind("chain ", 0) == 0) {
+      const int mol = std::stoi(line.substr(6));
+      add_fiber(L, straight(3, 5, 1 + mol), mol);
+    } else if (line.rfind("ring ", 0) == 0)
+      add_fiber(L, straight(8, 5, 4), std::stoi(line.substr(5)), true);
+    else
+      L.cmd(line);
+  }
+  L.cmd("fix aff all fiber/affine");
+  return L.error_of("run 0 post no");
+}
+
+}    // namespace
+
+TEST(FiberAffineErrors, MoleculesMustBeLinearChains)
+{
+  EXPECT_EQ(chain_error({}), "no error");
+  // two fibers with one molecule ID
+  EXPECT_THAT(chain_error({"chain 2"}),
+              HasSubstr("molecule 2 is not one linear chain: it has 4 chain ends"));
+  // a ring (closed across the periodic boundary)
+  EXPECT_THAT(chain_error({"ring 3"}),
+              HasSubstr("molecule 3 is not one linear chain: it has 0 chain ends"));
+  // a chain and a ring with one molecule ID: two ends, but not connected
+  EXPECT_THAT(chain_error({"chain 3", "ring 3"}),
+              HasSubstr("molecule 3 is not one linear chain: the chain from atom 10 reaches 3 "
+                        "of its 11 atoms"));
+  // a branch: atom 2 with three bond partners
+  EXPECT_THAT(chain_error({"create_atoms 1 single 1.5 2.0 1.0 units box", "set atom 10 mol 1",
+                           "create_bonds single/bond 1 2 10"}),
+              HasSubstr("molecule 1 is not one linear chain: atom 2 has 3 bond partners"));
+  // bonded to another fiber
+  EXPECT_THAT(chain_error({"create_bonds single/bond 1 4 9"}),
+              HasSubstr("molecule 1 is not one linear chain: atom 4 is bonded to atom 9 of "
+                        "another molecule"));
+  // a single atom, and an atom without bonds in a fiber
+  EXPECT_THAT(chain_error({"create_atoms 1 single 1.5 5.0 5.0 units box", "set atom 10 mol 7"}),
+              HasSubstr("molecule 7 is not one linear chain: it has 1 atom"));
+  EXPECT_THAT(chain_error({"create_atoms 1 single 1.5 5.0 5.0 units box", "set atom 10 mol 2"}),
+              HasSubstr("molecule 2 is not one linear chain: atom 10 has 0 bond partners"));
+  // molecule IDs without bonds
+  Lammps L(MPI_COMM_SELF);
+  fiber_box(L, {0, 0, 0}, {5, 5, 5}, "p p p", "atomic");
+  L.cmd("fix mol all property/atom mol");
+  EXPECT_THAT(L.error_of("fix aff all fiber/affine"), HasSubstr("needs bonds"));
+}
+
+// molecule IDs up to 1.5e9, far apart: the fibers are indexed densely, and
+// the moves are the same as with the IDs 1..Nf
+TEST(FiberAffine, AnyMoleculeIds)
+{
+  auto strained = [](bool sparse) {
+    Lammps L(MPI_COMM_SELF);
+    make_box(L, {8, 7, 6}, {0.6, -0.5, 0.8});
+    const auto fibers = add_fibers(L, 12, 23);
+    for (int m = 0; sparse && m < (int) fibers.size(); m++)
+      L.cmd(fmt::format("set atom {}*{} mol {}", fibers[m].first, fibers[m].first + fibers[m].n - 1,
+                        m % 3 == 0 ? 1500000000 - m : 7919 * (m + 1)));
+    L.cmds({"fix aff all fiber/affine", "run 0 post no",
+            "change_box all x scale 0.97 xy delta 0.2 remap"});
+    EXPECT_EQ(L.error_of("run 0 post no"), "no error") << (sparse ? "sparse" : "compact");
+    EXPECT_EQ(fix_scalar(L, "aff"), 1.0);
+    return unwrapped(L);
+  };
+  const auto compact = strained(false), sparse = strained(true);
+  ASSERT_EQ(compact.size(), sparse.size());
+  EXPECT_EQ(max_abs_diff(compact, sparse), 0.0);
+}
+
+/* ---------------------------------------------------------------------- */
+// 11. fix deform changes the box at the end of a step: the fibers are
+// corrected in that step (at its end of step when this fix is defined after
+// fix deform, at the end of the run in any case), so right after a run they
+// are unstrained, and so is a restart file written then
+
+namespace {
+
+// largest change of any bond length of the fibers from u0 to u1
+double bond_change(const std::vector<Fiber> &fibers, const std::vector<double> &u0,
+                   const std::vector<double> &u1)
+{
+  double m = 0.0;
+  for (const auto &f : fibers)
+    for (int k = f.first; k + 1 < f.first + f.n; k++)
+      m = std::max(m,
+                   std::fabs(norm(sub(node(u1, k + 1), node(u1, k))) -
+                             norm(sub(node(u0, k + 1), node(u0, k)))));
+  return m;
+}
+
+}    // namespace
+
+TEST(FiberAffine, NoLagAfterFixDeformRun)
+{
+  for (bool deform_first : {false, true}) {
+    const std::string dir = temp_dir(MPI_COMM_SELF);
+    const std::string what = deform_first ? "fix deform first" : "fix fiber/affine first";
+    std::vector<Fiber> fibers;
+    std::vector<double> u0;
+    {
+      Lammps L(MPI_COMM_SELF);
+      make_box(L, {8, 7, 6}, {0.6, -0.5, 0.8});
+      fibers = add_fibers(L, 20, 24);
+      u0 = unwrapped(L);
+      const std::string def = "fix def all deform 1 x final 0.0 7.2 xy final 1.3 remap x";
+      if (deform_first) L.cmd(def);
+      L.cmds({"fix aff all fiber/affine", "fix nve all nve", "velocity all set 0 0 0"});
+      if (!deform_first) L.cmd(def);
+      L.cmd("run 20 post no");
+      EXPECT_NEAR(L.lmp->domain->xprd, 7.2, 1e-12) << what;
+      const double d = bond_change(fibers, u0, unwrapped(L));
+      if (me() == 0)
+        std::printf("  %s: bonds changed by %.3g right after the run\n", what.c_str(), d);
+      EXPECT_LT(d, 1e-12) << what;
+      L.cmd("write_restart " + dir + "/restart.lag");
+    }
+    Lammps L(MPI_COMM_SELF);
+    L.cmd("read_restart " + dir + "/restart.lag");
+    remove_dir(dir, MPI_COMM_SELF);
+    EXPECT_LT(bond_change(fibers, u0, unwrapped(L)), 1e-12) << what << ", restart file";
+  }
+}

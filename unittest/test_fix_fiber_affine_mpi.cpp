@@ -29,13 +29,17 @@ struct Result {
 };
 
 // compression, shear by change_box (run 0 and minimize between), a fix
-// deform run with a tilt flip, then a release step in mode fixed
-Result protocol(MPI_Comm comm)
+// deform run with a tilt flip, then a release step in mode fixed; sparse:
+// molecule IDs up to 2e9 instead of 1..40
+Result protocol(MPI_Comm comm, bool sparse = false)
 {
   Lammps L(comm);
   make_box(L, {8, 7, 6}, {0.6, -0.5, 0.45 * 8}, "* 1 1");
   Result r;
   r.fibers = add_fibers(L, 40, 21);
+  for (int m = 0; sparse && m < (int) r.fibers.size(); m++)
+    L.cmd(fmt::format("set atom {}*{} mol {}", r.fibers[m].first,
+                      r.fibers[m].first + r.fibers[m].n - 1, 2000000000 - 49999 * m));
   r.u0 = unwrapped(L);
   const double s = std::cbrt(0.97);
   L.cmds({"fix aff all fiber/affine", "fix nve all nve", "velocity all set 0 0 0", "run 0 post no",
@@ -91,4 +95,41 @@ TEST(FiberAffineParallel, FibersStraddleBoundaries)
   if (me() == 0) std::printf("  fibers across periodic boundaries %d, across x = 1/2: %d\n", periodic, split);
   EXPECT_GE(periodic, 5);
   EXPECT_GE(split, 3);
+}
+
+// the fibers are indexed by their rank among the molecule IDs gathered from
+// all ranks: the same moves with any IDs
+TEST(FiberAffineParallel, SparseMoleculeIds)
+{
+  const Result ref = protocol(MPI_COMM_SELF);
+  const Result sparse = protocol(MPI_COMM_SELF, true);
+  EXPECT_EQ(max_abs_diff(ref.u, sparse.u), 0.0);
+  const Result par = protocol(MPI_COMM_WORLD, true);
+  EXPECT_LT(max_abs_diff(ref.u, par.u), 1e-11);
+}
+
+// a molecule whose atoms are on both ranks is checked as one: two chains
+// with one ID, one on each half of the x split, and a ring across both
+TEST(FiberAffineParallel, ChainsCheckedAcrossRanks)
+{
+  auto error_of = [](bool ring) {
+    Lammps L(MPI_COMM_WORLD);
+    make_box(L, {8, 7, 6}, {0, 0, 0}, "* 1 1");
+    std::vector<Vec3> left, right, loop;
+    for (int k = 0; k < 3; k++) {
+      left.push_back({0.5 + k, 1.0, 1.0});
+      right.push_back({4.5 + k, 1.0, 1.0});
+    }
+    for (int k = 0; k < 8; k++) loop.push_back({0.5 + k, 3.0, 3.0});
+    add_fiber(L, left, 5);
+    add_fiber(L, right, ring ? 6 : 5);
+    if (ring) add_fiber(L, loop, 1000000000, true);
+    L.cmd("fix aff all fiber/affine");
+    return L.error_of("run 0 post no");
+  };
+  EXPECT_THAT(error_of(false),
+              ::testing::HasSubstr("molecule 5 is not one linear chain: it has 4 chain ends"));
+  EXPECT_THAT(
+      error_of(true),
+      ::testing::HasSubstr("molecule 1000000000 is not one linear chain: it has 0 chain ends"));
 }
