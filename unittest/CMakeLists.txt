@@ -29,6 +29,7 @@ endfunction()
 fiberfric_gtest(test_fiber_geometry)
 fiberfric_gtest(test_fiber_hessian)
 fiberfric_gtest(test_fiber_hessian_system)
+fiberfric_gtest(test_min_fiber_newton)
 fiberfric_gtest(test_fiber_contact_laws)
 fiberfric_gtest(test_fiber_elastic)
 fiberfric_gtest(test_fiber_mechanics)
@@ -77,6 +78,9 @@ add_test(NAME mpi4.test_fiber_hessian_system
                  $<TARGET_FILE:test_fiber_hessian_system>)
 set_tests_properties(mpi2.test_fiber_hessian_system mpi4.test_fiber_hessian_system PROPERTIES
                      TIMEOUT 300 PROCESSORS 2 LABELS mpi)
+add_test(NAME mpi2.test_min_fiber_newton
+         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_min_fiber_newton>)
+set_tests_properties(mpi2.test_min_fiber_newton PROPERTIES TIMEOUT 300 PROCESSORS 2 LABELS mpi)
 
 # the recorded reference physics on 2 and 4 ranks
 add_test(NAME mpi2.test_pair_fiber_reference

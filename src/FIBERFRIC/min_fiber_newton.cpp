@@ -42,8 +42,6 @@ static constexpr double LAMBDA_START = 1.0e-4;
 static constexpr double LAMBDA_MIN = 1.0e-12;
 static constexpr double LAMBDA_MAX = 1.0e12;
 static constexpr double LAMBDA_UP = 8.0;    // while the factor is not positive definite
-// smallest shift scale of a coordinate, relative to the mean diagonal
-static constexpr double DIAG_FLOOR = 1.0e-6;
 // relative energy change below which the force norm decides a step
 static constexpr double ENERGY_RESOLUTION = 1.0e-12;
 
@@ -132,30 +130,11 @@ int MinFiberNewton::iterate(int maxiter)
     const double ftrial = force_norm();
     // the quadratic model's decrease along alpha dx: dx^T H dx = f.dx - shift |dx|^2
     const double predicted = alpha * fdx - 0.5 * alpha * alpha * (fdx - shift_dx2);
-    const double actual = eprevious - ecurrent;
-    const double eres = ENERGY_RESOLUTION * (std::fabs(eprevious) + 1.0);
-    bool accept;
-    if (std::fabs(actual) <= eres && predicted <= eres) {
-      // the energy no longer resolves the step: the force norm decides
-      accept = ftrial < fcurrent;
-      if (accept) lambda = std::fmax(lambda / 3.0, LAMBDA_MIN);
-    } else {
-      // Levenberg-Marquardt after Nielsen: shrink by how well the model predicted
-      const double rho = predicted > 0.0 ? actual / predicted : -1.0;
-      accept = rho > 0.0;
-      if (accept) {
-        const double q = 2.0 * rho - 1.0;
-        lambda = std::fmax(lambda * std::fmax(1.0 / 3.0, 1.0 - q * q * q), LAMBDA_MIN);
-        nu = 2.0;
-      }
-    }
+    const bool accept = judge(eprevious - ecurrent, predicted, eprevious, ftrial < fcurrent);
     if (accept)
       fcurrent = ftrial;
-    else {
+    else
       restore();
-      lambda = std::fmin(lambda * nu, LAMBDA_MAX);
-      nu *= 2.0;
-    }
     if (neval >= update->max_eval) return MAXEVAL;
     if (update->etol > 0.0 && ecurrent != eprevious &&
         std::fabs(ecurrent - eprevious) <
@@ -169,6 +148,36 @@ int MinFiberNewton::iterate(int maxiter)
     }
   }
   return MAXITER;
+}
+
+/* ----------------------------------------------------------------------
+   accept a step of energy decrease actual against the model's predicted,
+   and adapt the shift; once the energy no longer resolves the step (both
+   below its rounding), the force norm decides
+------------------------------------------------------------------------- */
+
+bool MinFiberNewton::judge(double actual, double predicted, double eprevious, bool force_fell)
+{
+  const double eres = ENERGY_RESOLUTION * (std::fabs(eprevious) + 1.0);
+  bool accept;
+  if (std::fabs(actual) <= eres && predicted <= eres) {
+    accept = force_fell;
+    if (accept) lambda = std::fmax(lambda / 3.0, LAMBDA_MIN);
+  } else {
+    // Levenberg-Marquardt after Nielsen: shrink by how well the model predicted
+    const double rho = predicted > 0.0 ? actual / predicted : -1.0;
+    accept = rho > 0.0;
+    if (accept) {
+      const double q = 2.0 * rho - 1.0;
+      lambda = std::fmax(lambda * std::fmax(1.0 / 3.0, 1.0 - q * q * q), LAMBDA_MIN);
+      nu = 2.0;
+    }
+  }
+  if (!accept) {
+    lambda = std::fmin(lambda * nu, LAMBDA_MAX);
+    nu *= 2.0;
+  }
+  return accept;
 }
 
 /* ----------------------------------------------------------------------
@@ -283,24 +292,22 @@ int MinFiberNewton::solve(const std::vector<double> &blocks, const std::vector<d
   for (size_t k = 0; k < forces.size(); k += 4)
     for (int d = 0; d < 3; d++) f[3 * ((int) forces[k] - 1) + d] = forces[k + 1 + d];
 
-  // Marquardt's scaling: each coordinate shifted by its own stiffness, so
-  // that soft (bending, rattling) directions are not held back by the
-  // stretching ones; zero rows (free fibers' rigid modes) by a floor
-  const double mean = trace > 0.0 ? trace / n : 1.0;
-  Eigen::VectorXd scale(n);
-  for (int i = 0; i < n; i++) scale[i] = std::fmax(H.coeff(i, i), DIAG_FLOOR * mean);
+  // one shift for every coordinate: Marquardt's diag(H) scaling would need a
+  // huge shift where compressed contacts make a diagonal entry small or
+  // negative, and freeze every other coordinate with it
+  const double scale = trace > 0.0 ? trace / n : 1.0;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   ldlt.analyzePattern(H);
   for (; lambda <= LAMBDA_MAX; lambda *= LAMBDA_UP) {
     Eigen::SparseMatrix<double> A = H;
-    for (int i = 0; i < n; i++) A.coeffRef(i, i) += lambda * scale[i];
+    for (int i = 0; i < n; i++) A.coeffRef(i, i) += lambda * scale;
     ldlt.factorize(A);
     nfactor++;
     if (ldlt.info() != Eigen::Success || ldlt.vectorD().minCoeff() <= 0.0) continue;
     const Eigen::VectorXd x = ldlt.solve(f);
     for (int i = 0; i < n; i++) step[i] = x[i];
     fdx = f.dot(x);
-    shift_dx2 = lambda * x.dot(scale.cwiseProduct(x));
+    shift_dx2 = lambda * scale * x.squaredNorm();
     return 1;
   }
   return 0;

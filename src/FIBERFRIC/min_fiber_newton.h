@@ -40,6 +40,7 @@ class MinFiberNewton : public Min {
   bool newton_step();
   int solve(const std::vector<double> &, const std::vector<double> &, std::vector<double> &);
   double force_norm();
+  bool judge(double, double, double, bool);
   void trial(double);
   void restore();
 };

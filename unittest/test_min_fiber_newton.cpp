@@ -1,0 +1,93 @@
+/* ----------------------------------------------------------------------
+   FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
+   This software is distributed under the GNU General Public License.
+
+   min_style fiber/newton: a jammed state left by cg far from balance
+   (fmax / <F_n> = 0.44) is brought to force balance, fmax below 1e-9 of
+   the mean contact force, in fewer than 300 iterations; relaxing the
+   result ten times longer with cg does not move its pressure (by less than
+   1e-8 relative: at that force balance the remaining energy change is of
+   order fmax^2 / k). On 2 ranks the result is the same as on 1. Styles
+   without a Hessian are refused by name.
+------------------------------------------------------------------------- */
+
+#include "lammps_fixture.h"
+
+using namespace FiberTest;
+using ::testing::HasSubstr;
+
+namespace {
+
+/* a jammed state of the paper's model (potentials/paper_reduced, N = 4,
+   aspect 20): 40 fibers of in.cycle's assembly relaxed, compressed by
+   0.72^3 with fix fiber/affine and relaxed by 3000 cg iterations, where
+   fmax / <F_n> is still 0.44 (reference/jammed40.data) */
+void jammed_state(Lammps &L)
+{
+  const double l0 = 4.75, KB = 1.0, D = 1.0;
+  const double Estar = KB * l0 / (M_PI * std::pow(D, 4) / 64.0) / (2.0 * (1.0 - 0.3 * 0.3));
+  const double kn = 4.0 / 3.0 * Estar * std::sqrt(D / 2.0);
+  L.cmds({"units lj", "atom_style angle", "atom_modify map array", "special_bonds lj 1 1 1",
+          "read_data " FIBERFRIC_TEST_REFERENCE "/jammed40.data", "bond_style fiber/stretch",
+          fmt::format("bond_coeff 1 {} {}", 16.0 * l0 * l0 * KB, l0), "angle_style fiber/bend",
+          fmt::format("angle_coeff 1 {}", KB), "pair_style fiber/hertz",
+          fmt::format("pair_coeff 1 1 {} {:.17g}", D, kn), "neighbor 0.5 bin",
+          "neigh_modify every 1 delay 0 check yes", "compute st all fiber/stats 1.0 fmin 1e-12",
+          "compute pv all pressure NULL virial", "thermo_style custom step pe c_pv fmax c_st[12]",
+          "thermo_modify norm no"});
+}
+
+struct Relaxed {
+  double P, fmax, fn, niter;
+};
+
+Relaxed newton(Lammps &L)
+{
+  const double step0 = L.thermo("step");
+  L.cmds({"min_style fiber/newton", "min_modify norm max", "minimize 0 1.0e-12 300 1000"});
+  return {L.compute_scalar("pv"), L.thermo("fmax"), L.compute_vector("st", 11),
+          L.thermo("step") - step0};
+}
+
+}    // namespace
+
+TEST(MinFiberNewton, ForceBalanceOfAJammedAssembly)
+{
+  Lammps L;
+  jammed_state(L);
+  const Relaxed r = newton(L);
+  EXPECT_GT(r.fn, 0.0);
+  EXPECT_GT(r.P, 0.0);
+  EXPECT_LT(r.fmax, 1e-9 * r.fn);
+  EXPECT_LT(r.niter, 300.0);
+  // ten times longer with cg: the state does not move
+  L.cmds({"min_style cg", "min_modify line forcezero norm max", "minimize 0 0 3000 6000"});
+  EXPECT_NEAR(L.compute_scalar("pv"), r.P, 1e-8 * r.P);
+  int nprocs;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  if (L.lmp->comm->me == 0)
+    std::printf("  newton: %g iterations, P %.10g, fmax / <F_n> %.3g; after cg P %.10g (%d ranks)\n",
+                r.niter, r.P, r.fmax / r.fn, L.compute_scalar("pv"), nprocs);
+  if (nprocs > 1) {
+    Lammps S(MPI_COMM_SELF);
+    jammed_state(S);
+    const Relaxed s = newton(S);
+    EXPECT_NEAR(s.P, r.P, 1e-9 * r.P);
+  }
+}
+
+TEST(MinFiberNewton, StylesWithoutHessian)
+{
+  Lammps L(MPI_COMM_SELF);
+  jammed_state(L);
+  L.cmd("min_style fiber/newton");
+  L.cmds({"angle_style harmonic", "angle_coeff 1 1.0 180.0"});
+  EXPECT_THAT(L.error_of("minimize 0 1e-8 10 10"),
+              HasSubstr("angle style harmonic has none (allowed: bond fiber/stretch"));
+  L.cmds({"angle_style fiber/bend", "angle_coeff 1 1.0"});
+  L.cmds({"pair_style fiber/hertz/history", "pair_coeff 1 1 1.0 50.0 0.5"});
+  EXPECT_THAT(L.error_of("minimize 0 1e-8 10 10"),
+              HasSubstr("gamma_S > 0 has no Hessian of its tangential springs yet"));
+  L.cmds({"pair_style fiber/hertz", "pair_coeff 1 1 1.0 50.0"});
+  EXPECT_THAT(L.error_of("minimize 0 1e-8 10 10"), HasSubstr("no error"));
+}
