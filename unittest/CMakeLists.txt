@@ -4,8 +4,6 @@ find_package(GTest REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 include(GoogleTest)
 
-# Open MPI as root in containers and CI needs these flags; 2 ranks on 2 cores
-set(FIBERFRIC_MPIRUN ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 2)
 
 add_library(fiberfric_testmain STATIC main.cpp)
 target_link_libraries(fiberfric_testmain PUBLIC GTest::gmock GTest::gtest MPI::MPI_CXX)
@@ -51,59 +49,33 @@ fiberfric_gtest(test_pair_fiber_reference)
 fiberfric_gtest(test_pair_fiber_candidates)
 add_dependencies(test_fiber_plugin fiberfricplugin)
 
-# the parallel/restart tests again on 2 MPI ranks (each rank also builds a
-# serial reference on MPI_COMM_SELF)
-add_test(NAME mpi2.test_fiber_parallel
-         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_fiber_parallel>)
-set_tests_properties(mpi2.test_fiber_parallel PROPERTIES TIMEOUT 120 PROCESSORS 2 LABELS mpi)
+# a test program again under mpirun (as root in containers and CI: Open MPI
+# needs --allow-run-as-root), once per rank count given (2 and 4 on
+# 2 cores: 4 oversubscribed); each of its tests compares with a serial
+# instance on MPI_COMM_SELF where it says so
+function(fiberfric_mpi_test name timeout)
+  foreach(np ${ARGN})
+    add_test(NAME mpi${np}.${name}
+             COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np ${np}
+                     $<TARGET_FILE:${name}>)
+    set_tests_properties(mpi${np}.${name} PROPERTIES TIMEOUT ${timeout} PROCESSORS 2 LABELS mpi)
+  endforeach()
+endfunction()
 
-# pair fiber/hertz: same results on 2 and 4 ranks (4 oversubscribed on 2 cores)
-add_test(NAME mpi2.test_pair_fiber_hertz_mpi
-         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_pair_fiber_hertz_mpi>)
-add_test(NAME mpi4.test_pair_fiber_hertz_mpi
-         COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 4
-                 $<TARGET_FILE:test_pair_fiber_hertz_mpi>)
-set_tests_properties(mpi2.test_pair_fiber_hertz_mpi mpi4.test_pair_fiber_hertz_mpi PROPERTIES
-                     TIMEOUT 120 PROCESSORS 2 LABELS mpi)
-add_test(NAME mpi2.test_pair_fiber_friction_parallel
-         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_pair_fiber_friction_parallel>)
-set_tests_properties(mpi2.test_pair_fiber_friction_parallel PROPERTIES TIMEOUT 120 PROCESSORS 2
-                     LABELS mpi)
-
-# the assembled Hessian on 2 and 4 ranks, against a serial instance
-add_test(NAME mpi2.test_fiber_hessian_system
-         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_fiber_hessian_system>)
-add_test(NAME mpi4.test_fiber_hessian_system
-         COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 4
-                 $<TARGET_FILE:test_fiber_hessian_system>)
-set_tests_properties(mpi2.test_fiber_hessian_system mpi4.test_fiber_hessian_system PROPERTIES
-                     TIMEOUT 300 PROCESSORS 2 LABELS mpi)
-add_test(NAME mpi2.test_min_fiber_newton
-         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_min_fiber_newton>)
-set_tests_properties(mpi2.test_min_fiber_newton PROPERTIES TIMEOUT 300 PROCESSORS 2 LABELS mpi)
-
-# the recorded reference physics on 2 and 4 ranks
-add_test(NAME mpi2.test_pair_fiber_reference
-         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_pair_fiber_reference>)
-add_test(NAME mpi4.test_pair_fiber_reference
-         COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 4
-                 $<TARGET_FILE:test_pair_fiber_reference>)
-add_test(NAME mpi2.test_pair_fiber_candidates
-         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_pair_fiber_candidates>)
-add_test(NAME mpi4.test_pair_fiber_candidates
-         COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe -np 4
-                 $<TARGET_FILE:test_pair_fiber_candidates>)
-set_tests_properties(mpi2.test_pair_fiber_reference mpi4.test_pair_fiber_reference
-                     mpi2.test_pair_fiber_candidates mpi4.test_pair_fiber_candidates PROPERTIES
-                     TIMEOUT 120 PROCESSORS 2 LABELS mpi)
-
+# the parallel/restart tests (each rank also builds a serial reference)
+fiberfric_mpi_test(test_fiber_parallel 120 2)
+# pair fiber/hertz: same results on 2 and 4 ranks
+fiberfric_mpi_test(test_pair_fiber_hertz_mpi 120 2 4)
+fiberfric_mpi_test(test_pair_fiber_friction_parallel 120 2)
+# the assembled Hessian and the Newton minimizer, against a serial instance
+fiberfric_mpi_test(test_fiber_hessian_system 300 2 4)
+fiberfric_mpi_test(test_min_fiber_newton 300 2)
+# the recorded reference physics; candidates without rebuilds
+fiberfric_mpi_test(test_pair_fiber_reference 120 2 4)
+fiberfric_mpi_test(test_pair_fiber_candidates 120 2 4)
 # fix fiber/affine: same final coordinates on 2 ranks as serially
-add_test(NAME mpi2.test_fix_fiber_affine_mpi
-         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_fix_fiber_affine_mpi>)
-add_test(NAME mpi2.test_compute_fiber_stats_mpi
-         COMMAND ${FIBERFRIC_MPIRUN} $<TARGET_FILE:test_compute_fiber_stats_mpi>)
-set_tests_properties(mpi2.test_fix_fiber_affine_mpi mpi2.test_compute_fiber_stats_mpi PROPERTIES
-                     TIMEOUT 120 PROCESSORS 2 LABELS mpi)
+fiberfric_mpi_test(test_fix_fiber_affine_mpi 120 2)
+fiberfric_mpi_test(test_compute_fiber_stats_mpi 120 2)
 
 # lmp itself on a tiny input: checks the numbers it prints, serially and on
 # 2 ranks. Expected values computed independently (closed forms of the bond
