@@ -9,8 +9,13 @@
 #include "lammps_fixture.h"
 
 #include "compute.h"
+#include "dump.h"
 #include "fiber_compat.h"
 #include "modify.h"
+#include "output.h"
+
+#include <fstream>
+#include <sstream>
 
 using namespace FiberTest;
 using ::testing::HasSubstr;
@@ -110,7 +115,20 @@ TEST(ComputeFiberContacts, BadInput)
 // crossing at the middle of a segment of each (overlap 0.1): with none, a
 // named error; with a new fiber/hertz, which has evaluated nothing yet, an
 // error asking for a run 0; after it, the new style's contact.
+//
+// write_dump (dump local) between runs: since LAMMPS PRs 3771 and 3865
+// (May-July 2023, so 2 Aug 2023; tested: 4 Feb 2025) it invokes the compute
+// unless it is marked invoked at this step. 29 Sep 2021 never invokes a
+// local compute there: it writes the rows of the compute's last invocation
+// if that was at this step, else stops with "Compute used in dump between
+// runs is not current", and after a run only a compute the run invoked is
+// current. Either way the rows of a pair style that is gone are not
+// written: its destructor marks the compute's rows as not current
+// (ComputeFiberContacts::records_gone), so on 29 Sep 2021 that is the error.
 namespace {
+
+constexpr bool DUMP_INVOKES_BETWEEN_RUNS = FIBERFRIC_LAMMPS_VERSION >= 20230802;
+const char NOT_CURRENT[] = "Compute used in dump between runs is not current";
 
 void crossing_fibers(Lammps &L)
 {
@@ -123,12 +141,40 @@ void crossing_fibers(Lammps &L)
   L.run0();
 }
 
-// write_dump of the compute's rows; a failed write_dump leaves its dump
+// a run 0 that invokes the compute at its step, through a dump local (as
+// an output of the run would): its rows are current afterwards, also for
+// 29 Sep 2021's write_dump
+void run0_dumped(Lammps &L, const std::string &dir)
+{
+  L.cmds({"dump during all local 1 " + dir + "/during c_net[*]", "run 0 post no", "undump during"});
+}
+
+// write_dump of the compute's rows into dir/d. A failed write_dump leaves
+// its dump defined since it is made by output->add_dump (4 Feb 2025), not
+// on 29 Sep 2021, where write_dump makes the dump itself
 std::string write_rows(Lammps &L, const std::string &dir)
 {
   const std::string e = L.error_of("write_dump all local " + dir + "/d c_net[*]");
-  if (e != "no error") L.cmd("undump WRITE_DUMP");
+  LAMMPS_NS::Output *out = L.lmp->output;
+  for (int i = 0; i < out->ndump; i++)
+    if (std::string(out->dump[i]->id) == "WRITE_DUMP") L.cmd("undump WRITE_DUMP");
   return e;
+}
+
+// the rows in dir/d
+std::vector<std::vector<double>> dumped_rows(const std::string &dir)
+{
+  std::ifstream in(dir + "/d");
+  std::string line;
+  while (std::getline(in, line) && line.rfind("ITEM: ENTRIES", 0) != 0) {}
+  std::vector<std::vector<double>> r;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    r.emplace_back();
+    double v;
+    while (row >> v) r.back().push_back(v);
+  }
+  return r;
 }
 
 }    // namespace
@@ -141,8 +187,30 @@ TEST(ComputeFiberContacts, PairStyleNone)
   ASSERT_EQ(rows(L).size(), 1u);
   L.cmd("pair_style none");
   EXPECT_THAT(write_rows(L, dir),
-              HasSubstr("Compute fiber/contacts needs pair style fiber/hertz or "
-                        "fiber/hertz/history"));
+              HasSubstr(DUMP_INVOKES_BETWEEN_RUNS ? "Compute fiber/contacts needs pair style "
+                                                    "fiber/hertz or fiber/hertz/history"
+                                                  : NOT_CURRENT));
+  EXPECT_EQ(FiberLammps::compute_by_id(L.lmp->modify, "net")->size_local_rows, 0);
+  remove_dir(dir, MPI_COMM_SELF);
+}
+
+// the run before pair_style none invoked the compute through a dump, which
+// leaves it marked invoked at this step on both releases: write_dump would
+// take the rows of the deleted pair style without invoking the compute
+// (written so, without an error, before records_gone)
+TEST(ComputeFiberContacts, PairStyleNoneAfterDumpedRun)
+{
+  Lammps L(MPI_COMM_SELF);
+  const std::string dir = temp_dir(MPI_COMM_SELF);
+  crossing_fibers(L);
+  run0_dumped(L, dir);
+  ASSERT_EQ(write_rows(L, dir), "no error");
+  ASSERT_EQ(dumped_rows(dir).size(), 1u);
+  L.cmd("pair_style none");
+  EXPECT_THAT(write_rows(L, dir),
+              HasSubstr(DUMP_INVOKES_BETWEEN_RUNS ? "Compute fiber/contacts needs pair style "
+                                                    "fiber/hertz or fiber/hertz/history"
+                                                  : NOT_CURRENT));
   remove_dir(dir, MPI_COMM_SELF);
 }
 
@@ -154,8 +222,15 @@ TEST(ComputeFiberContacts, PairStyleRedefined)
   const auto before = rows(L);
   ASSERT_EQ(before.size(), 1u);
   L.cmds({"pair_style fiber/hertz", "pair_coeff 1 1 1.0 50"});
-  EXPECT_THAT(write_rows(L, dir), HasSubstr("run 0"));
-  L.run0();
+  EXPECT_THAT(write_rows(L, dir), HasSubstr(DUMP_INVOKES_BETWEEN_RUNS ? "run 0" : NOT_CURRENT));
+  if (DUMP_INVOKES_BETWEEN_RUNS) {
+    L.run0();
+  } else {
+    // a run that does not invoke the compute leaves it not current there
+    L.run0();
+    EXPECT_THAT(write_rows(L, dir), HasSubstr(NOT_CURRENT));
+    run0_dumped(L, dir);
+  }
   EXPECT_EQ(write_rows(L, dir), "no error");
   const auto after = rows(L);
   ASSERT_EQ(after.size(), 1u);
@@ -163,5 +238,11 @@ TEST(ComputeFiberContacts, PairStyleRedefined)
   for (int k = 0; k < 8; k++) EXPECT_EQ(after[0][k], before[0][k]) << "column " << k;
   EXPECT_EQ(before[0][9], 1.0);
   EXPECT_EQ(after[0][9], 0.0);
+  // and so is the row write_dump wrote
+  const auto written = dumped_rows(dir);
+  ASSERT_EQ(written.size(), 1u);
+  ASSERT_EQ(written[0].size(), 10u);
+  for (int k = 0; k < 4; k++) EXPECT_EQ(written[0][k], before[0][k]) << "column " << k;
+  EXPECT_EQ(written[0][9], 0.0);
   remove_dir(dir, MPI_COMM_SELF);
 }

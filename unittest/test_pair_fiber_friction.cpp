@@ -711,6 +711,70 @@ TEST(PairFiberFriction, OnlyOnceInHybrid)
   EXPECT_EQ(L.error_of("pair_style fiber/hertz/history"), "no error");
 }
 
+// pair_style before the simulation box, as before a read_data that reads
+// the coefficients (FiberParallel.PairCoeffsInDataFiles). 29 Sep 2021 makes
+// no fix before the box (Modify::add_fix; 4 Feb 2025 takes fix DUMMY), so
+// there the placeholder of the springs comes with the first coefficients:
+// the style can be replaced before the box, twice in hybrid is refused
+// (there when the second one's coefficients come), and the spring of the
+// crossing comes back from a restart file with its anchors to the last
+// bit; the style takes its fix with it
+TEST(PairFiberFriction, PairStyleBeforeBox)
+{
+  const std::vector<std::string> before = {"units lj", "atom_style angle", "atom_modify map array",
+                                           "boundary f f f", "comm_modify cutoff 4.0"};
+  const std::vector<std::string> box = {
+      "region box block -10 10 -10 10 -10 10",
+      "create_box 1 box bond/types 1 angle/types 1 extra/bond/per/atom 2 "
+      "extra/angle/per/atom 3 extra/special/per/atom 6",
+      "mass 1 1.0",
+      "neighbor 0.3 bin",
+      "neigh_modify every 1 delay 0 check yes",
+      "bond_style zero",
+      "bond_coeff 1 1.0",
+      "angle_style zero",
+      "angle_coeff 1",
+      "special_bonds lj 1 1 1"};
+  {
+    Lammps L(MPI_COMM_SELF);
+    L.cmds(before);
+    EXPECT_EQ(L.error_of("pair_style fiber/hertz/history"), "no error");
+    EXPECT_EQ(L.error_of("pair_style fiber/hertz"), "no error");
+    EXPECT_EQ(L.error_of("pair_style fiber/hertz/history"), "no error");
+    std::string e = L.error_of("pair_style hybrid fiber/hertz/history fiber/hertz/history");
+    if (e == "no error") {
+      L.cmds(box);
+      e = L.error_of("pair_coeff 1 1 fiber/hertz/history 1 1.0 100.0 0.5");
+      if (e == "no error") e = L.error_of("pair_coeff 1 1 fiber/hertz/history 2 1.0 100.0 0.5");
+    }
+    EXPECT_THAT(e, HasSubstr("Pair style fiber/hertz/history can be used only once"));
+  }
+  Lammps L(MPI_COMM_SELF);
+  const Scene S;
+  L.cmds(before);
+  L.cmd("pair_style fiber/hertz/history segmax 2.5");
+  L.cmds(box);
+  L.cmd(fmt::format("pair_coeff 1 1 {} {} 0.5", S.D, S.kn));
+  add_fiber(L, {{-1, 0, 0}, {1, 0, 0}}, 1);
+  add_fiber(L, {{0.4, -0.25, 0.9}, {0.4, 0.75, 0.9}}, 2);
+  L.cmd("run 0");
+  std::vector<FiberContact::Spring> s = alive_springs(L);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_NEAR(s[0].s0, 0.7, 1e-15);
+  EXPECT_NEAR(s[0].t0, 0.25, 1e-15);
+  const FiberContact::Spring first = s[0];
+  const std::string file = "fiberfric_pair_before_box.restart";
+  L.cmd("write_restart " + file);
+  L.cmds({"clear", "read_restart " + file, "run 0"});
+  std::remove(file.c_str());
+  s = alive_springs(L);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_TRUE(s[0] == first) << "anchors after restart " << s[0].s0 << " " << s[0].t0;
+  L.cmd("pair_style none");
+  EXPECT_EQ(FiberLammps::fix_by_id(L.lmp->modify, "FIBER_SPRINGS"), nullptr);
+  EXPECT_EQ(FiberLammps::fix_by_id(L.lmp->modify, "FIBER_SPRINGS_DUMMY"), nullptr);
+}
+
 /* ---------------------------------------------------------------------- */
 // Stick across a joint. Fixed fiber A along x, fiber B across it along y at
 // the Hertz height for F_n = 1, pulled by T = 0.9 gamma_S F_n along dir (in

@@ -10,6 +10,7 @@
 
 #include "error.h"
 #include "memory.h"
+#include "modify.h"
 #include "pair.h"
 #include "pair_fiber_hertz.h"
 #include "update.h"
@@ -75,6 +76,29 @@ void ComputeFiberContacts::compute_local()
   }
   if (n) memcpy(&array_local[0][0], rows, sizeof(double) * n * size_local_cols);
   size_local_rows = n;
+}
+
+/* ----------------------------------------------------------------------
+   Readers of local values take the rows of the compute's last invocation
+   when it is marked invoked at this step: LAMMPS 4 Feb 2025's dump local
+   by invoked_flag (set by a dump of the run just done), 29 Sep 2021's dump
+   local and write_dump between runs by invoked_local == ntimestep (they
+   never invoke the compute there). Neither knows that the pair style that
+   recorded the rows was replaced since: unmarked, the compute is invoked
+   again (and names the missing pair style) or, where LAMMPS does not
+   invoke it, LAMMPS stops ("Compute used in dump between runs is not
+   current"); no rows of a pair style that is gone are read.
+------------------------------------------------------------------------- */
+
+void ComputeFiberContacts::records_gone(Modify *modify)
+{
+  for (int i = 0; i < modify->ncompute; i++) {
+    auto *c = dynamic_cast<ComputeFiberContacts *>(modify->compute[i]);
+    if (!c) continue;
+    c->invoked_local = -1;
+    c->invoked_flag &= ~Compute::INVOKED_LOCAL;
+    c->size_local_rows = 0;
+  }
 }
 
 /* ---------------------------------------------------------------------- */

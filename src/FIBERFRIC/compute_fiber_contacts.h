@@ -24,6 +24,10 @@ class ComputeFiberContacts : public Compute {
   void compute_local() override;
   double memory_usage() override;
 
+  // the rows of every compute fiber/contacts are no longer current: the
+  // pair style that recorded them is gone (called by its destructor)
+  static void records_gone(class Modify *);
+
  protected:
   int nmax;
   class Pair *fiber_pair(int);

@@ -23,5 +23,10 @@
 #define FIBERFRIC_COMM_BY_CLASS (FIBERFRIC_LAMMPS_VERSION >= 20220324)
 #define FIBERFRIC_ADD_REQUEST (FIBERFRIC_LAMMPS_VERSION >= 20220324)
 #define FIBERFRIC_FIX_BY_ID (FIBERFRIC_LAMMPS_VERSION >= 20220915)
+// Modify::add_fix takes fix DUMMY (a style's placeholder) before the
+// simulation box exists: in 4 Feb 2025, not in 29 Sep 2021 (the release
+// between them that added it is not pinned down; before 4 Feb 2025 the
+// placeholder is made once the box exists, which works on every release)
+#define FIBERFRIC_DUMMY_BEFORE_BOX (FIBERFRIC_LAMMPS_VERSION >= 20250204)
 
 #endif

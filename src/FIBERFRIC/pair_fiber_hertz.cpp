@@ -16,6 +16,7 @@
 #include "atom_vec.h"
 #include "bond.h"
 #include "comm.h"
+#include "compute_fiber_contacts.h"
 #include "domain.h"
 #include "error.h"
 #include "fiber_compat.h"
@@ -25,6 +26,7 @@
 #include "fiber_rows.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
@@ -67,6 +69,8 @@ PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
 PairFiberHertz::~PairFiberHertz()
 {
   if (copymode) return;
+  // computes are deleted after the pair style at shutdown (LAMMPS::destroy)
+  if (modify) ComputeFiberContacts::records_gone(modify);
   delete[] pvector;
   memory->sfree(partner_tag);
   memory->sfree(partner);

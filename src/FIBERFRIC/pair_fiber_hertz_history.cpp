@@ -44,22 +44,35 @@ static constexpr double KT_OVERLAP = 0.01;
 /* ---------------------------------------------------------------------- */
 
 PairFiberHertzHistory::PairFiberHertzHistory(LAMMPS *lmp) :
-    PairFiberHertz(lmp), mu(nullptr), kt_set(nullptr), kt(nullptr), springs(nullptr), nstick(0),
-    nbreak(0), nbreak_total(0.0), espring(0.0)
+    PairFiberHertz(lmp), mu(nullptr), kt_set(nullptr), kt(nullptr), springs(nullptr), placed(false),
+    nstick(0), nbreak(0), nbreak_total(0.0), espring(0.0)
 {
   delete[] pvector;
   nextra = 5;
   pvector = new double[nextra];
   for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
 
-  // the springs are one fix of a fixed ID, so there can be one such style
-  // (the style it replaces is deleted before it is made)
+  // placeholder for the history fix so that fixes keep the input's order.
+  // LAMMPS before 4 Feb 2025 makes no fix before the simulation box exists
+  // (pair_style before read_data): there it comes with the coefficients
+  // (read_data's, pair_coeff) or at the latest with init_style
+  if (domain->box_exist || FIBERFRIC_DUMMY_BEFORE_BOX) place_history();
+}
+
+/* ----------------------------------------------------------------------
+   the placeholder fix, once. The springs are one fix of a fixed ID, so
+   there can be one such style (the style it replaces is deleted before it
+   is made); a fix of that ID that this style did not make is another's.
+------------------------------------------------------------------------- */
+
+void PairFiberHertzHistory::place_history()
+{
+  if (placed) return;
   if (FiberLammps::fix_by_id(modify, HISTORY_ID) ||
       FiberLammps::fix_by_id(modify, std::string(HISTORY_ID) + "_DUMMY"))
     error->all(FLERR, "Pair style fiber/hertz/history can be used only once in pair_style hybrid");
-
-  // placeholder for the history fix so that fixes keep the input's order
   modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY");
+  placed = true;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -67,7 +80,7 @@ PairFiberHertzHistory::PairFiberHertzHistory(LAMMPS *lmp) :
 PairFiberHertzHistory::~PairFiberHertzHistory()
 {
   if (copymode) return;
-  modify->delete_fix(springs ? HISTORY_ID : std::string(HISTORY_ID) + "_DUMMY");
+  if (placed) modify->delete_fix(springs ? HISTORY_ID : std::string(HISTORY_ID) + "_DUMMY");
   if (allocated) {
     memory->destroy(mu);
     memory->destroy(kt_set);
@@ -470,6 +483,7 @@ void PairFiberHertzHistory::coeff(int narg, char **arg)
     error->all(FLERR, "Pair fiber/hertz/history: gamma_S = {} must be >= 0", mu_one);
   if (narg == 6 && kt_one <= 0.0)
     error->all(FLERR, "Pair fiber/hertz/history: k_t = {} must be > 0", kt_one);
+  place_history();    // the box exists now
 
   PairFiberHertz::coeff(4, arg);
   int ilo, ihi, jlo, jhi;
@@ -491,6 +505,7 @@ void PairFiberHertzHistory::init_style()
                "Pair style fiber/hertz/history needs newton_pair on (newton off is supported by "
                "fiber/hertz)");
   PairFiberHertz::init_style();
+  place_history();
 
   // the history fix replaces the placeholder on the first init with friction:
   // a frictionless scene keeps and communicates none

@@ -38,6 +38,8 @@ class PairFiberHertzHistory : public PairFiberHertz {
   double **kt_set;                   // tangential stiffness as given; 0 = default from k_n
   double **kt;                       // tangential stiffness in use
   class FixFiberSprings *springs;    // the contact history; none without friction
+  bool placed;                       // this style made the placeholder fix (place_history)
+  void place_history();
 
   int nstick, nbreak;     // this force evaluation, this rank
   double nbreak_total;    // since the pair style was defined
