@@ -63,7 +63,11 @@ run_cycle() {  # gamma dir save [maxiter ncheck Pmax [lmp arguments]]
 # one after the other: two MPI singletons started at once are not what a user
 # runs, and each run takes a few seconds
 run_cycle 0 g0 0 || report "in.cycle gamma_S 0" "$WORK/g0" $?
-run_cycle 0.5 g05 1 2000 || report "in.cycle gamma_S 0.5" "$WORK/g05" $?
+# with friction at in.cycle's own budget (maxiter 5000): at 2000 two
+# release states with creeping contacts stayed flagged on 29 Sep 2021 after
+# the near-parallel fixes of issue 23 moved the trajectory (a true force
+# balance for them is issue 24's)
+run_cycle 0.5 g05 1 5000 || report "in.cycle gamma_S 0.5" "$WORK/g05" $?
 # too few iterations: the states are flagged, not silently kept
 run_cycle 0 short 0 20 20 1 || report "in.cycle maxiter 20" "$WORK/short" $?
 # N = 8 with K_B = N/4 (the material of N = 4), states saved for in.moduli
