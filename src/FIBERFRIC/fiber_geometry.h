@@ -121,6 +121,11 @@ constexpr double END_SNAP = 1.0e-12;
    end are snapped to it as well, so that two segments meeting at a joint
    never both see the point on their own side of it. */
 constexpr double SNAP_SAFETY = 16.0;
+/* Above sin^2 = LAZY_SIN2 the snapping error of segments up to 10 times
+   apart as long stays below 1e-7 < NEAR_END, so parameters farther than
+   NEAR_END from both ends need no error estimate. */
+constexpr double LAZY_SIN2 = 1.0e-6;
+constexpr double NEAR_END = 1.0e-4;
 
 /* Parallel segments have a line of closest points, which ends where one of
    them ends. Of its two ends the nearer is taken (the limit of a tilt in the
@@ -217,19 +222,26 @@ inline SegmentPair segment_closest(const double p0[3], const double p1[3], const
   } else if (bb <= 0.0) {
     s = clamp01(-ar / aa);
   } else {
-    const double size = std::sqrt(dot(r, r)) + std::sqrt(aa) + std::sqrt(bb);
-    double err;    // how far the closest points may be off along the axes
+    double err = 0.0;    // how far the closest points may be off along the axes
     if (!parallel) {
       s = clamp01((ax.ab * br - ar * bb) / denom);
       ax.partner(s, t);
-      err = SNAP_SAFETY * std::numeric_limits<double>::epsilon() * size * aa * bb / denom;
+      // the error matters only next to an end, or where the axes are so
+      // nearly parallel that it may reach NEAR_END (the common case skips it)
+      if (denom < LAZY_SIN2 * aa * bb || s < NEAR_END || s > 1.0 - NEAR_END || t < NEAR_END ||
+          t > 1.0 - NEAR_END)
+        err = SNAP_SAFETY * std::numeric_limits<double>::epsilon() *
+            (std::sqrt(dot(r, r)) + std::sqrt(aa) + std::sqrt(bb)) * aa * bb / denom;
     } else {
+      const double size = std::sqrt(dot(r, r)) + std::sqrt(aa) + std::sqrt(bb);
       ax.parallel_end(size, s, t);
       // the partner point is a foot of a perpendicular, moved by the tilt
       err = 2.0 * std::sqrt(std::fmax(denom, 0.0) / (aa * bb)) * size;
     }
-    tol_s += err / std::sqrt(aa);
-    tol_t += err / std::sqrt(bb);
+    if (err > 0.0) {
+      tol_s += err / std::sqrt(aa);
+      tol_t += err / std::sqrt(bb);
+    }
   }
 
   SegmentPair c;
