@@ -177,6 +177,11 @@ std::vector<std::vector<double>> dumped_rows(const std::string &dir)
   return r;
 }
 
+// what write_dump says once the pair style is gone (see NOT_CURRENT)
+const char *const PAIR_GONE = DUMP_INVOKES_BETWEEN_RUNS
+    ? "Compute fiber/contacts needs pair style fiber/hertz or fiber/hertz/history"
+    : NOT_CURRENT;
+
 }    // namespace
 
 TEST(ComputeFiberContacts, PairStyleNone)
@@ -187,9 +192,7 @@ TEST(ComputeFiberContacts, PairStyleNone)
   ASSERT_EQ(rows(L).size(), 1u);
   L.cmd("pair_style none");
   EXPECT_THAT(write_rows(L, dir),
-              HasSubstr(DUMP_INVOKES_BETWEEN_RUNS ? "Compute fiber/contacts needs pair style "
-                                                    "fiber/hertz or fiber/hertz/history"
-                                                  : NOT_CURRENT));
+              HasSubstr(PAIR_GONE));
   EXPECT_EQ(FiberLammps::compute_by_id(L.lmp->modify, "net")->size_local_rows, 0);
   remove_dir(dir, MPI_COMM_SELF);
 }
@@ -208,9 +211,7 @@ TEST(ComputeFiberContacts, PairStyleNoneAfterDumpedRun)
   ASSERT_EQ(dumped_rows(dir).size(), 1u);
   L.cmd("pair_style none");
   EXPECT_THAT(write_rows(L, dir),
-              HasSubstr(DUMP_INVOKES_BETWEEN_RUNS ? "Compute fiber/contacts needs pair style "
-                                                    "fiber/hertz or fiber/hertz/history"
-                                                  : NOT_CURRENT));
+              HasSubstr(PAIR_GONE));
   remove_dir(dir, MPI_COMM_SELF);
 }
 

@@ -462,6 +462,19 @@ std::vector<FiberContact::Spring> alive_springs(Lammps &L)
   return out;
 }
 
+// through a restart file (written, cleared, read, run 0) the one spring
+// alive is the same, anchors to the last bit
+void expect_spring_after_restart(Lammps &L, const FiberContact::Spring &first,
+                                 const std::string &file)
+{
+  L.cmd("write_restart " + file);
+  L.cmds({"clear", "read_restart " + file, "run 0"});
+  std::remove(file.c_str());
+  const std::vector<FiberContact::Spring> s = alive_springs(L);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_TRUE(s[0] == first) << "anchors after restart " << s[0].s0 << " " << s[0].t0;
+}
+
 // two single-segment fibers crossing with an overlap, friction gamma_S
 void spring_scene(Lammps &L, double gamma = 0.5)
 {
@@ -493,13 +506,7 @@ TEST(PairFiberFriction, SpringKeepsAnchors)
   ASSERT_EQ(s.size(), 1u);
   EXPECT_TRUE(s[0] == first);
 
-  const std::string file = "fiberfric_spring_anchors.restart";
-  L.cmd("write_restart " + file);
-  L.cmds({"clear", "read_restart " + file, "run 0"});
-  std::remove(file.c_str());
-  s = alive_springs(L);
-  ASSERT_EQ(s.size(), 1u);
-  EXPECT_TRUE(s[0] == first) << "anchors after restart " << s[0].s0 << " " << s[0].t0;
+  expect_spring_after_restart(L, first, "fiberfric_spring_anchors.restart");
 }
 
 // a frictionless scene of the friction style keeps no history fix at all
@@ -763,13 +770,7 @@ TEST(PairFiberFriction, PairStyleBeforeBox)
   EXPECT_NEAR(s[0].s0, 0.7, 1e-15);
   EXPECT_NEAR(s[0].t0, 0.25, 1e-15);
   const FiberContact::Spring first = s[0];
-  const std::string file = "fiberfric_pair_before_box.restart";
-  L.cmd("write_restart " + file);
-  L.cmds({"clear", "read_restart " + file, "run 0"});
-  std::remove(file.c_str());
-  s = alive_springs(L);
-  ASSERT_EQ(s.size(), 1u);
-  EXPECT_TRUE(s[0] == first) << "anchors after restart " << s[0].s0 << " " << s[0].t0;
+  expect_spring_after_restart(L, first, "fiberfric_pair_before_box.restart");
   L.cmd("pair_style none");
   EXPECT_EQ(FiberLammps::fix_by_id(L.lmp->modify, "FIBER_SPRINGS"), nullptr);
   EXPECT_EQ(FiberLammps::fix_by_id(L.lmp->modify, "FIBER_SPRINGS_DUMMY"), nullptr);
