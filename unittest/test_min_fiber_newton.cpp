@@ -76,6 +76,20 @@ TEST(MinFiberNewton, ForceBalanceOfAJammedAssembly)
   }
 }
 
+// with thermo_modify norm yes LAMMPS's minimizer energy is per atom: the
+// model's predicted decrease must be too, or every step looks 200 times
+// worse than predicted and the shift never falls (before: 300 iterations,
+// fmax / <F_n> 0.05)
+TEST(MinFiberNewton, EnergyPerAtom)
+{
+  Lammps L(MPI_COMM_SELF);
+  jammed_state(L);
+  L.cmd("thermo_modify norm yes");
+  const Relaxed r = newton(L);
+  EXPECT_LT(r.fmax, 1e-9 * r.fn);
+  EXPECT_LT(r.niter, 300.0);
+}
+
 TEST(MinFiberNewton, StylesWithoutHessian)
 {
   Lammps L(MPI_COMM_SELF);

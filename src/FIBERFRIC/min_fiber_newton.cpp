@@ -28,6 +28,7 @@
 #include "force.h"
 #include "output.h"
 #include "pair.h"
+#include "thermo.h"
 #include "timer.h"
 #include "update.h"
 
@@ -108,6 +109,17 @@ void MinFiberNewton::reset_vectors()
 
 int MinFiberNewton::iterate(int maxiter)
 {
+  const int stop = newton_iterations(maxiter);
+  // what a Newton iteration cost beyond its force evaluations
+  if (comm->me == 0)
+    utils::logmesg(lmp, "  fiber/newton: {} factorisations in {} iterations\n", nfactor, niter);
+  return stop;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int MinFiberNewton::newton_iterations(int maxiter)
+{
   double fcurrent = force_norm();
   for (int iter = 0; iter < maxiter; iter++) {
     if (timer->check_timeout(niter)) return TIMEOUT;
@@ -128,8 +140,10 @@ int MinFiberNewton::iterate(int maxiter)
     const double alpha = std::fmin(1.0, dmax / std::sqrt(std::fmax(dmax_all, 1.0e-300)));
     trial(alpha);
     const double ftrial = force_norm();
-    // the quadratic model's decrease along alpha dx: dx^T H dx = f.dx - shift |dx|^2
-    const double predicted = alpha * fdx - 0.5 * alpha * alpha * (fdx - shift_dx2);
+    // the quadratic model's decrease along alpha dx: dx^T H dx = f.dx - shift |dx|^2,
+    // per atom where Min's energy is (thermo_modify norm yes)
+    double predicted = alpha * fdx - 0.5 * alpha * alpha * (fdx - shift_dx2);
+    if (output->thermo->normflag) predicted /= atom->natoms;
     const bool accept = judge(eprevious - ecurrent, predicted, eprevious, ftrial < fcurrent);
     if (accept)
       fcurrent = ftrial;

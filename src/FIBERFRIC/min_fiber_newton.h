@@ -37,6 +37,7 @@ class MinFiberNewton : public Min {
   double *dx;                                // the Newton step of the owned atoms (fix_minimize)
   bigint nfactor;                            // factorisations in this minimization
 
+  int newton_iterations(int);
   bool newton_step();
   int solve(const std::vector<double> &, const std::vector<double> &, std::vector<double> &);
   double force_norm();
