@@ -121,9 +121,10 @@ constexpr double END_SNAP = 1.0e-12;
    end are snapped to it as well, so that two segments meeting at a joint
    never both see the point on their own side of it. */
 constexpr double SNAP_SAFETY = 16.0;
-/* Above sin^2 = LAZY_SIN2 the snapping error of segments up to 10 times
-   apart as long stays below 1e-7 < NEAR_END, so parameters farther than
-   NEAR_END from both ends need no error estimate. */
+/* Above sin^2 = LAZY_SIN2 the snapping error stays below 1e-7 < NEAR_END
+   for pairs with |r| + |a| + |b| up to 25 times either segment's length
+   (every pair near contact of segments of similar length), so parameters
+   farther than NEAR_END from both ends need no error estimate. */
 constexpr double LAZY_SIN2 = 1.0e-6;
 constexpr double NEAR_END = 1.0e-4;
 
