@@ -15,6 +15,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fiber_gather.h"
 #include "fiber_geometry.h"
 #include "fix_deform.h"
 #include "group.h"
@@ -279,17 +280,7 @@ void FixFiberAffine::gather_fibers()
   std::sort(mine.begin(), mine.end());
   mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
 
-  const int nprocs = comm->nprocs, n = (int) mine.size();
-  std::vector<int> count(nprocs), displ(nprocs);
-  MPI_Allgather(&n, 1, MPI_INT, count.data(), 1, MPI_INT, world);
-  int total = 0;
-  for (int p = 0; p < nprocs; p++) {
-    displ[p] = total;
-    total += count[p];
-  }
-  fiber_mol.resize(total);
-  MPI_Allgatherv(mine.data(), n, MPI_LMP_TAGINT, fiber_mol.data(), count.data(), displ.data(),
-                 MPI_LMP_TAGINT, world);
+  fiber_mol = FiberMPI::gather(mine, MPI_LMP_TAGINT, world);
   std::sort(fiber_mol.begin(), fiber_mol.end());
   fiber_mol.erase(std::unique(fiber_mol.begin(), fiber_mol.end()), fiber_mol.end());
   fiber_index.clear();

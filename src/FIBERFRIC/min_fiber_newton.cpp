@@ -23,6 +23,7 @@
 #include "bond.h"
 #include "comm.h"
 #include "error.h"
+#include "fiber_gather.h"
 #include "fiber_hessian_terms.h"
 #include "fix_minimize.h"
 #include "force.h"
@@ -228,25 +229,6 @@ void MinFiberNewton::restore()
 }
 
 /* ----------------------------------------------------------------------
-   every rank's values, concatenated on rank 0
-------------------------------------------------------------------------- */
-
-static std::vector<double> gather_on_root(const std::vector<double> &mine, MPI_Comm world)
-{
-  int nprocs, me;
-  MPI_Comm_size(world, &nprocs);
-  MPI_Comm_rank(world, &me);
-  int n = (int) mine.size();
-  std::vector<int> counts(nprocs), displs(nprocs, 0);
-  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<double> all(me == 0 ? displs[nprocs - 1] + counts[nprocs - 1] : 0);
-  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
-              world);
-  return all;
-}
-
-/* ----------------------------------------------------------------------
    dx = (H + lambda <diag H> I)^-1 f, solved on rank 0 from the blocks of
    every rank. Returns false if H + lambda I is not positive definite even
    at LAMBDA_MAX.
@@ -262,8 +244,8 @@ bool MinFiberNewton::newton_step()
     mine[4 * i] = (double) atom->tag[i];
     for (int d = 0; d < 3; d++) mine[4 * i + 1 + d] = atom->f[i][d];
   }
-  const std::vector<double> blocks = gather_on_root(sink.blocks, world);
-  const std::vector<double> forces = gather_on_root(mine, world);
+  const std::vector<double> blocks = FiberMPI::gather(sink.blocks, MPI_DOUBLE, world, 0);
+  const std::vector<double> forces = FiberMPI::gather(mine, MPI_DOUBLE, world, 0);
 
   std::vector<double> step(3 * atom->natoms, 0.0);
   int ok = (comm->me == 0) ? solve(blocks, forces, step) : 0;

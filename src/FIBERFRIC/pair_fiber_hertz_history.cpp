@@ -15,6 +15,7 @@
 #include "error.h"
 #include "fiber_compat.h"
 #include "fiber_contact_laws.h"
+#include "fiber_gather.h"
 #include "fiber_rows.h"
 #include "fix_fiber_springs.h"
 #include "force.h"
@@ -254,8 +255,7 @@ void PairFiberHertzHistory::contacts_done()
         mine.insert(mine.end(), claim, claim + NCLAIM);
       }
     }
-    std::vector<double> claims;
-    gather_values(mine, claims);
+    const std::vector<double> claims = FiberMPI::gather(mine, MPI_DOUBLE, world);
     std::vector<const double *> order;
     for (size_t c = 0; c < claims.size(); c += NCLAIM) order.push_back(&claims[c]);
     std::sort(order.begin(), order.end(), [](const double *a, const double *b) {
@@ -330,30 +330,14 @@ double PairFiberHertzHistory::separation(const Spring &s, const Contact &k) cons
 }
 
 /* ----------------------------------------------------------------------
-   the values (springs) of all ranks in one list, in rank order
+   the springs of all ranks in one list, in rank order
 ------------------------------------------------------------------------- */
-
-void PairFiberHertzHistory::gather_values(const std::vector<double> &mine,
-                                          std::vector<double> &all) const
-{
-  const int n = static_cast<int>(mine.size());
-  std::vector<int> counts(comm->nprocs), displs(comm->nprocs);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  int total = 0;
-  for (int p = 0; p < comm->nprocs; p++) {
-    displs[p] = total;
-    total += counts[p];
-  }
-  all.resize(total);
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
-                 world);
-}
 
 void PairFiberHertzHistory::gather(const std::vector<Spring> &mine, std::vector<Spring> &all) const
 {
-  std::vector<double> send(mine.size() * FiberContact::SPRING_SIZE), recv;
+  std::vector<double> send(mine.size() * FiberContact::SPRING_SIZE);
   if (!mine.empty()) memcpy(send.data(), mine.data(), send.size() * sizeof(double));
-  gather_values(send, recv);
+  const std::vector<double> recv = FiberMPI::gather(send, MPI_DOUBLE, world);
   all.resize(recv.size() / FiberContact::SPRING_SIZE);
   if (!all.empty()) memcpy(all.data(), recv.data(), recv.size() * sizeof(double));
 }

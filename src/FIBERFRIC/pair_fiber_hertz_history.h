@@ -53,7 +53,6 @@ class PairFiberHertzHistory : public PairFiberHertz {
   int pull(int, int, const FiberContact::Contact &, const FiberContact::Model &, double, double &);
   static void unique_springs(std::vector<FiberContact::Spring> &);
   double separation(const FiberContact::Spring &, const FiberContact::Contact &) const;
-  void gather_values(const std::vector<double> &, std::vector<double> &) const;
   void gather(const std::vector<FiberContact::Spring> &, std::vector<FiberContact::Spring> &) const;
 
   // a contact that found no spring on this rank during the loop: its
