@@ -4,7 +4,7 @@
 
    min_style fiber/newton: a jammed state left by cg far from balance
    (fmax / <F_n> = 0.44) is brought to force balance, fmax below 1e-9 of
-   the mean contact force, in fewer than 300 iterations; relaxing the
+   the mean contact force, in fewer than 300 iterations (126 measured); relaxing the
    result ten times longer with cg does not move its pressure (by less than
    1e-8 relative: at that force balance the remaining energy change is of
    order fmax^2 / k). On 2 ranks the result is the same as on 1. Styles
@@ -66,8 +66,9 @@ TEST(MinFiberNewton, ForceBalanceOfAJammedAssembly)
   int nprocs;
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
   if (L.lmp->comm->me == 0)
-    std::printf("  newton: %g iterations, P %.10g, fmax / <F_n> %.3g; after cg P %.10g (%d ranks)\n",
-                r.niter, r.P, r.fmax / r.fn, L.compute_scalar("pv"), nprocs);
+    std::printf(
+        "  newton: %g iterations, P %.10g, fmax / <F_n> %.3g; after cg P %.10g (%d ranks)\n",
+        r.niter, r.P, r.fmax / r.fn, L.compute_scalar("pv"), nprocs);
   if (nprocs > 1) {
     Lammps S(MPI_COMM_SELF);
     jammed_state(S);
@@ -104,4 +105,15 @@ TEST(MinFiberNewton, StylesWithoutHessian)
               HasSubstr("gamma_S > 0 has no Hessian of its tangential springs yet"));
   L.cmds({"pair_style fiber/hertz", "pair_coeff 1 1 1.0 50.0"});
   EXPECT_THAT(L.error_of("minimize 0 1e-8 10 10"), HasSubstr("no error"));
+}
+
+TEST(MinFiberNewton, MaxcgIsChecked)
+{
+  Lammps L(MPI_COMM_SELF);
+  jammed_state(L);
+  L.cmd("min_style fiber/newton");
+  EXPECT_THAT(L.error_of("min_modify fiber/maxcg 0"),
+              HasSubstr("fiber/maxcg 0: must be at least 1"));
+  EXPECT_THAT(L.error_of("min_modify fiber/maxcg"),
+              HasSubstr("fiber/maxcg command: needs a value"));
 }

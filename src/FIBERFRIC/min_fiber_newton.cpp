@@ -6,15 +6,19 @@
 // Newton minimisation with the exact sparse Hessian of the fiber model,
 // damped by a Levenberg-Marquardt shift. Each iteration assembles the
 // Hessian blocks of the bond, angle and pair styles (FiberHessianTerms),
-// gathers them by atom ID on rank 0, factorises H + lambda <diag H> I there
-// (Eigen's SimplicialLDLT) and solves for the step; lambda grows until the
-// factor is positive definite (a descent direction: rattlers and free
-// fibers have zero modes, compressed contacts negative curvature) and
-// shrinks after every accepted step, so that Newton's quadratic
-// convergence takes over near a minimum. A step is accepted when the
-// energy decreases, or, once the energy no longer resolves the change, when
-// the force norm does. The force evaluations stay LAMMPS's own (and
-// parallel); only the factorisation is gathered.
+// gathers them by atom ID on rank 0 and solves (H + lambda <diag H> I) dx = f
+// there by conjugate gradients, preconditioned by each fiber's diagonal
+// block (fiber_pcg.h); lambda grows while CG meets non-positive curvature
+// (rattlers and free fibers have zero modes, compressed contacts and
+// segments negative curvature) and follows how well the quadratic model
+// predicted each step's energy decrease (Nielsen's rule), so that Newton's
+// convergence takes over near a minimum. A step is accepted when the energy
+// decreases, or, once the energy no longer resolves the change, when the
+// force norm does. The shift keeps the steps short along the soft modes of
+// a state near jamming, where a full Newton step would drive fibers
+// through their neighbours' gaps, which the Hessian of the current
+// contacts cannot see. The force evaluations stay LAMMPS's own (and
+// parallel); only the linear algebra is gathered.
 
 #include "min_fiber_newton.h"
 
@@ -25,6 +29,7 @@
 #include "error.h"
 #include "fiber_gather.h"
 #include "fiber_hessian_terms.h"
+#include "fiber_pcg.h"
 #include "fix_minimize.h"
 #include "force.h"
 #include "output.h"
@@ -33,25 +38,29 @@
 #include "timer.h"
 #include "update.h"
 
-#include <Eigen/SparseCholesky>
-#include <Eigen/SparseCore>
-
 #include <cmath>
+#include <cstring>
+#include <map>
 
 using namespace LAMMPS_NS;
+using FiberPCG::Vector;
 
 static constexpr double LAMBDA_START = 1.0e-4;
 static constexpr double LAMBDA_MIN = 1.0e-12;
 static constexpr double LAMBDA_MAX = 1.0e12;
-static constexpr double LAMBDA_UP = 8.0;    // while the factor is not positive definite
+static constexpr double LAMBDA_UP = 8.0;    // while CG meets non-positive curvature
 // relative energy change below which the force norm decides a step
 static constexpr double ENERGY_RESOLUTION = 1.0e-12;
+// CG stops at |r| <= eta |g|, eta = min(ETA_MAX, sqrt(|g|/|g_0|)): loose far
+// from the minimum, superlinear near it
+static constexpr double ETA_MAX = 0.5;
+static constexpr int MAXCG_DEFAULT = 500;
 
 /* ---------------------------------------------------------------------- */
 
 MinFiberNewton::MinFiberNewton(LAMMPS *lmp) :
-    Min(lmp), lambda(LAMBDA_START), nu(2.0), fdx(0.0), shift_dx2(0.0), x0(nullptr), dx(nullptr),
-    nfactor(0)
+    Min(lmp), maxcg(MAXCG_DEFAULT), lambda(LAMBDA_START), nu(2.0), gnorm0(0.0), x0(nullptr),
+    dx(nullptr), nproduct(0)
 {
 }
 
@@ -77,12 +86,23 @@ void MinFiberNewton::init()
   if (force->dihedral || force->improper || force->kspace)
     error->all(FLERR, "Min style fiber/newton supports no dihedral, improper or kspace style");
   if (nextra_global || nextra_atom)
-    error->all(FLERR, "Min style fiber/newton supports no extra degrees of freedom (fix box/relax)");
+    error->all(FLERR,
+               "Min style fiber/newton supports no extra degrees of freedom (fix box/relax)");
   if (atom->natoms != atom->map_tag_max)
     error->all(FLERR, "Min style fiber/newton needs atom IDs 1 to N (reset_atoms id)");
-  lambda = LAMBDA_START;
-  nu = 2.0;
-  nfactor = 0;
+}
+
+/* ----------------------------------------------------------------------
+   min_modify fiber/maxcg N: products with H per Newton iteration at most
+------------------------------------------------------------------------- */
+
+int MinFiberNewton::modify_param(int narg, char **arg)
+{
+  if (strcmp(arg[0], "fiber/maxcg") != 0) return 0;
+  if (narg < 2) error->all(FLERR, "Illegal min_modify fiber/maxcg command: needs a value");
+  maxcg = utils::inumeric(FLERR, arg[1], false, lmp);
+  if (maxcg < 1) error->all(FLERR, "Min_modify fiber/maxcg {}: must be at least 1", maxcg);
+  return 2;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -110,10 +130,14 @@ void MinFiberNewton::reset_vectors()
 
 int MinFiberNewton::iterate(int maxiter)
 {
+  lambda = LAMBDA_START;
+  nu = 2.0;
+  gnorm0 = 0.0;
+  nproduct = 0;
   const int stop = newton_iterations(maxiter);
   // what a Newton iteration cost beyond its force evaluations
   if (comm->me == 0)
-    utils::logmesg(lmp, "  fiber/newton: {} factorisations in {} iterations\n", nfactor, niter);
+    utils::logmesg(lmp, "  fiber/newton: {} Hessian products in {} iterations\n", nproduct, niter);
   return stop;
 }
 
@@ -128,22 +152,21 @@ int MinFiberNewton::newton_iterations(int maxiter)
     const bigint ntimestep = ++update->ntimestep;
     niter++;
 
-    if (!newton_step())
-      error->all(FLERR, "Min style fiber/newton: H + lambda I is not positive definite at lambda {}",
-                 lambda);
+    const Model model = newton_step();
     const double eprevious = ecurrent;
     fix_minimize->store_box();
     for (int i = 0; i < nvec; i++) x0[i] = xvec[i];
     double dmax_atom = 0.0, dmax_all;
     for (int i = 0; i < nvec; i += 3)
-      dmax_atom = std::fmax(dmax_atom, dx[i] * dx[i] + dx[i + 1] * dx[i + 1] + dx[i + 2] * dx[i + 2]);
+      dmax_atom =
+          std::fmax(dmax_atom, dx[i] * dx[i] + dx[i + 1] * dx[i + 1] + dx[i + 2] * dx[i + 2]);
     MPI_Allreduce(&dmax_atom, &dmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
     const double alpha = std::fmin(1.0, dmax / std::sqrt(std::fmax(dmax_all, 1.0e-300)));
     trial(alpha);
     const double ftrial = force_norm();
-    // the quadratic model's decrease along alpha dx: dx^T H dx = f.dx - shift |dx|^2,
-    // per atom where Min's energy is (thermo_modify norm yes)
-    double predicted = alpha * fdx - 0.5 * alpha * alpha * (fdx - shift_dx2);
+    // the quadratic model's decrease along alpha dx, per atom where Min's
+    // energy is (thermo_modify norm yes)
+    double predicted = -(alpha * model.gp + 0.5 * alpha * alpha * model.pHp);
     if (output->thermo->normflag) predicted /= atom->natoms;
     const bool accept = judge(eprevious - ecurrent, predicted, eprevious, ftrial < fcurrent);
     if (accept)
@@ -229,45 +252,53 @@ void MinFiberNewton::restore()
 }
 
 /* ----------------------------------------------------------------------
-   dx = (H + lambda <diag H> I)^-1 f, solved on rank 0 from the blocks of
-   every rank. Returns false if H + lambda I is not positive definite even
-   at LAMBDA_MAX.
+   dx = the trust-region step at the current positions, solved on rank 0
+   from the Hessian blocks and forces of every rank; returns the model's
+   terms of it
 ------------------------------------------------------------------------- */
 
-bool MinFiberNewton::newton_step()
+MinFiberNewton::Model MinFiberNewton::newton_step()
 {
   FiberHessianSink sink(atom->tag);
   for (FiberHessianTerms *t : terms) t->add_hessian(sink);
   const int nlocal = atom->nlocal;
-  std::vector<double> mine(4 * nlocal);    // atom ID, f
+  std::vector<double> mine(NODE * nlocal);    // atom ID, f, fiber (molecule ID)
   for (int i = 0; i < nlocal; i++) {
-    mine[4 * i] = (double) atom->tag[i];
-    for (int d = 0; d < 3; d++) mine[4 * i + 1 + d] = atom->f[i][d];
+    mine[NODE * i] = (double) atom->tag[i];
+    for (int d = 0; d < 3; d++) mine[NODE * i + 1 + d] = atom->f[i][d];
+    mine[NODE * i + 4] = atom->molecule_flag ? (double) atom->molecule[i] : (double) atom->tag[i];
   }
   const std::vector<double> blocks = FiberMPI::gather(sink.blocks, MPI_DOUBLE, world, 0);
-  const std::vector<double> forces = FiberMPI::gather(mine, MPI_DOUBLE, world, 0);
+  const std::vector<double> nodes = FiberMPI::gather(mine, MPI_DOUBLE, world, 0);
 
   std::vector<double> step(3 * atom->natoms, 0.0);
-  int ok = (comm->me == 0) ? solve(blocks, forces, step) : 0;
-  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
-  MPI_Bcast(&lambda, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&fdx, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&shift_dx2, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&nfactor, 1, MPI_LMP_BIGINT, 0, world);
-  if (!ok) return false;
+  Model model{0.0, 0.0};
+  int ok = 0;
+  if (comm->me == 0) ok = solve(blocks, nodes, step, model);
+  double scalars[4] = {model.gp, model.pHp, lambda, (double) ok};
+  MPI_Bcast(scalars, 4, MPI_DOUBLE, 0, world);
+  if (scalars[3] == 0.0)
+    error->all(FLERR,
+               "Min style fiber/newton: CG meets non-positive curvature of H + lambda I even "
+               "at lambda {}",
+               LAMBDA_MAX);
+  model = {scalars[0], scalars[1]};
+  lambda = scalars[2];
+  MPI_Bcast(&nproduct, 1, MPI_LMP_BIGINT, 0, world);
   MPI_Bcast(step.data(), (int) step.size(), MPI_DOUBLE, 0, world);
   for (int i = 0; i < nlocal; i++)
     for (int d = 0; d < 3; d++) dx[3 * i + d] = step[3 * (atom->tag[i] - 1) + d];
-  return true;
+  return model;
 }
 
 /* ----------------------------------------------------------------------
-   on rank 0: H from the gathered blocks (summed where they repeat), the
-   shift raised until the LDL^T factor has positive pivots, then the step
+   on rank 0: H from the gathered blocks (summed where they repeat), then
+   the step of H + lambda <diag H> I for the gradient -f, lambda raised
+   until CG meets only positive curvature; returns 0 if it never does
 ------------------------------------------------------------------------- */
 
-int MinFiberNewton::solve(const std::vector<double> &blocks, const std::vector<double> &forces,
-                          std::vector<double> &step)
+int MinFiberNewton::solve(const std::vector<double> &blocks, const std::vector<double> &nodes,
+                          std::vector<double> &step, Model &model)
 {
   const int n = (int) step.size();
   std::vector<Eigen::Triplet<double>> entries;
@@ -281,29 +312,38 @@ int MinFiberNewton::solve(const std::vector<double> &blocks, const std::vector<d
         if (row == col && i == j) trace += blocks[b + 2 + 3 * i + j];
       }
   }
-  for (int i = 0; i < n; i++) entries.emplace_back(i, i, 0.0);    // every pivot in the pattern
-  Eigen::SparseMatrix<double> H(n, n);
+  for (int i = 0; i < n; i++) entries.emplace_back(i, i, 0.0);    // the shift's entries
+  FiberPCG::Matrix H(n, n);
   H.setFromTriplets(entries.begin(), entries.end());
-  Eigen::VectorXd f(n);
-  for (size_t k = 0; k < forces.size(); k += 4)
-    for (int d = 0; d < 3; d++) f[3 * ((int) forces[k] - 1) + d] = forces[k + 1 + d];
+
+  Vector g(n);
+  std::vector<int> group(n);
+  std::map<double, int> fiber;    // molecule ID -> group
+  for (size_t k = 0; k < nodes.size(); k += NODE) {
+    const int row = 3 * ((int) nodes[k] - 1);
+    const int gk = fiber.emplace(nodes[k + 4], (int) fiber.size()).first->second;
+    for (int d = 0; d < 3; d++) {
+      g[row + d] = -nodes[k + 1 + d];
+      group[row + d] = gk;
+    }
+  }
+  const double gnorm = g.norm();
+  if (gnorm0 == 0.0) gnorm0 = gnorm;
+  const double tol = std::fmin(ETA_MAX, std::sqrt(gnorm / gnorm0)) * gnorm;
 
   // one shift for every coordinate: Marquardt's diag(H) scaling would need a
   // huge shift where compressed contacts make a diagonal entry small or
   // negative, and freeze every other coordinate with it
   const double scale = trace > 0.0 ? trace / n : 1.0;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
-  ldlt.analyzePattern(H);
   for (; lambda <= LAMBDA_MAX; lambda *= LAMBDA_UP) {
-    Eigen::SparseMatrix<double> A = H;
-    for (int i = 0; i < n; i++) A.coeffRef(i, i) += lambda * scale;
-    ldlt.factorize(A);
-    nfactor++;
-    if (ldlt.info() != Eigen::Success || ldlt.vectorD().minCoeff() <= 0.0) continue;
-    const Eigen::VectorXd x = ldlt.solve(f);
-    for (int i = 0; i < n; i++) step[i] = x[i];
-    fdx = f.dot(x);
-    shift_dx2 = lambda * scale * x.squaredNorm();
+    FiberPCG::Matrix A = H;
+    A.diagonal().array() += lambda * scale;
+    const FiberPCG::BlockJacobi M(A, group, (int) fiber.size());
+    const FiberPCG::Step s = FiberPCG::solve(A, M, g, tol, maxcg);
+    nproduct += s.iterations;
+    if (s.negative) continue;
+    for (int i = 0; i < n; i++) step[i] = s.p[i];
+    model = {s.gp, s.pHp - lambda * scale * s.p.squaredNorm()};
     return 1;
   }
   return 0;

@@ -27,19 +27,28 @@ class MinFiberNewton : public Min {
   void setup_style() override;
   void reset_vectors() override;
   int iterate(int) override;
+  int modify_param(int, char **) override;
 
  protected:
+  // the quadratic model of a step p: g.p and p.H p
+  struct Model {
+    double gp, pHp;
+  };
+  static constexpr int NODE = 5;    // gathered per atom: ID, force, molecule ID
+
   std::vector<FiberHessianTerms *> terms;    // the force styles, each with its Hessian
+  int maxcg;                                 // products with H per iteration at most
   double lambda;                             // Levenberg-Marquardt shift, relative to mean diag H
   double nu;                                 // its growth factor after a rejected step
-  double fdx, shift_dx2;                     // f.dx and lambda <diag H> |dx|^2 of the step
+  double gnorm0;                             // |g| at the first iteration
   double *x0;                                // positions before the trial step (fix_minimize)
-  double *dx;                                // the Newton step of the owned atoms (fix_minimize)
-  bigint nfactor;                            // factorisations in this minimization
+  double *dx;                                // the step of the owned atoms (fix_minimize)
+  bigint nproduct;                           // products with H in this minimization
 
   int newton_iterations(int);
-  bool newton_step();
-  int solve(const std::vector<double> &, const std::vector<double> &, std::vector<double> &);
+  Model newton_step();
+  int solve(const std::vector<double> &, const std::vector<double> &, std::vector<double> &,
+            Model &);
   double force_norm();
   bool judge(double, double, double, bool);
   void trial(double);
