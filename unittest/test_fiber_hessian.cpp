@@ -4,13 +4,16 @@
 
    FiberHessian on its own: each block against central differences of the
    analytic gradient of its term (fiber_geometry.h's bend_angle and
-   segment_closest), on random configurations. With a step h = 1e-6 on
+   segment_closest), the friction spring's Jacobian against those of its
+   force (fiber_contact_laws.h's CoulombSpring), on random configurations;
+   and how far that force is from conservative. With a step h = 1e-6 on
    O(1) coordinates the truncation error is h^2 |E''''| ~ 1e-12 of the
    block and the rounding error eps |grad| / h ~ 1e-10, so the tolerance is
    1e-6 of the block's largest entry (the issue's criterion); the largest
    deviation seen is printed.
 ------------------------------------------------------------------------- */
 
+#include "fiber_contact_laws.h"
 #include "fiber_geometry.h"
 #include "fiber_hessian.h"
 
@@ -196,4 +199,278 @@ TEST(FiberHessian, HertzMatchesFiniteDifferences)
     worst[kind] = std::max(worst[kind], dev);
   }
   for (int k = 0; k < 4; k++) std::printf("  hertz %s: largest relative deviation %.3g\n", what[k], worst[k]);
+}
+
+namespace {
+
+/* The static-friction spring (CoulombSpring::force, held) of anchors at s0
+   on (a0,a1) and t0 on (b0,b1) across the contact of segments (p0,p1),
+   (q0,q1): 8 node slots of x, the contact found again by segment_closest at
+   each perturbed configuration, the anchors and the force's shares as
+   pair fiber/hertz/history's pull takes them. node[k] names the fiber node
+   of slot k (the contact segments are the anchor segments or their
+   neighbours across a joint), for the Jacobian of the system's nodes. */
+struct SpringCase {
+  double kt, s0, t0;
+  int node[8], nnode;
+
+  std::vector<double> force(const std::vector<double> &x) const
+  {
+    const FiberGeometry::SegmentPair c =
+        FiberGeometry::segment_closest(&x[12], &x[15], &x[18], &x[21]);
+    double sep[3], ft[3];
+    for (int d = 0; d < 3; d++)
+      sep[d] = (x[d] + s0 * (x[3 + d] - x[d])) - (x[6 + d] + t0 * (x[9 + d] - x[6 + d]));
+    const FiberContact::CoulombSpring law{kt, 1.0};
+    EXPECT_TRUE(law.force(sep, c.n, 1e100, ft));
+    const FiberContact::Contact anchors =
+        FiberContact::segment_contact(0, 1, 2, 3, {s0, t0, 0.0, {}}, 0.0);
+    std::vector<double> f(24, 0.0);
+    for (int k = 0; k < 4; k++)
+      for (int d = 0; d < 3; d++) f[3 * anchors.node[k] + d] = anchors.w[k] * ft[d];
+    return f;
+  }
+  void jacobian(const std::vector<double> &x, double J[24][24], int &nfree) const
+  {
+    const FiberGeometry::SegmentPair c =
+        FiberGeometry::segment_closest(&x[12], &x[15], &x[18], &x[21]);
+    const bool free_s = c.s > 0.0 && c.s < 1.0, free_t = c.t > 0.0 && c.t < 1.0;
+    nfree = (free_s ? 1 : 0) + (free_t ? 1 : 0);
+    FiberHessian::spring_jacobian(&x[0], &x[3], &x[6], &x[9], s0, t0, &x[12], &x[15], &x[18],
+                                  &x[21], c, free_s, free_t, kt, J);
+  }
+  // slot coordinates from node coordinates, and a slot block summed into nodes
+  std::vector<double> slots(const std::vector<double> &y) const
+  {
+    std::vector<double> x(24);
+    for (int k = 0; k < 8; k++)
+      for (int d = 0; d < 3; d++) x[3 * k + d] = y[3 * node[k] + d];
+    return x;
+  }
+  std::vector<double> merged(const double *B) const
+  {
+    const int n = 3 * nnode;
+    std::vector<double> M(n * n, 0.0);
+    for (int k = 0; k < 8; k++)
+      for (int l = 0; l < 8; l++)
+        for (int i = 0; i < 3; i++)
+          for (int j = 0; j < 3; j++)
+            M[(3 * node[k] + i) * n + 3 * node[l] + j] += B[(3 * k + i) * 24 + 3 * l + j];
+    return M;
+  }
+};
+
+// ||A - A^T|| / ||A|| (Frobenius) of an n x n matrix
+double asymmetry(const std::vector<double> &A, int n)
+{
+  double skew = 0.0, all = 0.0;
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      skew += (A[i * n + j] - A[j * n + i]) * (A[i * n + j] - A[j * n + i]);
+      all += A[i * n + j] * A[i * n + j];
+    }
+  return all > 0.0 ? std::sqrt(skew / all) : 0.0;
+}
+
+// x reflected into [0, 1] at the ends
+double reflect(double x)
+{
+  return x < 0.0 ? -x : (x > 1.0 ? 2.0 - x : x);
+}
+
+/* A spring of a contact of segments p, q of length about len (D = 1): the
+   contact with both closest points inside (kind 0), p's middle against q's
+   end (1) or two segment ends (2), at distance gap (or 0.3 .. 0.9 for gap
+   0); anchors on the contact segments or, for a contact that slid across a
+   joint of that fiber (joint), on the segment before it (the fiber bent
+   there). The anchors are off the closest points by up to near along the
+   fibers (past the joint: the contact up to near beyond it, the anchor up
+   to near before it). Returns the 6 node coordinates: p0 p1 q0 q1, the
+   nodes before p0, q0. */
+std::vector<double> spring_config(std::mt19937 &rng, int kind, const bool joint[2], double len,
+                                  double gap, double near, SpringCase &sc)
+{
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (;;) {
+    const double h = gap > 0.0 ? gap : 0.3 + 0.6 * std::fabs(u(rng));
+    double a[3] = {u(rng), u(rng), u(rng)}, r[3] = {u(rng), u(rng), u(rng)}, nrm[3], b[3];
+    FiberGeometry::cross(a, r, nrm);
+    FiberGeometry::cross(nrm, a, r);
+    const double na = std::sqrt(FiberGeometry::dot(a, a)), nr = std::sqrt(FiberGeometry::dot(r, r));
+    const double nn = std::sqrt(FiberGeometry::dot(nrm, nrm));
+    const double slant = 0.4 * u(rng);
+    for (int d = 0; d < 3; d++) {
+      a[d] /= na;
+      b[d] = r[d] / nr + slant * a[d] + 0.05 * u(rng);
+      nrm[d] /= nn;
+    }
+    // p from -sp to 1 - sp along a from the crossing, q from -tq along b
+    const double np = near / len;    // in segment parameters
+    double sp = joint[0] ? np * (0.2 + 0.8 * std::fabs(u(rng))) : 0.2 + 0.6 * std::fabs(u(rng));
+    double tq = joint[1] ? np * (0.2 + 0.8 * std::fabs(u(rng))) : 0.2 + 0.6 * std::fabs(u(rng));
+    if (kind >= 1) tq = -0.2 / len;    // the end 0.2 D past the crossing
+    if (kind == 2) sp = -0.2 / len;
+    std::vector<double> y(18);
+    const double cp[3] = {0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng)};
+    for (int d = 0; d < 3; d++) {
+      y[d] = cp[d] - sp * len * a[d];
+      y[3 + d] = y[d] + len * a[d];
+      y[6 + d] = cp[d] + h * nrm[d] - tq * len * b[d];
+      y[9 + d] = y[6 + d] + len * b[d];
+    }
+    // the segment before each joint: 0.8 .. 1.2 times as long, bent by up to 0.25
+    for (int f = 0; f < 2; f++) {
+      const double *j0 = &y[6 * f], *j1 = &y[6 * f + 3];
+      const double ratio = 1.0 + 0.2 * u(rng);
+      for (int d = 0; d < 3; d++)
+        y[12 + 3 * f + d] = j0[d] - ratio * (j1[d] - j0[d]) + 0.25 * len * u(rng);
+    }
+    FiberGeometry::SegmentPair c = FiberGeometry::segment_closest(&y[0], &y[3], &y[6], &y[9]);
+    if (gap > 0.0) {    // fiber q moved along n to the gap
+      for (const int k : {2, 3, 5})
+        for (int d = 0; d < 3; d++) y[3 * k + d] += (c.dist - gap) * c.n[d];
+      c = FiberGeometry::segment_closest(&y[0], &y[3], &y[6], &y[9]);
+    }
+    const int nfree = (c.s > 0.0 && c.s < 1.0 ? 1 : 0) + (c.t > 0.0 && c.t < 1.0 ? 1 : 0);
+    if (nfree != 2 - kind || (gap > 0.0 ? std::fabs(c.dist - gap) > 1e-12 : c.dist >= 0.9))
+      continue;
+
+    sc.nnode = 6;
+    const int same[8] = {0, 1, 2, 3, 0, 1, 2, 3};
+    for (int k = 0; k < 8; k++) sc.node[k] = same[k];
+    const double ds = np * u(rng), dt = np * u(rng);
+    if (joint[0]) {
+      sc.node[0] = 4;
+      sc.node[1] = 0;
+      sc.s0 = 1.0 - std::fabs(ds);
+    } else
+      sc.s0 = reflect(c.s + ds);
+    if (joint[1]) {
+      sc.node[2] = 5;
+      sc.node[3] = 2;
+      sc.t0 = 1.0 - std::fabs(dt);
+    } else
+      sc.t0 = reflect(c.t + dt);
+    return y;
+  }
+}
+
+}    // namespace
+
+/* Its Jacobian against central differences of the force, over the 8 slots
+   (each moved alone) and over the fiber nodes (a node moves every slot it
+   is in): anchors on the contact segments or across a joint of one or
+   both fibers, contacts with two, one or no free closest point, segments
+   as long as D and as the paper's (19 D / 4) */
+TEST(FiberHessian, SpringJacobianMatchesFiniteDifferences)
+{
+  std::mt19937 rng(6);
+  const char *what[3] = {"both inside", "end on middle", "end on end"};
+  const char *where[3] = {"on the contact segments", "across a joint", "across two joints"};
+  double worst[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, worst_nodes = 0.0;
+  for (int n = 0; n < 270; n++) {
+    const int kind = n % 3, place = (n / 3) % 3;
+    const bool joint[2] = {place >= 1, place == 2};
+    SpringCase sc{5.0, 0.0, 0.0, {}, 0};
+    const double len = (n / 9) % 2 ? 4.75 : 1.0;    // the paper's l0 = 19 D / 4, and D
+    const std::vector<double> y = spring_config(rng, kind, joint, len, 0.0, 0.15 * len, sc);
+    const std::vector<double> x = sc.slots(y);
+    double J[24][24];
+    int nfree;
+    sc.jacobian(x, J, nfree);
+    ASSERT_EQ(nfree, 2 - kind);
+    const double dev = fd_deviation([&](const std::vector<double> &z) { return sc.force(z); }, x,
+                                    &J[0][0], 24);
+    EXPECT_LT(dev, 1e-6) << what[kind] << ", anchors " << where[place] << ", case " << n;
+    worst[kind][place] = std::max(worst[kind][place], dev);
+
+    // node forces: each slot's force goes to its node
+    const Gradient node_force = [&](const std::vector<double> &z) {
+      const std::vector<double> f = sc.force(sc.slots(z));
+      std::vector<double> g(3 * sc.nnode, 0.0);
+      for (int k = 0; k < 8; k++)
+        for (int d = 0; d < 3; d++) g[3 * sc.node[k] + d] += f[3 * k + d];
+      return g;
+    };
+    const std::vector<double> M = sc.merged(&J[0][0]);
+    const double devn = fd_deviation(node_force, y, M.data(), 3 * sc.nnode);
+    EXPECT_LT(devn, 1e-6) << what[kind] << ", anchors " << where[place] << ", nodes, case " << n;
+    worst_nodes = std::max(worst_nodes, devn);
+  }
+  for (int p = 0; p < 3; p++)
+    for (int k = 0; k < 3; k++)
+      std::printf("  spring %s, anchors %s: largest relative deviation %.3g\n", what[k], where[p],
+                  worst[k][p]);
+  std::printf("  spring, summed into fiber nodes: largest relative deviation %.3g\n", worst_nodes);
+}
+
+/* How far the held spring's force is from a gradient: ||J - J^T|| / ||J||
+   of its Jacobian over the fiber nodes, alone and in the contact's
+   stiffness K = H_hertz - J, for segments of the paper's length l0 =
+   19 D / 4 and as short as D, overlaps 1e-3 .. 5e-2 D, the default k_t
+   (k_n (0.01 D)^(1/2)) and anchors within the Coulomb extension
+   gamma_S F_n / k_t of the closest points (gamma_S = 0.5). The anchors
+   start at the closest points, so n.sep ~ d: tilting a segment about the
+   contact moves its closest point, and with it the spring's tangential
+   force, by about k_t d / l0 per unit displacement of a node along n,
+   which the spring's force (always across n) does not return: J is not
+   symmetric, the force is no gradient, and a Newton step with the springs
+   held is a root-finding step with no energy to decrease. Where both
+   closest points are segment ends the normal is the line of the contact
+   nodes, which carries anchors near them along (at the nodes ft vanishes
+   identically): J is small there beside the Hertz term. */
+TEST(FiberHessian, SpringJacobianIsNotSymmetric)
+{
+  const double kn = 1.0, diam = 1.0, kt = kn * std::sqrt(0.01 * diam), mu = 0.5;
+  const char *what[3] = {"both inside", "end on middle", "end on end"};
+  std::mt19937 rng(7);
+  for (const double len : {4.75, 1.0})
+    for (const double delta : {1e-3, 1e-2, 5e-2}) {
+      const double ext = mu * kn * delta * std::sqrt(delta) / kt;
+      std::vector<double> spring[3], contact[3], relative[3];
+      for (int n = 0; n < 270; n++) {
+        const int kind = n % 3, place = (n / 3) % 3;
+        const bool joint[2] = {place >= 1, place == 2};
+        SpringCase sc{kt, 0.0, 0.0, {}, 0};
+        const std::vector<double> y =
+            spring_config(rng, kind, joint, len, diam - delta, ext / std::sqrt(2.0), sc);
+        double J[24][24];
+        int nfree;
+        sc.jacobian(sc.slots(y), J, nfree);
+        const std::vector<double> Jn = sc.merged(&J[0][0]);
+        const int m = 3 * sc.nnode;
+
+        // the Hertz term of the contact, on nodes 0 .. 3
+        const FiberGeometry::SegmentPair c =
+            FiberGeometry::segment_closest(&y[0], &y[3], &y[6], &y[9]);
+        double H[12][12];
+        FiberHessian::hertz(&y[0], &y[3], &y[6], &y[9], c, c.s > 0.0 && c.s < 1.0,
+                            c.t > 0.0 && c.t < 1.0, kn, diam, 1.0, H);
+        std::vector<double> K(m * m, 0.0);
+        double skew = 0.0, hertz = 0.0;
+        for (int i = 0; i < 12; i++)
+          for (int j = 0; j < 12; j++) {
+            K[i * m + j] = H[i][j];
+            hertz += H[i][j] * H[i][j];
+          }
+        for (int i = 0; i < m; i++)
+          for (int j = 0; j < m; j++) {
+            K[i * m + j] -= Jn[i * m + j];
+            skew += (Jn[i * m + j] - Jn[j * m + i]) * (Jn[i * m + j] - Jn[j * m + i]);
+          }
+        spring[kind].push_back(asymmetry(Jn, m));
+        contact[kind].push_back(asymmetry(K, m));
+        relative[kind].push_back(std::sqrt(skew / hertz));
+      }
+      for (int k = 0; k < 3; k++) {
+        for (std::vector<double> *v : {&spring[k], &contact[k], &relative[k]})
+          std::sort(v->begin(), v->end());
+        const size_t mid = spring[k].size() / 2;
+        std::printf("  l0 %g D, delta %g D, %s: ||J - J^T||/||J|| %.3g (%.3g .. %.3g), "
+                    "of K = H - J %.3g (%.3g .. %.3g), ||J - J^T||/||H|| %.3g\n",
+                    len, delta, what[k], spring[k][mid], spring[k].front(), spring[k].back(),
+                    contact[k][mid], contact[k].front(), contact[k].back(), relative[k][mid]);
+        EXPECT_GT(spring[k].front(), 0.1) << what[k] << ", l0 " << len << ", delta " << delta;
+      }
+    }
 }

@@ -7,8 +7,9 @@
    a segment, bending at a node, and the Hertz term of a pair of closest
    points (a contact, a joint's saddle or a facing-joint maximum). Each is a
    dense block over the few nodes of the term, row-major in (node, x y z),
-   to be added into the system's sparse Hessian. Pure functions, no LAMMPS
-   types.
+   to be added into the system's sparse Hessian. The static-friction
+   spring's force is no gradient: its block is the force's Jacobian, not
+   symmetric. Pure functions, no LAMMPS types.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_FIBER_HESSIAN_H
@@ -102,16 +103,98 @@ inline void bend(const double a[3], const double b[3], double kb, double H[9][9]
         }
 }
 
+/* How the closest points c of segments (p0,p1) and (q0,q1) move with the
+   nodes u = (p0, p1, q0, q1), for d > 0. With g = p(s) - q(t), n = g/d and
+   P = I - n n^T, the parameters w that are free (inside their segment,
+   free_s, free_t) keep d_w d = 0, so dw = -d_ww^-1 d_wu du; a parameter at a
+   segment end stays there (a joint, a fiber end, or a point given as
+   p0 = p1 with free_s false). The mixed second derivatives of d are what the
+   distance's Hessian (hertz) and the normal's derivative (spring_jacobian)
+   are made of. */
+struct ClosestMotion {
+  double d, w[4];       // distance; node weights of g: 1 - s, s, -(1 - t), -t
+  double P[3][3];       // I - n n^T
+  int m;                // number of free parameters
+  double Pjw[2][3];     // P dg/dw
+  double duw[12][2];    // d_uw = d^2 d / du dw
+  double inv[2][2];     // d_ww^-1, zero where d_ww is singular
+
+  // dn/du = (w_l P - P dg/dw d_ww^-1 d_wu) / d, row i of n, column (l, j)
+  void normal_derivative(double Dn[3][12]) const
+  {
+    for (int i = 0; i < 3; i++)
+      for (int l = 0; l < 4; l++)
+        for (int j = 0; j < 3; j++) {
+          double h = w[l] * P[i][j];
+          for (int a = 0; a < m; a++)
+            for (int b = 0; b < m; b++) h -= Pjw[a][i] * inv[a][b] * duw[3 * l + j][b];
+          Dn[i][3 * l + j] = h / d;
+        }
+  }
+};
+
+inline ClosestMotion closest_motion(const double p0[3], const double p1[3], const double q0[3],
+                                    const double q1[3], const FiberGeometry::SegmentPair &c,
+                                    bool free_s, bool free_t)
+{
+  ClosestMotion cm;
+  const double d = cm.d = c.dist;
+  const double *n = c.n;
+  cm.w[0] = 1.0 - c.s;
+  cm.w[1] = c.s;
+  cm.w[2] = -(1.0 - c.t);
+  cm.w[3] = -c.t;
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) cm.P[i][j] = (i == j ? 1.0 : 0.0) - n[i] * n[j];
+
+  // free parameters: dg/dw and d(w_k)/dw
+  double jw[2][3], dwk[2][4];
+  int m = 0;
+  if (free_s) {
+    for (int i = 0; i < 3; i++) jw[m][i] = p1[i] - p0[i];
+    const double e[4] = {-1.0, 1.0, 0.0, 0.0};
+    for (int k = 0; k < 4; k++) dwk[m][k] = e[k];
+    m++;
+  }
+  if (free_t) {
+    for (int i = 0; i < 3; i++) jw[m][i] = -(q1[i] - q0[i]);
+    const double e[4] = {0.0, 0.0, 1.0, -1.0};
+    for (int k = 0; k < 4; k++) dwk[m][k] = e[k];
+    m++;
+  }
+  cm.m = m;
+
+  // d_uw (12 x m), d_ww (m x m) and its inverse
+  double dww[2][2];
+  for (int a = 0; a < m; a++)
+    for (int i = 0; i < 3; i++) cm.Pjw[a][i] = FiberGeometry::dot(cm.P[i], jw[a]);
+  for (int k = 0; k < 4; k++)
+    for (int i = 0; i < 3; i++)
+      for (int a = 0; a < m; a++)
+        cm.duw[3 * k + i][a] = cm.w[k] * cm.Pjw[a][i] / d + dwk[a][k] * n[i];
+  for (int a = 0; a < m; a++)
+    for (int b = 0; b < m; b++) dww[a][b] = FiberGeometry::dot(jw[a], cm.Pjw[b]) / d;
+  double(&inv)[2][2] = cm.inv;
+  inv[0][0] = inv[0][1] = inv[1][0] = inv[1][1] = 0.0;
+  if (m == 1 && dww[0][0] > 0.0) inv[0][0] = 1.0 / dww[0][0];
+  if (m == 2) {
+    const double det = dww[0][0] * dww[1][1] - dww[0][1] * dww[1][0];
+    if (det > 0.0) {
+      inv[0][0] = dww[1][1] / det;
+      inv[1][1] = dww[0][0] / det;
+      inv[0][1] = inv[1][0] = -dww[0][1] / det;
+    }
+  }
+  return cm;
+}
+
 /* sign E(delta) of the closest points c of segments (p0,p1) and (q0,q1),
    E = 2/5 k_n delta^(5/2), delta = D - d: H over (p0, p1, q0, q1). The
-   closest points move with the nodes: with g = p(s) - q(t), n = g/d and
-   P = I - n n^T, the distance's Hessian is d_uu - d_uw d_ww^-1 d_wu over the
-   parameters w that are free (inside their segment, free_s, free_t); a
-   parameter at a segment end stays there (a joint, a fiber end, or a point
-   given as p0 = p1 with free_s false). Then H = sign (E''(d) grad d grad d^T
-   + E'(d) grad^2 d), E'(d) = -k_n delta^(3/2), E''(d) = 3/2 k_n delta^(1/2).
-   Where the axes meet (d = 0) the normal has no derivative: only the
-   E'' term is kept. */
+   closest points move with the nodes (closest_motion): the distance's
+   Hessian is d_uu - d_uw d_ww^-1 d_wu over the free parameters. Then
+   H = sign (E''(d) grad d grad d^T + E'(d) grad^2 d), E'(d) =
+   -k_n delta^(3/2), E''(d) = 3/2 k_n delta^(1/2). Where the axes meet
+   (d = 0) the normal has no derivative: only the E'' term is kept. */
 inline void hertz(const double p0[3], const double p1[3], const double q0[3], const double q1[3],
                   const FiberGeometry::SegmentPair &c, bool free_s, bool free_t, double kn,
                   double diam, double sign, double H[12][12])
@@ -131,56 +214,75 @@ inline void hertz(const double p0[3], const double p1[3], const double q0[3], co
         for (int j = 0; j < 3; j++) H[3 * k + i][3 * l + j] = sign * e2 * w[k] * w[l] * n[i] * n[j];
   if (d <= 0.0) return;
 
-  double P[3][3];
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++) P[i][j] = (i == j ? 1.0 : 0.0) - n[i] * n[j];
-
-  // free parameters: dg/dw and d(w_k)/dw
-  double jw[2][3], dwk[2][4];
-  int m = 0;
-  if (free_s) {
-    for (int i = 0; i < 3; i++) jw[m][i] = p1[i] - p0[i];
-    const double e[4] = {-1.0, 1.0, 0.0, 0.0};
-    for (int k = 0; k < 4; k++) dwk[m][k] = e[k];
-    m++;
-  }
-  if (free_t) {
-    for (int i = 0; i < 3; i++) jw[m][i] = -(q1[i] - q0[i]);
-    const double e[4] = {0.0, 0.0, 1.0, -1.0};
-    for (int k = 0; k < 4; k++) dwk[m][k] = e[k];
-    m++;
-  }
-
-  // d_uw (12 x m), d_ww (m x m) and its inverse
-  double duw[12][2], dww[2][2], Pjw[2][3];
-  for (int a = 0; a < m; a++)
-    for (int i = 0; i < 3; i++) Pjw[a][i] = FiberGeometry::dot(P[i], jw[a]);
-  for (int k = 0; k < 4; k++)
-    for (int i = 0; i < 3; i++)
-      for (int a = 0; a < m; a++) duw[3 * k + i][a] = w[k] * Pjw[a][i] / d + dwk[a][k] * n[i];
-  for (int a = 0; a < m; a++)
-    for (int b = 0; b < m; b++) dww[a][b] = FiberGeometry::dot(jw[a], Pjw[b]) / d;
-  double inv[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
-  if (m == 1 && dww[0][0] > 0.0) inv[0][0] = 1.0 / dww[0][0];
-  if (m == 2) {
-    const double det = dww[0][0] * dww[1][1] - dww[0][1] * dww[1][0];
-    if (det > 0.0) {
-      inv[0][0] = dww[1][1] / det;
-      inv[1][1] = dww[0][0] / det;
-      inv[0][1] = inv[1][0] = -dww[0][1] / det;
-    }
-  }
-
   // the E' term: d_uu - d_uw d_ww^-1 d_wu, d_uu = w_k w_l P / d
+  const ClosestMotion cm = closest_motion(p0, p1, q0, q1, c, free_s, free_t);
   for (int k = 0; k < 4; k++)
     for (int l = 0; l < 4; l++)
       for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
-          double h = w[k] * w[l] * P[i][j] / d;
-          for (int a = 0; a < m; a++)
-            for (int b = 0; b < m; b++) h -= duw[3 * k + i][a] * inv[a][b] * duw[3 * l + j][b];
+          double h = w[k] * w[l] * cm.P[i][j] / d;
+          for (int a = 0; a < cm.m; a++)
+            for (int b = 0; b < cm.m; b++)
+              h -= cm.duw[3 * k + i][a] * cm.inv[a][b] * cm.duw[3 * l + j][b];
           H[3 * k + i][3 * l + j] += sign * e1 * h;
         }
+}
+
+/* The static-friction spring of CoulombSpring::force, held (no Coulomb
+   break): ft = -k_t P sep on the first fiber, sep = sum_k v_k a_k the
+   separation of the anchors at s0 of (a0,a1) and t0 of (b0,b1), v = (1 - s0,
+   s0, -(1 - t0), -t0), applied as v_k ft at the anchor nodes; n (P = I -
+   n n^T) is the normal of the contact c of segments (p0,p1), (q0,q1), the
+   anchor segments themselves or, once the contact slid across a joint,
+   their neighbours. J = d(force)/du over 8 node slots (a0, a1, b0, b1, p0,
+   p1, q0, q1), row-major as the blocks above; coinciding nodes keep their
+   slots, for the caller to add. The rows of p, q are zero (the force acts at
+   the anchors); the system's Hessian takes -J. From
+   d ft = -k_t (P dsep - (n.sep) dn - n (sep.dn)), with dn from the contact's
+   closest points moving with its nodes (closest_motion). The anchors start
+   at the closest points, so n.sep ~ d: a node moved along n tilts its
+   segment, moves the closest point and turns the force by about k_t d / l
+   (l the segment's length), which the force, always across n, does not
+   return. J is not symmetric (||J - J^T|| / ||J|| about 0.3 at l = 19 D / 4,
+   1 at l = D, for a contact inside a segment: test_fiber_hessian): the
+   force is no gradient of an energy, of |ft|^2 / 2 k_t neither. Where the axes meet (d = 0) n has no
+   derivative: only the P dsep term is kept. */
+inline void spring_jacobian(const double a0[3], const double a1[3], const double b0[3],
+                            const double b1[3], double s0, double t0, const double p0[3],
+                            const double p1[3], const double q0[3], const double q1[3],
+                            const FiberGeometry::SegmentPair &c, bool free_s, bool free_t,
+                            double kt, double J[24][24])
+{
+  for (int i = 0; i < 24; i++)
+    for (int j = 0; j < 24; j++) J[i][j] = 0.0;
+  const double v[4] = {1.0 - s0, s0, -(1.0 - t0), -t0};
+  const double *n = c.n;
+  double sep[3], P[3][3];
+  for (int i = 0; i < 3; i++) {
+    sep[i] = (a0[i] + s0 * (a1[i] - a0[i])) - (b0[i] + t0 * (b1[i] - b0[i]));
+    for (int j = 0; j < 3; j++) P[i][j] = (i == j ? 1.0 : 0.0) - n[i] * n[j];
+  }
+
+  // dft/du: -k_t v_l P at the anchors, k_t ((n.sep) dn + n sep^T dn) at the contact nodes
+  double dft[3][24];
+  for (int i = 0; i < 3; i++)
+    for (int l = 0; l < 4; l++)
+      for (int j = 0; j < 3; j++) {
+        dft[i][3 * l + j] = -kt * v[l] * P[i][j];
+        dft[i][12 + 3 * l + j] = 0.0;
+      }
+  if (c.dist > 0.0) {
+    double Dn[3][12];
+    closest_motion(p0, p1, q0, q1, c, free_s, free_t).normal_derivative(Dn);
+    const double sn = FiberGeometry::dot(sep, n);
+    for (int col = 0; col < 12; col++) {
+      const double sdn = sep[0] * Dn[0][col] + sep[1] * Dn[1][col] + sep[2] * Dn[2][col];
+      for (int i = 0; i < 3; i++) dft[i][12 + col] = kt * (sn * Dn[i][col] + n[i] * sdn);
+    }
+  }
+  for (int k = 0; k < 4; k++)
+    for (int i = 0; i < 3; i++)
+      for (int col = 0; col < 24; col++) J[3 * k + i][col] = v[k] * dft[i][col];
 }
 
 }    // namespace FiberHessian
