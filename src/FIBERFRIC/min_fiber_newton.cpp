@@ -145,7 +145,9 @@ int MinFiberNewton::iterate(int maxiter)
 
 int MinFiberNewton::newton_iterations(int maxiter)
 {
-  double fcurrent = force_norm();
+  // the stopping norm (min_modify norm) and the merit of steps the energy
+  // cannot judge (the 2-norm: max and inf norms are not smooth)
+  double fcurrent = force_norm(), f2current = fnorm_sqr();
   for (int iter = 0; iter < maxiter; iter++) {
     if (timer->check_timeout(niter)) return TIMEOUT;
     if (update->ftol > 0.0 && fcurrent < update->ftol * update->ftol) return FTOL;
@@ -163,15 +165,16 @@ int MinFiberNewton::newton_iterations(int maxiter)
     MPI_Allreduce(&dmax_atom, &dmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
     const double alpha = std::fmin(1.0, dmax / std::sqrt(std::fmax(dmax_all, 1.0e-300)));
     trial(alpha);
-    const double ftrial = force_norm();
+    const double ftrial = force_norm(), f2trial = fnorm_sqr();
     // the quadratic model's decrease along alpha dx, per atom where Min's
     // energy is (thermo_modify norm yes)
     double predicted = -(alpha * model.gp + 0.5 * alpha * alpha * model.pHp);
     if (output->thermo->normflag) predicted /= atom->natoms;
-    const bool accept = judge(eprevious - ecurrent, predicted, eprevious, ftrial < fcurrent);
-    if (accept)
+    const bool accept = judge(eprevious - ecurrent, predicted, eprevious, f2trial < f2current);
+    if (accept) {
       fcurrent = ftrial;
-    else
+      f2current = f2trial;
+    } else
       restore();
     if (neval >= update->max_eval) return MAXEVAL;
     if (update->etol > 0.0 && ecurrent != eprevious &&
@@ -196,7 +199,8 @@ int MinFiberNewton::newton_iterations(int maxiter)
 
 bool MinFiberNewton::judge(double actual, double predicted, double eprevious, bool force_fell)
 {
-  const double eres = ENERGY_RESOLUTION * (std::fabs(eprevious) + 1.0);
+  // every energy term is positive: the rounding of their sum is relative
+  const double eres = ENERGY_RESOLUTION * std::fabs(eprevious);
   bool accept;
   if (std::fabs(actual) <= eres && predicted <= eres) {
     accept = force_fell;
