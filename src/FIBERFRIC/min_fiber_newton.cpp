@@ -55,6 +55,9 @@ static constexpr double ENERGY_RESOLUTION = 1.0e-12;
 // from the minimum, superlinear near it
 static constexpr double ETA_MAX = 0.5;
 static constexpr int MAXCG_DEFAULT = 500;
+// shortened trials of one Newton step, and their shortest fraction per try
+static constexpr int MAX_BACKTRACK = 3;
+static constexpr double BACKTRACK_MIN = 0.1;
 
 /* ---------------------------------------------------------------------- */
 
@@ -163,15 +166,33 @@ int MinFiberNewton::newton_iterations(int maxiter)
       dmax_atom =
           std::fmax(dmax_atom, dx[i] * dx[i] + dx[i + 1] * dx[i + 1] + dx[i + 2] * dx[i + 2]);
     MPI_Allreduce(&dmax_atom, &dmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
-    const double alpha = std::fmin(1.0, dmax / std::sqrt(std::fmax(dmax_all, 1.0e-300)));
-    trial(alpha);
-    const double ftrial = force_norm(), f2trial = fnorm_sqr();
-    // the quadratic model's decrease along alpha dx, per atom where Min's
-    // energy is (thermo_modify norm yes)
-    double predicted = -(alpha * model.gp + 0.5 * alpha * alpha * model.pHp);
-    if (output->thermo->normflag) predicted /= atom->natoms;
-    const bool accept = judge(eprevious - ecurrent, predicted, eprevious, f2trial < f2current);
-    if (accept) {
+    const double dxmax = std::sqrt(std::fmax(dmax_all, 1.0e-300));
+    const double alpha = std::fmin(1.0, dmax / dxmax);
+    // a step the model overrates (most often one that drives fibers into
+    // a gap the Hessian of the current contacts cannot see) is first
+    // shortened along its direction, which the shift would turn away from
+    // the soft modes that make the progress
+    double a = alpha, rho = -1.0, ftrial = fcurrent, f2trial = f2current;
+    int k = 0;
+    for (;; k++) {
+      trial(a);
+      ftrial = force_norm();
+      f2trial = fnorm_sqr();
+      // the quadratic model's decrease along a dx, per atom where Min's
+      // energy is (thermo_modify norm yes)
+      double predicted = -(a * model.gp + 0.5 * a * a * model.pHp);
+      if (output->thermo->normflag) predicted /= atom->natoms;
+      const double actual = eprevious - ecurrent;
+      rho = agreement(actual, predicted, eprevious, f2trial < f2current);
+      if (rho > 0.0 || k == MAX_BACKTRACK) break;
+      // the minimum of the parabola through E(0), its slope and E(a)
+      double lin = -a * model.gp;
+      if (output->thermo->normflag) lin /= atom->natoms;
+      const double amin = lin > actual ? 0.5 * a * lin / (lin - actual) : 0.5 * a;
+      a = std::fmax(BACKTRACK_MIN * a, std::fmin(0.5 * a, amin));
+    }
+    adapt(rho, k > 0);
+    if (rho > 0.0) {
       fcurrent = ftrial;
       f2current = f2trial;
     } else
@@ -192,34 +213,38 @@ int MinFiberNewton::newton_iterations(int maxiter)
 }
 
 /* ----------------------------------------------------------------------
-   accept a step of energy decrease actual against the model's predicted,
-   and adapt the shift; once the energy no longer resolves the step (both
-   below its rounding), the force norm decides
+   how well the model predicted a step's energy decrease, actual / predicted
+   (a step is taken when positive); once the energy no longer resolves the
+   step (both below its rounding), the force norm decides (1 if it fell,
+   -1 if not)
 ------------------------------------------------------------------------- */
 
-bool MinFiberNewton::judge(double actual, double predicted, double eprevious, bool force_fell)
+double MinFiberNewton::agreement(double actual, double predicted, double eprevious, bool force_fell)
 {
   // every energy term is positive: the rounding of their sum is relative
   const double eres = ENERGY_RESOLUTION * std::fabs(eprevious);
-  bool accept;
-  if (std::fabs(actual) <= eres && predicted <= eres) {
-    accept = force_fell;
-    if (accept) lambda = std::fmax(lambda / 3.0, LAMBDA_MIN);
-  } else {
-    // Levenberg-Marquardt after Nielsen: shrink by how well the model predicted
-    const double rho = predicted > 0.0 ? actual / predicted : -1.0;
-    accept = rho > 0.0;
-    if (accept) {
-      const double q = 2.0 * rho - 1.0;
+  if (std::fabs(actual) <= eres && predicted <= eres) return force_fell ? 1.0 : -1.0;
+  return predicted > 0.0 ? actual / predicted : -1.0;
+}
+
+/* ----------------------------------------------------------------------
+   Levenberg-Marquardt after Nielsen: the shift shrinks by how well the
+   model predicted a full step, stays after a shortened one and grows when
+   no step was taken
+------------------------------------------------------------------------- */
+
+void MinFiberNewton::adapt(double rho, bool shortened)
+{
+  if (rho > 0.0) {
+    if (!shortened) {
+      const double q = 2.0 * std::fmin(rho, 1.0) - 1.0;
       lambda = std::fmax(lambda * std::fmax(1.0 / 3.0, 1.0 - q * q * q), LAMBDA_MIN);
-      nu = 2.0;
     }
-  }
-  if (!accept) {
+    nu = 2.0;
+  } else {
     lambda = std::fmin(lambda * nu, LAMBDA_MAX);
     nu *= 2.0;
   }
-  return accept;
 }
 
 /* ----------------------------------------------------------------------

@@ -50,7 +50,8 @@ class MinFiberNewton : public Min {
   int solve(const std::vector<double> &, const std::vector<double> &, std::vector<double> &,
             Model &);
   double force_norm();
-  bool judge(double, double, double, bool);
+  double agreement(double, double, double, bool);
+  void adapt(double, bool);
   void trial(double);
   void restore();
 };
