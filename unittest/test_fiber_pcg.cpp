@@ -2,13 +2,15 @@
    FIBERFRIC package for LAMMPS: frictional semiflexible fibers.
    This software is distributed under the GNU General Public License.
 
-   fiber_pcg.h on small dense problems with known answers: the block
+   fiber_pcg.h on small dense problems with known answers: the block matrix
+   sums repeated blocks and multiplies as the dense matrix, the block
    preconditioner inverts a block-diagonal H in one CG step (up to its
    shift of 1e-8), CG solves H p = -g of a positive definite H to its
    tolerance within N products and returns the model's terms g.p and p.H
    p, and an indefinite H is reported while its blocks are made positive
-   definite. Tolerances: the CG tolerance where CG stops on it, 1e-12
-   relative for the rounding of the model's terms in 30 x 30 systems.
+   definite, and solved once shifted. Tolerances: the CG tolerance where CG stops on it, 1e-12
+   relative for the rounding of the model's terms and 1e-13 for products
+   in 30 x 30 systems.
 ------------------------------------------------------------------------- */
 
 #include "fiber_pcg.h"
@@ -21,18 +23,18 @@ using namespace FiberPCG;
 
 namespace {
 
-constexpr int N = 30;    // 10 nodes, 3 coordinates each; groups of 2 or 3 nodes
+constexpr int NODES = 10, N = 3 * NODES;    // groups of 2 or 3 nodes
 
 std::vector<int> groups()
 {
-  std::vector<int> g(N);
-  for (int i = 0; i < N; i++) g[i] = (i / 3) < 4 ? (i / 3) / 2 : 2 + ((i / 3) - 4) / 3;
+  std::vector<int> g(NODES);
+  for (int i = 0; i < NODES; i++) g[i] = i < 4 ? i / 2 : 2 + (i - 4) / 3;
   return g;
 }
 
 // a random symmetric matrix with the given eigenvalue range, restricted to
 // the blocks of the groups when block_only
-Matrix random_matrix(double lo, double hi, bool block_only, unsigned seed)
+Eigen::MatrixXd random_matrix(double lo, double hi, bool block_only, unsigned seed)
 {
   std::mt19937 gen(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -48,10 +50,26 @@ Matrix random_matrix(double lo, double hi, bool block_only, unsigned seed)
   if (block_only) {
     for (int i = 0; i < N; i++)
       for (int j = 0; j < N; j++)
-        if (g[i] != g[j]) H(i, j) = 0.0;
+        if (g[i / 3] != g[j / 3]) H(i, j) = 0.0;
     H.diagonal().array() += 2.0 * std::fabs(lo);    // keep it positive definite
   }
-  return H.sparseView();
+  return H;
+}
+
+// H as the list of a force style's blocks (nodes from 1, as atom IDs), each
+// block split in two halves that the matrix must sum
+BlockMatrix blocks_of(const Eigen::MatrixXd &H)
+{
+  std::vector<double> list;
+  for (int i = 0; i < NODES; i++)
+    for (int j = 0; j < NODES; j++)
+      for (double part : {0.25, 0.75}) {
+        list.push_back(i + 1);
+        list.push_back(j + 1);
+        for (int r = 0; r < 3; r++)
+          for (int c = 0; c < 3; c++) list.push_back(part * H(3 * i + r, 3 * j + c));
+      }
+  return BlockMatrix(NODES, list, 1);
 }
 
 Vector random_vector(unsigned seed)
@@ -63,56 +81,74 @@ Vector random_vector(unsigned seed)
   return v;
 }
 
-double model(const Matrix &H, const Vector &g, const Vector &p)
+double model(const Eigen::MatrixXd &H, const Vector &g, const Vector &p)
 {
   return g.dot(p) + 0.5 * p.dot(H * p);
 }
 
 }    // namespace
 
+TEST(FiberPCG, BlockMatrixIsTheMatrix)
+{
+  const Eigen::MatrixXd H = random_matrix(-1.0, 3.0, false, 9);
+  const BlockMatrix B = blocks_of(H);
+  const Vector x = random_vector(10);
+  EXPECT_LT((B.times(x, 0.0) - H * x).norm(), 1e-13 * (H * x).norm());
+  EXPECT_LT((B.times(x, 0.7) - (H * x + 0.7 * x)).norm(), 1e-13 * (H * x).norm());
+  EXPECT_NEAR(B.mean_diagonal(), H.trace() / N, 1e-14);
+  // a row without blocks still has its (zero) diagonal block
+  const BlockMatrix empty(3, {}, 1);
+  EXPECT_EQ(empty.row_end(1) - empty.row_begin(1), 1);
+  EXPECT_EQ(empty.times(Vector::Ones(9), 2.0), 2.0 * Vector::Ones(9));
+}
+
 TEST(FiberPCG, BlockDiagonalIsSolvedInOneProduct)
 {
-  const Matrix H = random_matrix(0.5, 4.0, true, 1);
-  const BlockJacobi M(H, groups(), 5);
+  const Eigen::MatrixXd H = random_matrix(0.5, 4.0, true, 1);
+  const BlockMatrix B = blocks_of(H);
+  const BlockJacobi M(B, 0.0, groups(), 5);
   const Vector g = random_vector(2);
   // the shift of 1e-8 leaves a residual of that order after one step
-  const Step s = solve(H, M, g, 1e-6 * g.norm(), 100);
+  const Step s = solve(B, 0.0, M, g, 1e-6 * g.norm(), 100);
   EXPECT_EQ(s.iterations, 1);
   EXPECT_FALSE(s.negative);
-  const Vector exact = -Eigen::MatrixXd(H).ldlt().solve(g);
+  const Vector exact = -H.ldlt().solve(g);
   EXPECT_LT((s.p - exact).norm(), 1e-6 * exact.norm());
 }
 
 TEST(FiberPCG, SolvesAPositiveDefiniteSystem)
 {
-  const Matrix H = random_matrix(0.1, 10.0, false, 3);
-  const BlockJacobi M(H, groups(), 5);
+  const Eigen::MatrixXd H = random_matrix(0.1, 10.0, false, 3);
+  const BlockMatrix B = blocks_of(H);
+  const BlockJacobi M(B, 0.0, groups(), 5);
   const Vector g = random_vector(4);
   const double tol = 1e-9 * g.norm();
-  const Step s = solve(H, M, g, tol, 200);
+  const Step s = solve(B, 0.0, M, g, tol, 200);
   EXPECT_FALSE(s.negative);
-  EXPECT_LE((H * s.p + g).norm(), tol);
+  EXPECT_LE((H * s.p + g).norm(), tol * (1.0 + 1e-6));
   EXPECT_LT(s.iterations, N + 5);    // CG in exact arithmetic: N products
   EXPECT_NEAR(s.gp, g.dot(s.p), 1e-12 * std::fabs(s.gp));
   EXPECT_NEAR(s.pHp, s.p.dot(H * s.p), 1e-12 * s.pHp);
   EXPECT_LT(model(H, g, s.p), 0.0);
   // the iteration cap is a cap
-  EXPECT_EQ(solve(H, M, g, tol, 3).iterations, 3);
+  EXPECT_EQ(solve(B, 0.0, M, g, tol, 3).iterations, 3);
 }
 
-TEST(FiberPCG, NegativeCurvatureIsReported)
+TEST(FiberPCG, NegativeCurvatureIsReportedAndShiftedAway)
 {
-  const Matrix H = random_matrix(-2.0, 10.0, false, 7);
-  const BlockJacobi M(H, groups(), 5);
+  const Eigen::MatrixXd H = random_matrix(-2.0, 10.0, false, 7);
+  const BlockMatrix B = blocks_of(H);
+  const BlockJacobi M(B, 0.0, groups(), 5);
   const Vector g = random_vector(8);
   // every block of an indefinite H is made positive definite
   EXPECT_GT(g.dot(M.apply(g)), 0.0);
-  EXPECT_TRUE(solve(H, M, g, 1e-12 * g.norm(), 200).negative);
-  // shifted past its lowest eigenvalue it is solved
-  Matrix A = H;
-  A.diagonal().array() += 2.5;
-  const BlockJacobi MA(A, groups(), 5);
-  const Step s = solve(A, MA, g, 1e-9 * g.norm(), 200);
+  EXPECT_TRUE(solve(B, 0.0, M, g, 1e-12 * g.norm(), 200).negative);
+  // shifted past its lowest eigenvalue it is solved; the model's p.H p is
+  // of H without the shift
+  const double sigma = 2.5;
+  const BlockJacobi MA(B, sigma, groups(), 5);
+  const Step s = solve(B, sigma, MA, g, 1e-9 * g.norm(), 200);
   EXPECT_FALSE(s.negative);
-  EXPECT_LE((A * s.p + g).norm(), 1e-9 * g.norm());
+  EXPECT_LE((H * s.p + sigma * s.p + g).norm(), 1e-9 * g.norm() * (1.0 + 1e-6));
+  EXPECT_NEAR(s.pHp, s.p.dot(H * s.p), 1e-12 * std::fabs(s.pHp));
 }

@@ -329,32 +329,18 @@ MinFiberNewton::Model MinFiberNewton::newton_step()
 int MinFiberNewton::solve(const std::vector<double> &blocks, const std::vector<double> &nodes,
                           std::vector<double> &step, Model &model)
 {
-  const int n = (int) step.size();
-  std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(9 * blocks.size() / FiberHessianSink::BLOCK + n);
-  double trace = 0.0;
-  for (size_t b = 0; b < blocks.size(); b += FiberHessianSink::BLOCK) {
-    const int row = 3 * ((int) blocks[b] - 1), col = 3 * ((int) blocks[b + 1] - 1);
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++) {
-        entries.emplace_back(row + i, col + j, blocks[b + 2 + 3 * i + j]);
-        if (row == col && i == j) trace += blocks[b + 2 + 3 * i + j];
-      }
-  }
-  for (int i = 0; i < n; i++) entries.emplace_back(i, i, 0.0);    // the shift's entries
-  FiberPCG::Matrix H(n, n);
-  H.setFromTriplets(entries.begin(), entries.end());
+  static_assert(FiberHessianSink::BLOCK == FiberPCG::BlockMatrix::LIST,
+                "the sink's blocks are the matrix's list");
+  const int n = (int) step.size() / 3;
+  const FiberPCG::BlockMatrix H(n, blocks, 1);    // nodes are atom IDs
 
-  Vector g(n);
+  Vector g(3 * n);
   std::vector<int> group(n);
   std::map<double, int> fiber;    // molecule ID -> group
   for (size_t k = 0; k < nodes.size(); k += NODE) {
-    const int row = 3 * ((int) nodes[k] - 1);
-    const int gk = fiber.emplace(nodes[k + 4], (int) fiber.size()).first->second;
-    for (int d = 0; d < 3; d++) {
-      g[row + d] = -nodes[k + 1 + d];
-      group[row + d] = gk;
-    }
+    const int i = (int) nodes[k] - 1;
+    group[i] = fiber.emplace(nodes[k + 4], (int) fiber.size()).first->second;
+    for (int d = 0; d < 3; d++) g[3 * i + d] = -nodes[k + 1 + d];
   }
   const double gnorm = g.norm();
   if (gnorm0 == 0.0) gnorm0 = gnorm;
@@ -363,16 +349,16 @@ int MinFiberNewton::solve(const std::vector<double> &blocks, const std::vector<d
   // one shift for every coordinate: Marquardt's diag(H) scaling would need a
   // huge shift where compressed contacts make a diagonal entry small or
   // negative, and freeze every other coordinate with it
-  const double scale = trace > 0.0 ? trace / n : 1.0;
+  const double mean = H.mean_diagonal();
+  const double scale = mean > 0.0 ? mean : 1.0;
   for (; lambda <= LAMBDA_MAX; lambda *= LAMBDA_UP) {
-    FiberPCG::Matrix A = H;
-    A.diagonal().array() += lambda * scale;
-    const FiberPCG::BlockJacobi M(A, group, (int) fiber.size());
-    const FiberPCG::Step s = FiberPCG::solve(A, M, g, tol, maxcg);
+    const double sigma = lambda * scale;
+    const FiberPCG::BlockJacobi M(H, sigma, group, (int) fiber.size());
+    const FiberPCG::Step s = FiberPCG::solve(H, sigma, M, g, tol, maxcg);
     nproduct += s.iterations;
     if (s.negative) continue;
-    for (int i = 0; i < n; i++) step[i] = s.p[i];
-    model = {s.gp, s.pHp - lambda * scale * s.p.squaredNorm()};
+    for (int i = 0; i < 3 * n; i++) step[i] = s.p[i];
+    model = {s.gp, s.pHp};
     return 1;
   }
   return 0;

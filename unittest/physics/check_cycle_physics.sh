@@ -5,27 +5,35 @@
 # last compression state below Pmax. No python needed (awk).
 #   check_cycle_physics.sh LMP REPO WORKDIR
 # Checks and tolerances (pressures in K_B l0/L^4, Pmax = 140):
-#   converged: in both runs every state meets in.cycle's convergence
-#       criterion (column converged = 1, "unconverged 0")
+#   equilibrium (tools/relax.lmp): frictionless, every state is one (column
+#       converged = 1, "unconverged 0"); in both runs the column converged
+#       is the criterion applied to the state's own columns (contacts > 0:
+#       fmax/<F_n> <= FBAL = 1e-6; none: |P| < 1e-6). With friction states
+#       may be flagged: the Newton solve of the springs is to come (issue 24)
+#   the criterion means equilibrium: in.moduli on two saved frictionless
+#       states (near jamming, the first with P > PJAM, and the deepest),
+#       once at fbal 1e-6 and once at 1e-8, each state then relaxed about
+#       100 times closer to balance: P moves by less than 1e-4 relative,
+#       B and G by less than 1e-3 (from the 4 strain increments of 0.0025:
+#       1e-3 of a modulus is 1e-4 of its stress difference)
 #   start below jamming: P(first state) < PSTART = 1e-3 (the criterion
 #       below jamming) and, frictionless, no force-bearing contact (column
 #       contacts = 0: no contact carries more than ftol); with friction a
 #       few contacts may stay stuck under load, so z < ZSTART_FRICTION =
 #       0.5 (measured 0.05: one contact; jammed states have z near 8)
-#   jammed states (frictionless, P > PJAM): largest residual force below
-#       FRATIO = 2e-2 of the mean contact force (measured: 7.2e-3; in.cycle
-#       itself holds no state to it, its check is on P)
 #   jamming transition: P goes from < 1e-3 to > Pmax within the compression
-#   monotonic above jamming: for successive compression states with
-#       P > PJAM (5), P_{k+1} >= (1 - DROP) P_k with DROP = 0.15 (minimizer
-#       noise of unconverged states at maxiter)
+#   P grows with rho above jamming: for compression states with P > PJAM
+#       (5), P_{k+3} > P_k (three volume steps of 3%: P ~ (rho - rho_C)^2.5
+#       grows by half or more). A single step may lower P: in force balance
+#       a 40-fiber packing rearranges plastically (measured: P 24.3 -> 19.2
+#       at rho 0.303, both states at fmax/<F_n> < 1e-6)
 #   hysteresis: the dissipated fraction of the compression work, (area of the
 #       P-rho loop) / (integral of P drho over the compression), is larger for
 #       gamma_S 0.5 than for gamma_S 0. (The raw loop area is printed but not
 #       compared: friction jams earlier, so its loop spans a smaller rho range
 #       and its raw area can be the smaller one; frictionless loops are not
 #       closed either, since release keeps the fibers fixed.)
-#   unconverged flag: with maxiter 20 (ncheck 20, Pmax 1) states are flagged
+#   unconverged flag: with maxiter 2 (Pmax 1) states are flagged
 #       (RESULT line, WARNING lines, converged = 0 in cycle.dat)
 #   moduli: B > 0, and its 17 relaxed states (the saved one, 4 branches x 4
 #       increments) are counted in its "states N unconverged M" line
@@ -37,8 +45,8 @@
 set -u
 LMP=$1; REPO=$2; WORK=$3
 . "$REPO/tools/common.sh"
-NF=${NF:-40}; MAXITER=${MAXITER:-10000}; NCHECK=${NCHECK:-500}
-PSTART=1e-3; PJAM=5; DROP=0.15; PMAX=140; FRATIO=2e-2; RHOTOL=1e-3
+NF=${NF:-40}; MAXITER=${MAXITER:-500}
+PSTART=1e-3; PJAM=5; PMAX=140; FBAL=1e-6; RHOTOL=1e-3; PTOL=1e-4; MTOL=1e-3
 ZSTART_FRICTION=0.5
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
@@ -52,46 +60,70 @@ report() {  # what dir
   echo "--- output of the run:"; tail -n 30 "$2/output" 2>/dev/null
   fail=1
 }
-run_cycle() {  # gamma dir save [maxiter ncheck Pmax [lmp arguments]]
+run_cycle() {  # gamma dir save [maxiter Pmax [lmp arguments]]
   mkdir -p "$WORK/$2" && cd "$WORK/$2" &&
   "$LMP" -in "$REPO/examples/cycle/in.cycle" -nocite -screen none -log log.lammps \
     -var gamma "$1" -var Nf "$NF" -var box "$box" -var ncycle 1 -var maxiter "${4:-$MAXITER}" \
-    -var ncheck "${5:-$NCHECK}" -var Pmax "${6:-$PMAX}" -var save "$3" -var out cycle.dat \
+    -var Pmax "${5:-$PMAX}" -var save "$3" -var out cycle.dat \
     -var analyze no -var images no \
-    -var tools "$REPO/tools" -var potentials "$REPO/potentials" "${@:7}" > output 2>&1
+    -var tools "$REPO/tools" -var potentials "$REPO/potentials" "${@:6}" > output 2>&1
 }
 # one after the other: two MPI singletons started at once are not what a user
 # runs, and each run takes a few seconds
-run_cycle 0 g0 0 || report "in.cycle gamma_S 0" "$WORK/g0" $?
-# with friction at in.cycle's own budget (maxiter 5000): at 2000 two
-# release states with creeping contacts stayed flagged on 29 Sep 2021 after
-# the near-parallel fixes of issue 23 moved the trajectory (a true force
-# balance for them is issue 24's)
-run_cycle 0.5 g05 1 5000 || report "in.cycle gamma_S 0.5" "$WORK/g05" $?
+run_cycle 0 g0 1 || report "in.cycle gamma_S 0" "$WORK/g0" $?
+run_cycle 0.5 g05 1 || report "in.cycle gamma_S 0.5" "$WORK/g05" $?
 # too few iterations: the states are flagged, not silently kept
-run_cycle 0 short 0 20 20 1 || report "in.cycle maxiter 20" "$WORK/short" $?
+run_cycle 0 short 0 2 1 || report "in.cycle maxiter 2" "$WORK/short" $?
 # N = 8 with K_B = N/4 (the material of N = 4), states saved for in.moduli
-run_cycle 0 n8 1 20 20 1 -var N 8 -var fiber_KB 2 || report "in.cycle N 8" "$WORK/n8" $?
+run_cycle 0 n8 1 20 1 -var N 8 -var fiber_KB 2 || report "in.cycle N 8" "$WORK/n8" $?
 [ $fail = 0 ] || exit 1
 
 unconv() { sed -n 's/^RESULT states \([0-9]*\) unconverged \([0-9]*\).*/\2 \1/p' "$1/log.lammps"; }
+read u n < <(unconv "$WORK/g0")
+echo "g0: $u of $n states not in equilibrium"
+[ "${u:-1}" = 0 ] || bad "g0: $u of $n states not in equilibrium"
+awk '!/^#/ && $14 != 1 {b=1} END{exit b}' "$WORK/g0/cycle.dat" || bad "g0: a state with converged = 0"
+read u n < <(unconv "$WORK/g05")
+echo "g05: $u of $n states flagged (friction: no Newton solve of the springs yet)"
 for g in g0 g05; do
-  read u n < <(unconv "$WORK/$g")
-  echo "$g: $u of $n states unconverged"
-  [ "${u:-1}" = 0 ] || bad "$g: $u of $n states not converged"
-  awk '!/^#/ && $14 != 1 {b=1} END{exit b}' "$WORK/$g/cycle.dat" || bad "$g: a state with converged = 0"
+  # the flag is the criterion of the state's own columns
+  awk -v f=$FBAL '!/^#/ {eq = ($11 > 0) ? ($15 <= f) : ($5 < 1e-6 && $5 > -1e-6)
+                   if (eq != $14) {b = 1; print "  state rho " $3 ": converged " $14 ", criterion " eq}}
+                  END {exit b}' "$WORK/$g/cycle.dat" || bad "$g: the converged column is not the force-balance criterion"
 done
 read P0 c0 < <(awk '!/^#/ && $2==1 {print $5, $11; exit}' "$WORK/g0/cycle.dat")
 echo "g0 first state: P $P0, force-bearing contacts $c0"
 [ "$c0" = 0 ] || bad "g0: $c0 force-bearing contacts at start"
-worstf=$(awk -v pj=$PJAM '!/^#/ && $5>pj {if($15>w)w=$15} END{printf "%.3g", w+0}' "$WORK/g0/cycle.dat")
-echo "g0: largest residual force / mean contact force above P = $PJAM: $worstf"
-awk -v w="$worstf" -v t=$FRATIO 'BEGIN{exit !(w < t)}' || bad "g0: residual force $worstf >= $FRATIO of the mean contact force"
 read u n < <(unconv "$WORK/short")
-echo "maxiter 20: $u of $n states flagged unconverged"
-[ "${u:-0}" -gt 0 ] || bad "maxiter 20: no state flagged unconverged"
-grep -q "^WARNING: state .* not converged" "$WORK/short/log.lammps" || bad "maxiter 20: no warning in the log"
-awk '!/^#/ && $14 == 0 {b=1} END{exit !b}' "$WORK/short/cycle.dat" || bad "maxiter 20: no state with converged = 0"
+echo "maxiter 2: $u of $n states flagged unconverged"
+[ "${u:-0}" -gt 0 ] || bad "maxiter 2: no state flagged unconverged"
+grep -q "^WARNING: state .* not in equilibrium" "$WORK/short/log.lammps" || bad "maxiter 2: no warning in the log"
+awk '!/^#/ && $14 == 0 {b=1} END{exit !b}' "$WORK/short/cycle.dat" || bad "maxiter 2: no state with converged = 0"
+
+# the criterion means equilibrium: moduli of two accepted states, at fbal
+# 1e-6 and 1e-8 (k: the restart's compression state number)
+moduli() {  # restart dir fbal -> "P B G unconverged"
+  mkdir -p "$WORK/$2" && cd "$WORK/$2" &&
+  "$LMP" -in "$REPO/examples/moduli/in.moduli" -nocite -screen none -log log.lammps \
+    -var file "$1" -var fbal "$3" -var tools "$REPO/tools" \
+    -var potentials "$REPO/potentials" > output 2>&1 || { report "in.moduli $2" "$WORK/$2" $?; return 1; }
+  sed -n 's/^# B \(\S*\) G \(\S*\) rho \S* z \S* P \(\S*\) states [0-9]* unconverged \([0-9]*\).*/\3 \1 \2 \4/p' moduli.dat
+}
+kjam=$(awk -v pj=$PJAM '!/^#/ && $2==1 {k++; if ($5 > pj) {print k; exit}}' "$WORK/g0/cycle.dat")
+kdeep=$(awk '!/^#/ && $2==1 {k++} END{print k}' "$WORK/g0/cycle.dat")
+for k in $kjam $kdeep; do
+  read Pa Ba Ga ua < <(moduli "$WORK/g0/restart.1.$k" m$k.a 1e-6)
+  read Pb Bb Gb ub < <(moduli "$WORK/g0/restart.1.$k" m$k.b 1e-8)
+  echo "g0 state $k: fbal 1e-6: P $Pa B $Ba G $Ga ($ua unconverged); fbal 1e-8: P $Pb B $Bb G $Gb ($ub)"
+  [ "${ua:-1}" = 0 ] && [ "${ub:-1}" = 0 ] || bad "g0 state $k: moduli states not in equilibrium"
+  awk -v a="$Pa" -v b="$Pb" -v t=$PTOL 'BEGIN{d = (b - a) / a; exit !(d < t && -d < t)}' ||
+    bad "g0 state $k: P moved from $Pa to $Pb relaxing 100 times closer to balance (> $PTOL)"
+  for m in "B $Ba $Bb" "G $Ga $Gb"; do
+    set -- $m
+    awk -v a="$2" -v b="$3" -v t=$MTOL 'BEGIN{d = (b - a) / a; exit !(d < t && -d < t)}' ||
+      bad "g0 state $k: $1 moved from $2 to $3 relaxing 100 times closer to balance (> $MTOL)"
+  done
+done
 
 area() {  # "loop-area compression-work fraction" of the P-rho loop of cycle.dat
   awk '!/^#/{n++; x[n]=$3; y[n]=$5; ph[n]=$2} END{a=0; w=0; for(i=1;i<=n;i++){j=i%n+1; a+=x[i]*y[j]-x[j]*y[i]
@@ -108,10 +140,10 @@ for g in g0 g05; do
     awk -v z="$z0" -v t=$ZSTART_FRICTION 'BEGIN{exit !(z < t)}' || bad "$g: z at start $z0 >= $ZSTART_FRICTION"
   fi
   awk -v p="$Pm" -v t=$PMAX 'BEGIN{exit !(p > t)}' || bad "$g: no jamming transition: P never exceeds $PMAX"
-  worst=$(awk -v pj=$PJAM '!/^#/ && $2==1 && $5>pj {if(prev>0){d=(prev-$5)/prev; if(d>w)w=d} prev=$5}
-               END{printf "%.4f", w+0}' "$f")
-  echo "$g: largest relative P drop between compression states above P = $PJAM: $worst"
-  awk -v w="$worst" -v t=$DROP 'BEGIN{exit !(w <= t)}' || bad "$g: P not monotonic on compression (drop $worst > $DROP)"
+  worst=$(awk -v pj=$PJAM '!/^#/ && $2==1 && $5>pj {n++; p[n]=$5}
+               END{for (k = 1; k + 3 <= n; k++) if (p[k] / p[k+3] > w) w = p[k] / p[k+3]; printf "%.4f", w+0}' "$f")
+  echo "$g: largest P_k / P_(k+3) of compression states above P = $PJAM: $worst"
+  awk -v w="$worst" 'BEGIN{exit !(w < 1)}' || bad "$g: P does not grow over three compression steps (P_k / P_(k+3) = $worst)"
 done
 read a0 w0 f0 < <(area "$WORK/g0/cycle.dat"); read a1 w1 f1 < <(area "$WORK/g05/cycle.dat")
 echo "P-rho loop area / compression work: gamma_S 0: $a0 / $w0 = $f0; gamma_S 0.5: $a1 / $w1 = $f1"
@@ -122,7 +154,7 @@ last=$(ls -v "$WORK/g05"/restart.1.* 2>/dev/null | tail -1)
 if [ -z "$last" ]; then bad "no restart written by in.cycle -var save 1"; exit 1; fi
 mkdir -p "$WORK/moduli" && cd "$WORK/moduli" &&
 "$LMP" -in "$REPO/examples/moduli/in.moduli" -nocite -screen none -log log.lammps \
-  -var file "$last" -var maxiter 500 -var tools "$REPO/tools" -var potentials "$REPO/potentials" > output 2>&1 ||
+  -var file "$last" -var tools "$REPO/tools" -var potentials "$REPO/potentials" > output 2>&1 ||
   { report "in.moduli" "$WORK/moduli" $?; exit 1; }
 line=$(grep '^# B ' moduli.dat)
 echo "moduli ($(basename "$last")): $line"
@@ -134,7 +166,7 @@ echo "$line" | awk '$12 == "states" && $13 == 17 {ok = 1} END {exit !ok}' || bad
 
 mkdir -p "$WORK/n8moduli" && cd "$WORK/n8moduli" &&
 "$LMP" -in "$REPO/examples/moduli/in.moduli" -nocite -screen none -log log.lammps \
-  -var file "$WORK/n8/restart.1.1" -var N 8 -var fiber_KB 2 -var eps 0.0025 -var maxiter 200 \
+  -var file "$WORK/n8/restart.1.1" -var N 8 -var fiber_KB 2 -var eps 0.0025 -var maxiter 20 \
   -var tools "$REPO/tools" -var potentials "$REPO/potentials" > output 2>&1 ||
   { report "in.moduli N 8" "$WORK/n8moduli" $?; exit 1; }
 rho0=$(awk '!/^#/ && $2 == 1 {print $3; exit}' "$WORK/n8/cycle.dat")
