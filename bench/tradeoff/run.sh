@@ -8,15 +8,18 @@
 #   bench/tradeoff/run.sh        (env: LMP=build/lmp NF=40 GAMMA=0.5 CASES="knob:value ...")
 #
 # Baseline: in.cycle's relaxation (min auto: with friction cg and fire rounds
-# in turn, cg first below jamming; ftol 1e-8,
-# maxiter 5000, up to 6 rounds with a 1000-iteration check, every state
-# converged or flagged: doc/relaxation.md), N 4, dV/V 0.03, k_n and k_t of
+# in turn, cg first below jamming, 10 maxiter = 5000 iterations each; ftol
+# 1e-8, up to 6 rounds to the force-balance criterion, every state in
+# equilibrium or flagged: doc/relaxation.md; the table of doc/performance.md
+# was measured with the criterion before it, P moving by less than 1% in a
+# check, and 5000 iterations a round), N 4, dV/V 0.03, k_n and k_t of
 # the material set, skin 0.5, seed 1. Knobs (the value ending in * is the
 # knob's reference, its finest setting):
 #   N     segments per fiber at fixed fiber length; K_B = N/4 keeps the
 #         material (K_B l0, K_S/l0, k_n) of N = 4
 #   dvv   volume step dV/V
-#   tol   minimizer stopping rule ftol/maxiter (per round)
+#   tol   minimizer stopping rule ftol/maxiter (per round; cg and fire rounds
+#         take 10 maxiter)
 #   min   minimizer
 #   kn    k_n as a multiple of the set's (k_t follows it: default rule)
 #   kt    k_t as a multiple of its default k_n sqrt(0.01 D)
@@ -32,7 +35,7 @@ root=$(cd "$here/../.." && pwd)
 . "$root/tools/common.sh"
 NF=${NF:-40}; GAMMA=${GAMMA:-0.5}
 BOX=${BOX:-0.8}; PMAX=${PMAX:-15}; PMIN=${PMIN:-1}
-CASES=${CASES:-"base N:8 N:16* dvv:0.01 dvv:0.003* tol:1e-4/1000 tol:1e-6/2000 tol:1e-10/20000* min:quickmin
+CASES=${CASES:-"base N:8 N:16* dvv:0.01 dvv:0.003* tol:1e-4/100 tol:1e-6/200 tol:1e-10/2000* min:quickmin
   kn:0.25 kn:4* kt:0.25 kt:4* skin:0.2 skin:1.0* seed:2 seed:3"}
 work=$(mktemp -d /tmp/fiberfric_tradeoff.XXXXXX)
 [ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
@@ -48,7 +51,7 @@ for c in $CASES; do
   k=${c%%:*}; v=${c#*:}; ref=0
   [ "$k" = "$c" ] && v=-
   case $v in *\*) ref=1; v=${v%\*};; esac
-  N=4; dvv=0.03; min=auto; ftol=1e-8; maxiter=5000; kn=$KN0; kt=0; skin=0.5; seed=1
+  N=4; dvv=0.03; min=auto; ftol=1e-8; maxiter=500; kn=$KN0; kt=0; skin=0.5; seed=1
   case $k in
     N) N=$v;; dvv) dvv=$v;; min) min=$v;; skin) skin=$v;; seed) seed=$v;;
     tol) ftol=${v%/*}; maxiter=${v#*/};;
