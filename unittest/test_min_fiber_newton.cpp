@@ -4,7 +4,7 @@
 
    min_style fiber/newton: a jammed state left by cg far from balance
    (fmax / <F_n> = 0.44) is brought to force balance, fmax below 1e-9 of
-   the mean contact force, in fewer than 300 iterations (126 measured); relaxing the
+   the mean contact force, in fewer than 300 iterations (77 measured); relaxing the
    result ten times longer with cg does not move its pressure (by less than
    1e-8 relative: at that force balance the remaining energy change is of
    order fmax^2 / k). On 2 ranks the result is the same as on 1. Styles

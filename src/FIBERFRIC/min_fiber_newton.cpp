@@ -51,9 +51,11 @@ static constexpr double LAMBDA_MAX = 1.0e12;
 static constexpr double LAMBDA_UP = 8.0;    // while CG meets non-positive curvature
 // relative energy change below which the force norm decides a step
 static constexpr double ENERGY_RESOLUTION = 1.0e-12;
-// CG stops at |r| <= eta |g|, eta = min(ETA_MAX, sqrt(|g|/|g_0|)): loose far
-// from the minimum, superlinear near it
-static constexpr double ETA_MAX = 0.5;
+// CG stops at |r| <= eta |g|, eta by Eisenstat and Walker's second choice:
+// EW_GAMMA (|g| / |g_prev|)^2, kept above EW_GAMMA eta_prev^2 while that is
+// above EW_SAFE, at most ETA_MAX. Solves are loose while |g| falls slowly
+// (contacts changing under the steps) and tighten as Newton takes over.
+static constexpr double ETA_MAX = 0.5, EW_GAMMA = 0.9, EW_SAFE = 0.1;
 static constexpr int MAXCG_DEFAULT = 500;
 // shortened trials of one Newton step, and their shortest fraction per try
 static constexpr int MAX_BACKTRACK = 3;
@@ -62,8 +64,8 @@ static constexpr double BACKTRACK_MIN = 0.1;
 /* ---------------------------------------------------------------------- */
 
 MinFiberNewton::MinFiberNewton(LAMMPS *lmp) :
-    Min(lmp), maxcg(MAXCG_DEFAULT), lambda(LAMBDA_START), nu(2.0), gnorm0(0.0), x0(nullptr),
-    dx(nullptr), nproduct(0)
+    Min(lmp), maxcg(MAXCG_DEFAULT), lambda(LAMBDA_START), nu(2.0), gprevious(0.0),
+    eta_previous(ETA_MAX), x0(nullptr), dx(nullptr), nproduct(0)
 {
 }
 
@@ -135,7 +137,8 @@ int MinFiberNewton::iterate(int maxiter)
 {
   lambda = LAMBDA_START;
   nu = 2.0;
-  gnorm0 = 0.0;
+  gprevious = 0.0;
+  eta_previous = ETA_MAX;
   nproduct = 0;
   const int stop = newton_iterations(maxiter);
   // what a Newton iteration cost beyond its force evaluations
@@ -343,8 +346,14 @@ int MinFiberNewton::solve(const std::vector<double> &blocks, const std::vector<d
     for (int d = 0; d < 3; d++) g[3 * i + d] = -nodes[k + 1 + d];
   }
   const double gnorm = g.norm();
-  if (gnorm0 == 0.0) gnorm0 = gnorm;
-  const double tol = std::fmin(ETA_MAX, std::sqrt(gnorm / gnorm0)) * gnorm;
+  double eta = ETA_MAX;
+  if (gprevious > 0.0) {
+    const double ratio = gnorm / gprevious, safe = EW_GAMMA * eta_previous * eta_previous;
+    eta = std::fmin(ETA_MAX, std::fmax(EW_GAMMA * ratio * ratio, safe > EW_SAFE ? safe : 0.0));
+  }
+  gprevious = gnorm;
+  eta_previous = eta;
+  const double tol = eta * gnorm;
 
   // one shift for every coordinate: Marquardt's diag(H) scaling would need a
   // huge shift where compressed contacts make a diagonal entry small or

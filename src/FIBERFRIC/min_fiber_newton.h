@@ -40,7 +40,7 @@ class MinFiberNewton : public Min {
   int maxcg;                                 // products with H per iteration at most
   double lambda;                             // Levenberg-Marquardt shift, relative to mean diag H
   double nu;                                 // its growth factor after a rejected step
-  double gnorm0;                             // |g| at the first iteration
+  double gprevious, eta_previous;            // |g| and the CG forcing term of the last solve
   double *x0;                                // positions before the trial step (fix_minimize)
   double *dx;                                // the step of the owned atoms (fix_minimize)
   bigint nproduct;                           // products with H in this minimization
