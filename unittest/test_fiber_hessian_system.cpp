@@ -90,6 +90,27 @@ void joint_crossings(Lammps &L)
   styles(L);
 }
 
+/* two straight fibers side by side (axes 0.55 apart, D = 0.6), B shifted
+   by 0.3 along A and turned by 1e-3 rad in the plane of the axes about its
+   middle (x = 2.45, off the nodes): every segment pair of the two is nearly
+   parallel and shares its contact between the ends of its overlap
+   (FiberContact::parallel_blend), their distances 7e-4 apart in a window of
+   5e-3. Turned out of the plane instead, the closest points inside a pair
+   move by 1/sin^2 = 1e6 times as much as its nodes, and differences with
+   h = 1e-6 cannot resolve H (769 of max |H| without the blend, 4e-4 with). */
+void parallel_fibers(Lammps &L)
+{
+  fiber_box(L, {-5, -5, -5}, {10, 5, 5}, "f f f");
+  add_fiber(L, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}}, 1);
+  const double th = 1e-3;
+  std::vector<Vec3> b;
+  for (int k = 0; k < 5; k++) {
+    const double u = k - 2.15;
+    b.push_back({2.45 + u * std::cos(th), 0.55 + u * std::sin(th), 0.0});
+  }
+  add_fiber(L, b, 2);
+  styles(L);
+}
 // largest |H_ij + d f_i / d x_j| over random columns j, relative to max |H|
 double fd_deviation(Lammps &L, const std::vector<double> &H, int ncol)
 {
@@ -166,4 +187,9 @@ TEST(FiberHessianSystem, TiltedCell)
 TEST(FiberHessianSystem, JointCrossings)
 {
   check_scene("joint crossings", joint_crossings, 3);
+}
+
+TEST(FiberHessianSystem, NearlyParallelFibers)
+{
+  check_scene("nearly parallel fibers", parallel_fibers, 1);
 }

@@ -108,10 +108,11 @@ TEST(PairFiberHertz, CrossedHandValues)
 }
 
 // Parallel segments at distance d, overlapping over part of their length:
-// one point contact at the end of the overlap lowest in x (the nearly
-// parallel limit, segment_closest), so the force splits by that point's
-// barycentric weights, F = k_n delta^1.5.
-// A: x in [0, 2]; B: x in [0.5, 1.3] at y = d: B's end x = 0.5 -> s = 0.25, t = 0.
+// one point contact of F = k_n delta^1.5, shared half and half between the
+// two ends of the overlap (FiberContact::parallel_blend: both are equally
+// near), so the force splits by the mean of their barycentric weights.
+// A: x in [0, 2]; B: x in [0.5, 1.3] at y = d: B's ends are at s = 0.25
+// (t = 0) and s = 0.65 (t = 1).
 TEST(PairFiberHertz, ParallelHandValues)
 {
   Lammps L(MPI_COMM_SELF);
@@ -119,7 +120,7 @@ TEST(PairFiberHertz, ParallelHandValues)
   hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 2.5);
   add_fiber(L, {{0, 0, 0}, {2, 0, 0}}, 1);
   add_fiber(L, {{0.5, d, 0}, {1.3, d, 0}}, 2);
-  expect_point_contact(evaluate(L), kn, D - d, 1, {-0.75, -0.25, 1.0, 0.0});
+  expect_point_contact(evaluate(L), kn, D - d, 1, {-0.55, -0.45, 0.5, 0.5});
 }
 
 /* Two straight 4-segment fibers (segments of length 1), their axes h = 0.1
@@ -143,17 +144,23 @@ std::vector<Vec3> turned_fiber(double X, double shift, double h, double theta)
 // of one or both fibers and at free ends (with B shifted by half a segment
 // or not). At every angle: one contact, E = 0.4 k_n (D - h)^2.5 and a total
 // force k_n (D - h)^1.5 on B along z (in-plane: as far as the normal leans
-// where the contact is taken). Tolerance 1e-9 relative: below the
-// parallel threshold (theta < 1e-6) the contact sits at an end of the
-// overlap, up to 4 from the crossing, where the distance exceeds h by at
-// most (4 theta)^2 / (2 h) < 1e-10; the energy moves by 2.5 / 0.9 of that.
+// where the contact is taken), each to what the nearly parallel segment
+// pairs blend in from the ends of their overlaps (FiberContact::
+// parallel_blend, for theta < 1e-2): at most half of each end's distance
+// excess, and the ends are up to 4.5 from the crossing, where the distance
+// exceeds h by g = (4.5 theta)^2 / (2 h). Along each fiber those excesses
+// add up to g, so |E - E_0| <= 2 F g, and |F_z - F| <= 6 F g / (D - h)
+// (each share moves the force by up to 1.5 F / (D - h) per unit of excess,
+// the slope of the window's weight as much again), plus 1e-9 relative
+// (below the parallel threshold, theta < 1e-6, the contact itself sits at
+// an end of the overlap). Measured: 0.2 and 0.7 of these bounds.
 TEST(PairFiberHertz, ParallelIsLimitOfNearlyParallel)
 {
   const double D = 1.0, kn = 50.0, h = 0.1;
   const double F = kn * std::pow(D - h, 1.5), E = 0.4 * kn * std::pow(D - h, 2.5);
   const double pivots[][2] = {{1.5, 0.0}, {2.0, 0.0}, {2.0, 0.5}, {1.5, 0.5},
                               {0.0, 0.0}, {4.0, 0.0}, {0.5, 0.5}, {0.3, 0.0}};
-  double worst = 0.0;
+  double worst = 0.0, worstf = 0.0;
   for (const auto &pv : pivots) {
     Lammps L(MPI_COMM_SELF);
     hertz_setup(L, {-6, -6, -6}, {10, 6, 6}, "f f f", D, kn, 1.5);
@@ -170,16 +177,18 @@ TEST(PairFiberHertz, ParallelIsLimitOfNearlyParallel)
         const Eval r = evaluate(L);
         const Vec3 fb = sum_force(r.f, 6, 5);
         const std::string where = fmt::format("pivot {} shift {} theta {:g}", pv[0], pv[1], theta);
+        const double g = std::pow(4.5 * theta, 2) / (2 * h);
         EXPECT_EQ(r.ncontact, 1.0) << where;
-        EXPECT_NEAR(r.e, E, 1e-9 * E) << where;
-        EXPECT_NEAR(fb[2], F, 1e-9 * F) << where;
+        EXPECT_NEAR(r.e, E, 2 * F * g + 1e-9 * E) << where;
+        EXPECT_NEAR(fb[2], F, 6 * F * g / (D - h) + 1e-9 * F) << where;
         // an end of the overlap is up to 4 from the crossing: n leans by 4 theta / h
         EXPECT_NEAR(std::hypot(fb[0], fb[1]), 0.0, F * (4.0 * std::fabs(theta) / h + 1e-9))
             << where;
-        worst = std::max(worst, std::fabs(r.e - E) / E);
+        worst = std::max(worst, std::fabs(r.e - E) / (2 * F * g + 1e-9 * E));
+        worstf = std::max(worstf, std::fabs(fb[2] - F) / (6 * F * g / (D - h) + 1e-9 * F));
       }
   }
-  std::printf("  parallel limit: max relative energy deviation %.3g\n", worst);
+  std::printf("  parallel limit: max energy, force deviation / bound %.3g, %.3g\n", worst, worstf);
 }
 
 // Turned in the plane of the two axes instead (B lifted by h along y, turned
@@ -562,6 +571,117 @@ TEST(PairFiberHertz, FacingJointsContinuous)
   }
   EXPECT_GE(maxcontacts, 2);
   std::printf("  facing joints: max |dE| / bound = %.3g, up to %d contacts\n", worst, maxcontacts);
+}
+
+/* Two fibers of a relaxed packing (paper_reduced: D = 1, k_n = 50.13,
+   segments of 4.75) lying side by side, nearly parallel (their segments
+   within 5e-7 to 8e-4 rad of each other), axes 0.9996 apart, shifted by
+   0.446 along them. The minimizer had stopped where the two ends of the
+   overlap of segments (2-3, 7-8) were equally near (to 2e-14): the contact
+   jumped between them, 4.3 apart, and the energy had a kink there (one-sided
+   derivatives 2.9e-5 and 3.1e-4 on atom 2), so no force could be its
+   gradient. Checked here, and with fiber B turned by +-1e-7, 1e-5, 1e-3 rad
+   in the plane of the axes and out of it, shifted along A by 0.2 or by
+   -0.446 (nodes abreast) and replaced by a copy of A moved 0.9993 across
+   (exactly parallel segments): a contact, and forces equal to central
+   differences of the energy with h = 1e-8 on every coordinate to 1e-5 of
+   the largest force. The blend (FiberContact::parallel_blend) varies over
+   1/10 of the overlap, 4e-5 here, so the truncation error h^2 |E'''| / 6 is
+   ~1e-10 of the force; rounding, 1e-16 |x| F / h, ~1e-7 of it. */
+TEST(PairFiberHertz, NearlyParallelForcesAreMinusEnergyGradient)
+{
+  const std::vector<Vec3> a = {{1.6969623519838954, 2.3703964068853036, 3.0245868770310196},
+                               {-1.609664287497635, 2.0998383680848551, 6.4239277837938591},
+                               {-4.9162231221267394, 1.8292577860328088, 9.8233328483819076},
+                               {-8.2238173579218525, 1.5564100948185207, 13.221549218483013},
+                               {-11.532433919409893, 1.2815013058390452, 16.618604063659831}};
+  const std::vector<Vec3> b = {{1.2999804365247325, 2.6155822500769226, 2.0343076742609796},
+                               {-2.0066433064480993, 2.3450418931591344, 5.4336528100272776},
+                               {-5.3132024212888105, 2.0744590540028796, 8.833057430760709},
+                               {-8.6205443713537964, 1.8036560976256464, 12.231682883103998},
+                               {-11.928688933252275, 1.5325170640521506, 15.629500295526464}};
+  // A's axis u, the direction across to B in the plane of the axes v, w = u x v
+  Vec3 u, v, mid = {0, 0, 0};
+  for (int d = 0; d < 3; d++) {
+    u[d] = a[4][d] - a[0][d];
+    v[d] = b[2][d] - a[2][d];
+    for (int k = 0; k < 5; k++) mid[d] += 0.2 * b[k][d];
+  }
+  const double lu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for (int d = 0; d < 3; d++) u[d] /= lu;
+  const double vu = v[0] * u[0] + v[1] * u[1] + v[2] * u[2];
+  for (int d = 0; d < 3; d++) v[d] -= vu * u[d];
+  const double lv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  for (int d = 0; d < 3; d++) v[d] /= lv;
+  const Vec3 w = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+
+  std::vector<std::pair<std::string, std::vector<Vec3>>> variants = {{"relaxed state", b}};
+  // B turned by theta about its middle, about w (in the plane of the axes) or v (out of it)
+  for (int axis = 0; axis < 2; axis++)
+    for (double th : {1e-7, -1e-7, 1e-5, -1e-5, 1e-3, -1e-3}) {
+      const Vec3 &e = axis ? v : w;
+      std::vector<Vec3> bt;
+      for (const Vec3 &p : b) {
+        const Vec3 r = {p[0] - mid[0], p[1] - mid[1], p[2] - mid[2]};
+        const double er = e[0] * r[0] + e[1] * r[1] + e[2] * r[2];
+        const Vec3 exr = {e[1] * r[2] - e[2] * r[1], e[2] * r[0] - e[0] * r[2],
+                          e[0] * r[1] - e[1] * r[0]};
+        Vec3 q;
+        for (int d = 0; d < 3; d++)
+          q[d] = mid[d] + r[d] * std::cos(th) + exr[d] * std::sin(th) +
+              e[d] * er * (1.0 - std::cos(th));
+        bt.push_back(q);
+      }
+      variants.push_back(
+          {fmt::format("turned {:g} {}", th, axis ? "out of plane" : "in plane"), bt});
+    }
+  for (double shift : {0.2, -0.446}) {
+    std::vector<Vec3> bs = b;
+    for (Vec3 &p : bs)
+      for (int d = 0; d < 3; d++) p[d] += shift * u[d];
+    variants.push_back({fmt::format("shifted {:g}", shift), bs});
+  }
+  for (double shift : {0.0, 0.446}) {
+    std::vector<Vec3> bp;
+    for (const Vec3 &p : a)
+      bp.push_back({p[0] + 0.9993 * v[0] - shift * u[0], p[1] + 0.9993 * v[1] - shift * u[1],
+                    p[2] + 0.9993 * v[2] - shift * u[2]});
+    variants.push_back({fmt::format("parallel copy of A, shifted {:g}", shift), bp});
+  }
+
+  double worst = 0.0;
+  for (const auto &var : variants) {
+    Lammps L(MPI_COMM_SELF);
+    hertz_setup(L, {-15, -5, -5}, {5, 10, 20}, "f f f", 1.0, 50.13, 5.5);
+    add_fiber(L, a, 1);
+    add_fiber(L, var.second, 2);
+    const Eval r0 = evaluate(L);
+    EXPECT_GE(r0.ncontact, 1.0) << var.first;
+    double fmax = 0.0;
+    for (double f : r0.f) fmax = std::max(fmax, std::fabs(f));
+    ASSERT_GT(fmax, 0.0) << var.first;
+    const std::vector<double> x0 = L.gather3("x");
+    const double h = 1e-8;
+    double dev = 0.0;
+    for (int i = 0; i < L.natoms(); i++)
+      for (int d = 0; d < 3; d++) {
+        std::vector<double> x = x0;
+        x[3 * i + d] += h;
+        L.scatter_x(x);
+        const double ep = evaluate(L).e;
+        x[3 * i + d] -= 2 * h;
+        L.scatter_x(x);
+        const double em = evaluate(L).e;
+        const double err = std::fabs(-(ep - em) / (2 * h) - r0.f[3 * i + d]);
+        dev = std::max(dev, err / fmax);
+        EXPECT_LT(err, 1e-5 * fmax) << var.first << " atom " << i + 1 << " dim " << d;
+      }
+    std::printf("  %-36s %g contacts, max |F + dE/dx| / max |F| = %.3g\n", var.first.c_str(),
+                r0.ncontact, dev);
+    worst = std::max(worst, dev);
+  }
+  std::printf("  nearly parallel fibers: worst %.3g over %d variants\n", worst,
+              (int) variants.size());
 }
 
 // Newton's third law on the dense periodic assembly: total force zero to

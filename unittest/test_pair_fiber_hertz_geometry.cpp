@@ -14,9 +14,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
+#include <vector>
 
 using FiberGeometry::segment_closest;
 using FiberGeometry::SegmentPair;
@@ -101,6 +104,17 @@ void expect_consistent(const SegmentPair &c, const double p0[3], const double p1
 }
 
 double err_max = 0.0;    // largest |dist - brute| seen in RandomPairs
+
+std::string fmt_pair(const std::array<std::array<double, 3>, 4> &p, int order)
+{
+  char buf[512];
+  std::snprintf(buf, sizeof(buf),
+                "order %d: (%.17g %.17g %.17g)-(%.17g %.17g %.17g) vs "
+                "(%.17g %.17g %.17g)-(%.17g %.17g %.17g)",
+                order, p[0][0], p[0][1], p[0][2], p[1][0], p[1][1], p[1][2], p[2][0], p[2][1],
+                p[2][2], p[3][0], p[3][1], p[3][2]);
+  return buf;
+}
 
 }    // namespace
 
@@ -256,6 +270,60 @@ TEST(FiberGeometrySegments, NearlyParallelFiniteAndContinuous)
   std::printf("  nearly parallel: max dist - min = %.3g, max step jump = %.3g, "
               "max error theta > 1e-5: %.3g\n",
               maxexcess, maxjump, maxerr_far);
+}
+
+// The joint rule asks for one segment pair in several orders and directions
+// (from the pair, and from each joint at its ends as (arm, joint) against
+// the other segment), and must get the same points: a tie or a tolerance
+// that rounding decides one way in one order and the other way in another
+// counts the contact twice or not at all. The first pair is two segments of
+// nearly parallel fibers (sin = 5e-7, the ends of their overlap 2.5e-14
+// apart in distance) from a relaxed packing, where the old code picked one
+// end asked as (2->3, 7->8) and the other as (3->2, 7->8), and the energy
+// dropped by a whole contact (7.4e-8) under a displacement of 1e-13; then
+// random nearly parallel and crossing pairs. All 8 orders must give the
+// same parameters bitwise at the ends (0 or 1) and within 1e-12 inside.
+TEST(FiberGeometrySegments, SameResultInEveryOrder)
+{
+  std::vector<std::array<std::array<double, 3>, 4>> pairs = {
+      {{{-1.6096642874976812, 2.0998383680848693, 6.42392778379382},
+        {-4.9162231221267669, 1.8292577860328194, 9.8233328483818791},
+        {-2.0066433064480744, 2.3450418931591237, 5.4336528100273025},
+        {-5.3132024212887767, 2.0744590540028689, 8.8330574307607446}}}};
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int n = 0; n < 2000; n++) {
+    const double tilt = std::pow(10.0, -14.0 + 14.0 * std::fabs(u(rng)));
+    std::array<std::array<double, 3>, 4> p;
+    for (int d = 0; d < 3; d++) {
+      p[0][d] = u(rng);
+      p[1][d] = p[0][d] + (d == 0 ? 1.0 : 0.0);
+      p[2][d] = p[0][d] + 0.5 * u(rng) + (d == 1 ? 0.4 : 0.0);
+      p[3][d] = p[2][d] + (d == 0 ? 1.0 : tilt * u(rng));
+    }
+    pairs.push_back(p);
+  }
+  int ends = 0;
+  for (const auto &p : pairs) {
+    const SegmentPair c = segment_closest(p[0].data(), p[1].data(), p[2].data(), p[3].data());
+    for (const double v : {c.s, c.t}) ends += (v == 0.0 || v == 1.0);
+    for (int order = 1; order < 8; order++) {
+      const bool rp = order & 1, rq = order & 2, sw = order & 4;
+      const double *a0 = p[rp ? 1 : 0].data(), *a1 = p[rp ? 0 : 1].data();
+      const double *b0 = p[rq ? 3 : 2].data(), *b1 = p[rq ? 2 : 3].data();
+      const SegmentPair k = sw ? segment_closest(b0, b1, a0, a1) : segment_closest(a0, a1, b0, b1);
+      double s = sw ? k.t : k.s, t = sw ? k.s : k.t;
+      if (rp) s = 1.0 - s;
+      if (rq) t = 1.0 - t;
+      const std::string what = fmt_pair(p, order);
+      if (c.s == 0.0 || c.s == 1.0) EXPECT_EQ(s, c.s) << what;
+      if (c.t == 0.0 || c.t == 1.0) EXPECT_EQ(t, c.t) << what;
+      EXPECT_NEAR(s, c.s, 1e-12) << what;
+      EXPECT_NEAR(t, c.t, 1e-12) << what;
+      EXPECT_EQ(k.dist, c.dist) << what;
+    }
+  }
+  EXPECT_GT(ends, 1000);    // most nearly parallel pairs have their points at ends
 }
 
 // Intersecting axes at exactly representable points: dist = 0 and the normal

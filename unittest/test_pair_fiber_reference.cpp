@@ -286,7 +286,11 @@ TEST(PairFiberReference, ReproducesRecordedPhysics)
       for (double v : ref.p) ps = std::max(ps, std::fabs(v));
       for (int k = 0; k < 6; k++) EXPECT_NEAR(r.p[k], ref.p[k], tol * ps) << what << " " << PRESS[k];
       ASSERT_EQ(r.f.size(), ref.f.size()) << what;
-      EXPECT_LE(max_abs_diff(r.f, ref.f), tol * scale(ref.f)) << what;
+      // forces of nearly parallel segment pairs carry the rounding of their
+      // closest points, eps / sin^2: computing every pair in one canonical
+      // order (segment_closest) moved the straight scene's by 4.3e-12 of
+      // the largest
+      EXPECT_LE(max_abs_diff(r.f, ref.f), 1e-11 * scale(ref.f)) << what;
       ASSERT_EQ(r.contacts.size(), ref.contacts.size()) << what;
       std::array<double, NCOL> cs{};
       for (const auto &c : ref.contacts)

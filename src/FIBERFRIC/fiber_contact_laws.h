@@ -27,6 +27,142 @@ struct Hertz {
   double energy(double delta, double fn) const { return 0.4 * fn * delta; }
 };
 
+/* Nearly parallel segments have a line of closest points, and the Hertz
+   term of its nearest point is not differentiable where the line's two ends
+   (the ends of the overlap) are equally near: the contact jumps between
+   them, up to a segment apart, as the axes tilt through parallel (twisted,
+   it moves across within a tilt of sin^2), and a minimizer settles on that
+   kink. With every other term of the joint rule kept, moving the contact of
+   one segment pair from its closest points (distance d*) to an end e (d_e)
+   changes the energy by exactly E(D - d_e) - E(D - d*): a minimum at one
+   end becomes one at the other, or a minimum and a saddle appear at the
+   two. So the pair adds sum_e w_e (E(D - d_e) - E(D - d*)), which makes the
+   energy C1 if w_e = 1/2 with zero slope where d_e = d*: at a tie the
+   contact is shared half and half, and the kink of d* cancels to first
+   order. w = 1/2 (1 - x)^2 (1 + 2 x) for x = (d_e - d*) / (BLEND_OVERLAP
+   chi delta*) < 1: ends whose overlap is within a tenth of the contact's
+   share it (an end with no overlap never). chi = (1 - sin^2 / BLEND_SIN^2)^2
+   ends the blend smoothly at sin = BLEND_SIN; ordinary crossings are exact.
+   An end of the overlap is the nearer of the segment's end node's foot on
+   the other segment and the other segment's end on that side's foot on it.
+   Returns whether any end shares the contact; then out holds the added
+   energy, its gradient over (p0, p1, q0, q1) and the parts of it that
+   FiberHessian::parallel_blend needs. */
+constexpr double BLEND_SIN = 1.0e-2;
+constexpr double BLEND_OVERLAP = 0.1;
+
+// the points at s, t of segments p0 + s a and q0 + t b, r = p0 - q0
+// (normal: fallback where they meet)
+inline FiberGeometry::SegmentPair points_at(double s, double t, const double r[3],
+                                            const double a[3], const double b[3],
+                                            const double fallback[3])
+{
+  FiberGeometry::SegmentPair c = {s, t, 0.0, {0.0, 0.0, 0.0}};
+  double g2 = 0.0;
+  for (int k = 0; k < 3; k++) {
+    c.n[k] = r[k] + s * a[k] - t * b[k];
+    g2 += c.n[k] * c.n[k];
+  }
+  c.dist = std::sqrt(g2);
+  for (int k = 0; k < 3; k++) c.n[k] = c.dist > 0.0 ? c.n[k] / c.dist : fallback[k];
+  return c;
+}
+
+// grad += scale * (gradient of c.dist over p0, p1, q0, q1)
+inline void add_distance_gradient(const FiberGeometry::SegmentPair &c, double scale,
+                                  double grad[12])
+{
+  const double w[4] = {1.0 - c.s, c.s, -(1.0 - c.t), -c.t};
+  for (int m = 0; m < 4; m++)
+    for (int k = 0; k < 3; k++) grad[3 * m + k] += scale * w[m] * c.n[k];
+}
+
+// what parallel_blend adds for one pair of segments
+struct Blend {
+  double e;                                // the energy
+  double window;                           // BLEND_OVERLAP chi delta*, the distance it varies over
+  double grad[12];                         // its gradient over (p0, p1, q0, q1),
+  double slope[12];                        // the part of it from the weights' gradients
+  int nend;                                // the ends that share the contact (up to 2):
+  FiberGeometry::SegmentPair c, end[2];    // the closest points, each end's
+  double w[2], dw[2][12], de[2][12];       // its weight, grad w, grad (E_e - E*)
+};
+
+inline bool parallel_blend(const double p0[3], const double p1[3], const double q0[3],
+                           const double q1[3], const Hertz &law, double diam, Blend &out)
+{
+  using FiberGeometry::dot;
+  double *grad = out.grad, *slope = out.slope;
+  for (int k = 0; k < 12; k++) grad[k] = slope[k] = 0.0;
+  out.e = out.window = 0.0;
+  out.nend = 0;
+  double a[3], b[3], r[3], axb[3];
+  for (int k = 0; k < 3; k++) {
+    a[k] = p1[k] - p0[k];
+    b[k] = q1[k] - q0[k];
+    r[k] = p0[k] - q0[k];
+  }
+  const double aa = dot(a, a), bb = dot(b, b), ab = dot(a, b);
+  if (aa <= 0.0 || bb <= 0.0) return false;
+  FiberGeometry::cross(a, b, axb);
+  const double y = dot(axb, axb) / (aa * bb) / (BLEND_SIN * BLEND_SIN);
+  if (y >= 1.0) return false;
+  const FiberGeometry::SegmentPair c = out.c = FiberGeometry::segment_closest(p0, p1, q0, q1);
+  const double delta = diam - c.dist;
+  if (delta <= 0.0) return false;
+  const double chi = (1.0 - y) * (1.0 - y);
+  const double k = out.window = BLEND_OVERLAP * chi * delta;
+  const double fc = law.force(delta), ec = law.energy(delta, fc);
+
+  // grad k / k: the window follows the overlap and the tilt
+  // (grad sin^2 = 2 ab / (aa bb) (ab a / aa - b) over a, and alike over b)
+  double gk[12] = {0.0};
+  add_distance_gradient(c, -1.0 / delta, gk);
+  const double gs = -2.0 / (1.0 - y) / (BLEND_SIN * BLEND_SIN) * 2.0 * ab / (aa * bb);
+  for (int d = 0; d < 3; d++) {
+    const double ga = gs * (ab * a[d] / aa - b[d]), gb = gs * (ab * b[d] / bb - a[d]);
+    gk[d] -= ga;
+    gk[3 + d] += ga;
+    gk[6 + d] -= gb;
+    gk[9 + d] += gb;
+  }
+
+  const double rq = ab > 0.0 ? 0.0 : 1.0;    // q's end on the side of p0
+  for (int side = 0; side < 2; side++) {
+    const double se = side, te = side ? 1.0 - rq : rq;
+    const FiberGeometry::SegmentPair foot =
+        points_at(se, FiberGeometry::clamp01((ab * se + dot(b, r)) / bb), r, a, b, c.n);
+    const FiberGeometry::SegmentPair back =
+        points_at(FiberGeometry::clamp01((ab * te - dot(a, r)) / aa), te, r, a, b, c.n);
+    const FiberGeometry::SegmentPair &pe = foot.dist <= back.dist ? foot : back;
+    const double x = std::fmax(pe.dist - c.dist, 0.0) / k;
+    if (!(x < 1.0)) continue;
+    const double w = 0.5 * (1.0 - x) * (1.0 - x) * (1.0 + 2.0 * x), dw = -3.0 * x * (1.0 - x);
+    const double de = diam - pe.dist;
+    const double fe = de > 0.0 ? law.force(de) : 0.0, ee = de > 0.0 ? law.energy(de, fe) : 0.0;
+    const int n = out.nend++;
+    out.end[n] = pe;
+    out.w[n] = w;
+    out.e += w * (ee - ec);
+    // grad: w grad(E_e - E*) + (E_e - E*) grad w, grad E = -F grad d,
+    // grad w = w' grad x, grad x = (grad d_e - grad d*) / k - x grad k / k
+    double *gw = out.dw[n], *ge = out.de[n];
+    for (int m = 0; m < 12; m++) gw[m] = ge[m] = 0.0;
+    add_distance_gradient(pe, -fe, ge);
+    add_distance_gradient(c, fc, ge);
+    if (dw != 0.0) {
+      add_distance_gradient(pe, dw / k, gw);
+      add_distance_gradient(c, -dw / k, gw);
+      for (int m = 0; m < 12; m++) gw[m] -= dw * x * gk[m];
+    }
+    for (int m = 0; m < 12; m++) {
+      slope[m] += (ee - ec) * gw[m];
+      grad[m] += w * ge[m] + (ee - ec) * gw[m];
+    }
+  }
+  return out.nend > 0;
+}
+
 /* Static friction: a zero-rest-length spring of stiffness k_t between two
    anchors fixed on the fibers. Its force acts on the anchors' separation
    perpendicular to the contact normal, so a rigid motion of the pair, which

@@ -138,10 +138,10 @@ constexpr double NEAR_END = 1.0e-4;
    would, and the joint rule sees one contact. */
 constexpr double PARALLEL_TIE = 8.0;
 
-// a points towards larger (x, then y, then z)
-inline bool leads_forward(const double a[3])
+// a points towards smaller (x, then y, then z); false for a = 0
+inline bool leads_back(const double a[3])
 {
-  return a[0] != 0.0 ? a[0] > 0.0 : (a[1] != 0.0 ? a[1] > 0.0 : a[2] > 0.0);
+  return a[0] != 0.0 ? a[0] < 0.0 : (a[1] != 0.0 ? a[1] < 0.0 : a[2] < 0.0);
 }
 
 // two segments p0 + s a and q0 + t b, r = p0 - q0
@@ -170,16 +170,16 @@ struct SegmentAxes {
     }
     return std::sqrt(g2);
   }
-  // closest points of parallel segments (see PARALLEL_TIE), size: |r| + |a| + |b|
+  // closest points of parallel segments (see PARALLEL_TIE), size: |r| + |a| + |b|;
+  // a points forward (segment_closest), so s = 0 is the end lowest in x
   void parallel_end(double size, double &s, double &t) const
   {
     double s0 = 0.0, t0, s1 = 1.0, t1;
     partner(s0, t0);
     partner(s1, t1);
     const double g0 = gap(s0, t0), g1 = gap(s1, t1);
-    const bool first = std::fabs(g0 - g1) <= PARALLEL_TIE * std::numeric_limits<double>::epsilon() * size
-        ? leads_forward(a)
-        : g0 < g1;
+    const bool first = g0 < g1 ||
+        std::fabs(g0 - g1) <= PARALLEL_TIE * std::numeric_limits<double>::epsilon() * size;
     s = first ? s0 : s1;
     t = first ? t0 : t1;
   }
@@ -194,14 +194,15 @@ inline double snap_end(double x, double tol = END_SNAP)
   return x < tol ? 0.0 : (x > 1.0 - tol ? 1.0 : x);
 }
 
-/* Closest points of segments [p0,p1] and [q0,q1]. Robust for parallel,
-   intersecting and zero-length segments; parameters at an end are exactly 0
-   or 1. Parallel segments get an end of their line of closest points (the
-   nearly parallel limit, PARALLEL_TIE). Where
-   the axes meet inside both segments the normal is along a x b; where an end
-   touches the other axis exactly, any direction perpendicular to the axes. */
-inline SegmentPair segment_closest(const double p0[3], const double p1[3], const double q0[3],
-                                   const double q1[3])
+// u before v in x, then y, then z
+inline bool lex_less(const double u[3], const double v[3])
+{
+  return u[0] != v[0] ? u[0] < v[0] : (u[1] != v[1] ? u[1] < v[1] : u[2] < v[2]);
+}
+
+// segment_closest of the pair in the order it chooses (both pointing forward)
+inline SegmentPair segment_closest_oriented(const double p0[3], const double p1[3],
+                                            const double q0[3], const double q1[3])
 {
   SegmentAxes ax;
   double *a = ax.a, *b = ax.b, *r = ax.r;
@@ -248,9 +249,12 @@ inline SegmentPair segment_closest(const double p0[3], const double p1[3], const
   SegmentPair c;
   c.s = s = snap_end(s, tol_s);
   c.t = t = snap_end(t, tol_t);
+  // two ends: their own difference, exactly zero for a shared node
+  const double *pe = (s == 0.0) ? p0 : (s == 1.0 ? p1 : nullptr);
+  const double *qe = (t == 0.0) ? q0 : (t == 1.0 ? q1 : nullptr);
   double d2 = 0.0;
   for (int k = 0; k < 3; k++) {
-    c.n[k] = r[k] + s * a[k] - t * b[k];
+    c.n[k] = (pe && qe) ? pe[k] - qe[k] : r[k] + s * a[k] - t * b[k];
     d2 += c.n[k] * c.n[k];
   }
   c.dist = std::sqrt(d2);
@@ -268,6 +272,41 @@ inline SegmentPair segment_closest(const double p0[3], const double p1[3], const
   } else {
     perpendicular(a, b, c.n);
   }
+  return c;
+}
+
+/* Closest points of segments [p0,p1] and [q0,q1]. Robust for parallel,
+   intersecting and zero-length segments; parameters at an end are exactly 0
+   or 1. Parallel segments get an end of their line of closest points (the
+   nearly parallel limit, PARALLEL_TIE). Where
+   the axes meet inside both segments the normal is along a x b; where an end
+   touches the other axis exactly, any direction perpendicular to the axes.
+   Computed with both segments pointing forward (not leads_back) and the one
+   whose nodes come first (lex_less) first, so that a pair gives the same
+   points whichever way it is asked: the joint rule asks for a segment pair
+   from either of its joints and from the pair itself, and tolerances and
+   ties that rounding decides differently in another order would count its
+   contact twice or not at all. */
+inline SegmentPair segment_closest(const double p0[3], const double p1[3], const double q0[3],
+                                   const double q1[3])
+{
+  double a[3], b[3];
+  for (int k = 0; k < 3; k++) {
+    a[k] = p1[k] - p0[k];
+    b[k] = q1[k] - q0[k];
+  }
+  const bool flip_p = leads_back(a), flip_q = leads_back(b);
+  const double *P0 = flip_p ? p1 : p0, *P1 = flip_p ? p0 : p1;
+  const double *Q0 = flip_q ? q1 : q0, *Q1 = flip_q ? q0 : q1;
+  const bool swap = lex_less(Q0, P0) || (!lex_less(P0, Q0) && lex_less(Q1, P1));
+  const SegmentPair k = swap ? segment_closest_oriented(Q0, Q1, P0, P1)
+                             : segment_closest_oriented(P0, P1, Q0, Q1);
+  SegmentPair c;
+  const double s = swap ? k.t : k.s, t = swap ? k.s : k.t;
+  c.s = flip_p ? 1.0 - s : s;
+  c.t = flip_q ? 1.0 - t : t;
+  c.dist = k.dist;
+  for (int d = 0; d < 3; d++) c.n[d] = swap ? -k.n[d] : k.n[d];
   return c;
 }
 

@@ -15,6 +15,7 @@
 #ifndef LMP_FIBER_HESSIAN_H
 #define LMP_FIBER_HESSIAN_H
 
+#include "fiber_contact_laws.h"
 #include "fiber_geometry.h"
 
 #include <cmath>
@@ -283,6 +284,61 @@ inline void spring_jacobian(const double a0[3], const double a1[3], const double
   for (int k = 0; k < 4; k++)
     for (int i = 0; i < 3; i++)
       for (int col = 0; col < 24; col++) J[3 * k + i][col] = v[k] * dft[i][col];
+}
+
+/* The energy FiberContact::parallel_blend added for nearly parallel
+   segments (p0,p1), (q0,q1), b, over their nodes: sum_e w_e (E_e - E*) has
+   H = sum_e [w_e (H_e - H*) + grad(E_e - E*) grad w_e^T] + d slope / du,
+   slope = sum_e (E_e - E*) grad w_e: the Hertz terms of each end and of the
+   closest points weighted (hertz), and the Jacobian of slope by central
+   differences (it is small where the closest points are ill-conditioned,
+   (E_e - E*) w'(x) with w'(0) = 0, and varies over the window: the step is
+   1e-3 of that), symmetrised. */
+inline void parallel_blend(const double p0[3], const double p1[3], const double q0[3],
+                           const double q1[3], const FiberContact::Hertz &law, double diam,
+                           const FiberContact::Blend &b, double H[12][12])
+{
+  for (int i = 0; i < 12; i++)
+    for (int j = 0; j < 12; j++) H[i][j] = 0.0;
+  const auto add_hertz = [&](const FiberGeometry::SegmentPair &c, double sign) {
+    double Ht[12][12];
+    const bool free_s = c.s > 0.0 && c.s < 1.0;
+    const bool free_t = c.t > 0.0 && c.t < 1.0;
+    hertz(p0, p1, q0, q1, c, free_s, free_t, law.kn, diam, sign, Ht);
+    for (int i = 0; i < 12; i++)
+      for (int j = 0; j < 12; j++) H[i][j] += Ht[i][j];
+  };
+  for (int e = 0; e < b.nend; e++) {
+    add_hertz(b.end[e], b.w[e]);
+    add_hertz(b.c, -b.w[e]);
+    for (int i = 0; i < 12; i++)
+      for (int j = 0; j < 12; j++) H[i][j] += b.de[e][i] * b.dw[e][j];
+  }
+  const double h = 1.0e-3 * b.window;
+  double u[4][3];
+  for (int n = 0; n < 3; n++) {
+    u[0][n] = p0[n];
+    u[1][n] = p1[n];
+    u[2][n] = q0[n];
+    u[3][n] = q1[n];
+  }
+  double J[12][12];
+  for (int col = 0; col < 12; col++) {
+    double g[2][12];
+    for (int side = 0; side < 2; side++) {
+      const double keep = u[col / 3][col % 3];
+      u[col / 3][col % 3] = keep + (side ? -h : h);
+      FiberContact::Blend bs;
+      FiberContact::parallel_blend(u[0], u[1], u[2], u[3], law, diam, bs);
+      for (int row = 0; row < 12; row++) g[side][row] = bs.slope[row];
+      u[col / 3][col % 3] = keep;
+    }
+    for (int row = 0; row < 12; row++) J[row][col] = (g[0][row] - g[1][row]) / (2.0 * h);
+  }
+  for (int i = 0; i < 12; i++)
+    for (int j = 0; j < 12; j++) H[i][j] += J[i][j];
+  for (int i = 0; i < 12; i++)
+    for (int j = 0; j < i; j++) H[i][j] = H[j][i] = 0.5 * (H[i][j] + H[j][i]);
 }
 
 }    // namespace FiberHessian

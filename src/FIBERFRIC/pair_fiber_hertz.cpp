@@ -88,10 +88,11 @@ PairFiberHertz::~PairFiberHertz()
 /* ----------------------------------------------------------------------
    the energy terms of the candidate pairs, the one loop behind the forces
    and the Hessian: term(candidate, model, contact, sign, is_contact) for
-   every joint saddle (sign -1) or maximum (+1) and every contact (+1, true)
+   every joint saddle (sign -1) or maximum (+1) and every contact (+1, true),
+   blend(model, nodes, blend) for every nearly parallel overlapping pair
 ------------------------------------------------------------------------- */
 
-template <class Term> void PairFiberHertz::visit_terms(Term &&term)
+template <class Term, class Blend> void PairFiberHertz::visit_terms(Term &&term, Blend &&blend)
 {
   const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   const int *type = atom->type;
@@ -110,6 +111,10 @@ template <class Term> void PairFiberHertz::visit_terms(Term &&term)
            jo[k].sign, false);
     if (minimum(i, ia, j, jb, jt, c))
       term(cand, m, FiberContact::segment_contact(i, ia, j, jb, c, delta), 1.0, true);
+    FiberContact::Blend b;
+    const int node[4] = {i, ia, j, jb};
+    if (FiberContact::parallel_blend(x[i], x[ia], x[j], x[jb], m.normal, m.diam, b))
+      blend(m, node, b);
   }
 }
 
@@ -141,15 +146,19 @@ void PairFiberHertz::compute(int eflag, int vflag)
   nrecord = 0;
   contact_step = update->ntimestep;
   record_step = keep_contacts ? contact_step : -1;
-  visit_terms([&](Candidate &cand, const FiberContact::Model &m, const Contact &k, double sign,
-                  bool contact) {
-    const double fn = normal_force(k, m, sign, eflag);
-    if (!contact) return;
-    ncontact++;
-    double ft = 0.0;
-    const int stick = tangential(cand, k, m, fn, ft);
-    if (keep_contacts) record(k, fn, ft, stick);
-  });
+  visit_terms(
+      [&](Candidate &cand, const FiberContact::Model &m, const Contact &k, double sign,
+          bool contact) {
+        const double fn = normal_force(k, m, sign, eflag);
+        if (!contact) return;
+        ncontact++;
+        double ft = 0.0;
+        const int stick = tangential(cand, k, m, fn, ft);
+        if (keep_contacts) record(k, fn, ft, stick);
+      },
+      [&](const FiberContact::Model &, const int(&node)[4], const FiberContact::Blend &b) {
+        blend_force(node, b, eflag);
+      });
   contacts_done();
   pvector[0] = ncontact;
 
@@ -442,6 +451,42 @@ double PairFiberHertz::normal_force(const Contact &k, const FiberContact::Model 
     tally(k, eflag ? sign * m.normal.energy(k.delta, fn) : 0.0, F, sep);
   }
   return fn;
+}
+
+/* ----------------------------------------------------------------------
+   the energy nearly parallel segments add to share their contact between
+   the ends of their overlap (FiberContact::parallel_blend) and its force on
+   their nodes; virial of the forces at the nodes, energy a quarter per node
+------------------------------------------------------------------------- */
+
+void PairFiberHertz::blend_force(const int (&node)[4], const FiberContact::Blend &b, int eflag)
+{
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
+  const FiberLammps::Rows f = FiberLammps::rows(atom->f);
+  for (int n = 0; n < 4; n++)
+    for (int d = 0; d < 3; d++) f[node[n]][d] -= b.grad[3 * n + d];
+  if (!evflag) return;
+  double v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  for (int n = 1; n < 4 && vflag_either; n++) {
+    const double *g = &b.grad[3 * n];
+    const double r[3] = {x[node[n]][0] - x[node[0]][0], x[node[n]][1] - x[node[0]][1],
+                         x[node[n]][2] - x[node[0]][2]};
+    v[0] -= r[0] * g[0];
+    v[1] -= r[1] * g[1];
+    v[2] -= r[2] * g[2];
+    v[3] -= r[0] * g[1];
+    v[4] -= r[0] * g[2];
+    v[5] -= r[1] * g[2];
+  }
+  const double e = eflag ? b.e : 0.0;
+  if (eflag_global) eng_vdwl += e;
+  if (vflag_global)
+    for (int d = 0; d < 6; d++) virial[d] += v[d];
+  if (eflag_atom)
+    for (int n = 0; n < 4; n++) eatom[node[n]] += 0.25 * e;
+  if (vflag_atom)
+    for (int n = 0; n < 4; n++)
+      for (int d = 0; d < 6; d++) vatom[node[n]][d] += 0.25 * v[d];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -846,6 +891,8 @@ double PairFiberHertz::single(int i, int j, int itype, int jtype, double /*rsq*/
       for (int k = 0; k < njo; k++)
         energy += jo[k].sign * law.energy(jo[k].delta, law.force(jo[k].delta));
       if (minimum(i, ia, j, jb, jt, c)) energy += law.energy(delta, law.force(delta));
+      FiberContact::Blend b;
+      if (FiberContact::parallel_blend(x[i], x[ia], x[j], x[jb], law, m.diam, b)) energy += b.e;
     }
   }
   return energy;
@@ -959,12 +1006,20 @@ double PairFiberHertz::memory_usage()
 void PairFiberHertz::add_hessian(FiberHessianSink &sink)
 {
   const FiberLammps::Rows x = FiberLammps::rows(atom->x);
-  visit_terms([&](Candidate &, const FiberContact::Model &m, const Contact &k, double sign, bool) {
-    const bool point = k.node[0] == k.node[1];
-    const bool free_s = !point && k.c.s > 0.0 && k.c.s < 1.0, free_t = k.c.t > 0.0 && k.c.t < 1.0;
-    double H[12][12];
-    FiberHessian::hertz(x[k.node[0]], x[k.node[1]], x[k.node[2]], x[k.node[3]], k.c, free_s, free_t,
-                        m.normal.kn, m.diam, sign, H);
-    sink.add(k.node, H);
-  });
+  visit_terms(
+      [&](Candidate &, const FiberContact::Model &m, const Contact &k, double sign, bool) {
+        const bool point = k.node[0] == k.node[1];
+        const bool free_s = !point && k.c.s > 0.0 && k.c.s < 1.0;
+        const bool free_t = k.c.t > 0.0 && k.c.t < 1.0;
+        double H[12][12];
+        FiberHessian::hertz(x[k.node[0]], x[k.node[1]], x[k.node[2]], x[k.node[3]], k.c, free_s,
+                            free_t, m.normal.kn, m.diam, sign, H);
+        sink.add(k.node, H);
+      },
+      [&](const FiberContact::Model &m, const int(&node)[4], const FiberContact::Blend &b) {
+        double H[12][12];
+        FiberHessian::parallel_blend(x[node[0]], x[node[1]], x[node[2]], x[node[3]], m.normal,
+                                     m.diam, b, H);
+        sink.add(node, H);
+      });
 }

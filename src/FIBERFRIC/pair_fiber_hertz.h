@@ -83,7 +83,7 @@ class PairFiberHertz : public Pair, public FiberHessianTerms {
   };
   std::vector<Joints> joints;
   void build_candidates();
-  template <class Term> void visit_terms(Term &&);
+  template <class Term, class Blend> void visit_terms(Term &&, Blend &&);
   virtual void candidates_built() {}
   virtual void contacts_done() {}
   void joints_at(int, int, int, int, Joints &) const;
@@ -107,6 +107,7 @@ class PairFiberHertz : public Pair, public FiberHessianTerms {
   bool closest_at_joint(int, int, const double *, const double *) const;
   double normal_force(const FiberContact::Contact &, const FiberContact::Model &, double, int);
   void tally(const FiberContact::Contact &, double, const double[3], const double[3]);
+  void blend_force(const int (&)[4], const FiberContact::Blend &, int);
 
   // tangential force of the contact of a candidate pair (friction styles),
   // its magnitude in ft; returns 1 if a spring holds
