@@ -224,6 +224,11 @@ def main():
               "identical continuation from every restart). Each either runs with bounded energy and "
               "no NaN or stops with a LAMMPS error naming the limit crossed.\n")
     md.append(targets_section())
+    newton = os.path.join(here, "newton", "RESULTS.md")
+    if os.path.exists(newton):
+        text = open(newton).read().split("\n", 1)[1]
+        md.append("## 6. The equilibrium solver against size (`bench/newton/run.sh`)\n" + text)
+        md.append(open(os.path.join(here, "newton", "plan.md")).read())
     with open(a.out, "w") as f:
         f.write("\n".join(md))
 
