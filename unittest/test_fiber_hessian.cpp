@@ -30,6 +30,27 @@ namespace {
 
 using Gradient = std::function<std::vector<double>(const std::vector<double> &)>;
 
+/* random crossing axes: a of unit length, b a unit vector across a plus a
+   slant of up to 0.4 along a (and, with noise > 0, up to noise in every
+   direction), n the unit normal of a and the unit part of b */
+void crossing_axes(std::mt19937 &rng, double noise, double a[3], double b[3], double n[3])
+{
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double r[3];
+  for (int d = 0; d < 3; d++) a[d] = u(rng);
+  for (int d = 0; d < 3; d++) r[d] = u(rng);
+  FiberGeometry::cross(a, r, n);
+  FiberGeometry::cross(n, a, r);
+  const double na = std::sqrt(FiberGeometry::dot(a, a)), nr = std::sqrt(FiberGeometry::dot(r, r));
+  const double nn = std::sqrt(FiberGeometry::dot(n, n));
+  const double slant = 0.4 * u(rng);
+  for (int d = 0; d < 3; d++) {
+    a[d] /= na;
+    b[d] = r[d] / nr + slant * a[d] + (noise > 0.0 ? noise * u(rng) : 0.0);
+    n[d] /= nn;
+  }
+}
+
 /* the largest |H_ij - d(grad_i)/dx_j| by central differences, relative to
    the largest |H_ij| */
 double fd_deviation(const Gradient &grad, std::vector<double> x, const double *H, int n)
@@ -171,16 +192,8 @@ TEST(FiberHessian, HertzMatchesFiniteDifferences)
     // through the point above p's closest point at t0, or starting 0.3
     // beyond that crossing (kinds 1, 3: q's end is its closest point)
     const double h = 0.3 + 0.6 * std::fabs(u(rng));
-    double a[3] = {u(rng), u(rng), u(rng)}, r[3] = {u(rng), u(rng), u(rng)}, nrm[3], b[3];
-    FiberGeometry::cross(a, r, nrm);
-    FiberGeometry::cross(nrm, a, r);
-    const double na = std::sqrt(FiberGeometry::dot(a, a)), nr = std::sqrt(FiberGeometry::dot(r, r));
-    const double nn = std::sqrt(FiberGeometry::dot(nrm, nrm));
-    const double slant = 0.4 * u(rng);
-    for (int d = 0; d < 3; d++) {
-      a[d] /= na;
-      b[d] = r[d] / nr + slant * a[d];
-    }
+    double a[3], b[3], nrm[3];
+    crossing_axes(rng, 0.0, a, b, nrm);
     const double s0 = 0.2 + 0.6 * std::fabs(u(rng)), t0 = 0.2 + 0.6 * std::fabs(u(rng));
     const double tq = (kind == 1 || kind == 3) ? -0.3 : t0;
     std::vector<double> x(12);
@@ -188,7 +201,7 @@ TEST(FiberHessian, HertzMatchesFiniteDifferences)
       const double cp = 0.1 * u(rng);
       x[d] = cp - s0 * a[d];
       x[3 + d] = cp + (1 - s0) * a[d];
-      x[6 + d] = cp + h * nrm[d] / nn - tq * b[d];
+      x[6 + d] = cp + h * nrm[d] - tq * b[d];
       x[9 + d] = x[6 + d] + b[d];
     }
     const HertzCase hc{50.0, 1.0, kind >= 2 ? (kind == 2 ? -1.0 : 1.0) : 1.0, kind >= 2};
@@ -293,17 +306,8 @@ std::vector<double> spring_config(std::mt19937 &rng, int kind, const bool joint[
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (;;) {
     const double h = gap > 0.0 ? gap : 0.3 + 0.6 * std::fabs(u(rng));
-    double a[3] = {u(rng), u(rng), u(rng)}, r[3] = {u(rng), u(rng), u(rng)}, nrm[3], b[3];
-    FiberGeometry::cross(a, r, nrm);
-    FiberGeometry::cross(nrm, a, r);
-    const double na = std::sqrt(FiberGeometry::dot(a, a)), nr = std::sqrt(FiberGeometry::dot(r, r));
-    const double nn = std::sqrt(FiberGeometry::dot(nrm, nrm));
-    const double slant = 0.4 * u(rng);
-    for (int d = 0; d < 3; d++) {
-      a[d] /= na;
-      b[d] = r[d] / nr + slant * a[d] + 0.05 * u(rng);
-      nrm[d] /= nn;
-    }
+    double a[3], b[3], nrm[3];
+    crossing_axes(rng, 0.05, a, b, nrm);
     // p from -sp to 1 - sp along a from the crossing, q from -tq along b
     const double np = near / len;    // in segment parameters
     double sp = joint[0] ? np * (0.2 + 0.8 * std::fabs(u(rng))) : 0.2 + 0.6 * std::fabs(u(rng));

@@ -51,6 +51,27 @@ Eval evaluate(Lammps &L)
   return {L.thermo("evdwl"), ncontacts(L), L.gather3("f")};
 }
 
+// the largest |F + dE/dx| over every coordinate, dE/dx by central
+// differences of step h (forces r0 at the current positions, restored after)
+double force_error(Lammps &L, const Eval &r0, double h)
+{
+  const std::vector<double> x0 = L.gather3("x");
+  double worst = 0.0;
+  for (int i = 0; i < L.natoms(); i++)
+    for (int d = 0; d < 3; d++) {
+      std::vector<double> x = x0;
+      x[3 * i + d] += h;
+      L.scatter_x(x);
+      const double ep = evaluate(L).e;
+      x[3 * i + d] -= 2 * h;
+      L.scatter_x(x);
+      const double em = evaluate(L).e;
+      worst = std::max(worst, std::fabs(-(ep - em) / (2 * h) - r0.f[3 * i + d]));
+    }
+  L.scatter_x(x0);
+  return worst;
+}
+
 Vec3 sum_force(const std::vector<double> &f, int first, int n)
 {
   Vec3 s = {0, 0, 0};
@@ -499,21 +520,9 @@ TEST(PairFiberHertz, NearJointFiniteDifference)
       double fmax = 0.0;
       for (double v : r0.f) fmax = std::max(fmax, std::fabs(v));
       ASSERT_GT(fmax, 0.0);
-      const std::vector<double> x0 = L.gather3("x");
-      const double h = 1e-6;
-      for (int i = 0; i < L.natoms(); i++)
-        for (int d = 0; d < 3; d++) {
-          std::vector<double> x = x0;
-          x[3 * i + d] += h;
-          L.scatter_x(x);
-          const double ep = evaluate(L).e;
-          x[3 * i + d] -= 2 * h;
-          L.scatter_x(x);
-          const double em = evaluate(L).e;
-          const double err = std::fabs(-(ep - em) / (2 * h) - r0.f[3 * i + d]);
-          worst = std::max(worst, err);
-          EXPECT_LT(err, 1e-6 * fmax) << "offset " << off << " atom " << i + 1 << " dim " << d;
-        }
+      const double err = force_error(L, r0, 1e-6);
+      worst = std::max(worst, err);
+      EXPECT_LT(err, 1e-6 * fmax) << "offset " << off;
       if (eprev >= 0)
         EXPECT_LE(std::fabs(r0.e - eprev), 1.01 * std::max(fmax, fmaxprev) * 2 * (off - oprev))
             << off;
@@ -660,22 +669,8 @@ TEST(PairFiberHertz, NearlyParallelForcesAreMinusEnergyGradient)
     double fmax = 0.0;
     for (double f : r0.f) fmax = std::max(fmax, std::fabs(f));
     ASSERT_GT(fmax, 0.0) << var.first;
-    const std::vector<double> x0 = L.gather3("x");
-    const double h = 1e-8;
-    double dev = 0.0;
-    for (int i = 0; i < L.natoms(); i++)
-      for (int d = 0; d < 3; d++) {
-        std::vector<double> x = x0;
-        x[3 * i + d] += h;
-        L.scatter_x(x);
-        const double ep = evaluate(L).e;
-        x[3 * i + d] -= 2 * h;
-        L.scatter_x(x);
-        const double em = evaluate(L).e;
-        const double err = std::fabs(-(ep - em) / (2 * h) - r0.f[3 * i + d]);
-        dev = std::max(dev, err / fmax);
-        EXPECT_LT(err, 1e-5 * fmax) << var.first << " atom " << i + 1 << " dim " << d;
-      }
+    const double dev = force_error(L, r0, 1e-8) / fmax;
+    EXPECT_LT(dev, 1e-5) << var.first;
     std::printf("  %-36s %g contacts, max |F + dE/dx| / max |F| = %.3g\n", var.first.c_str(),
                 r0.ncontact, dev);
     worst = std::max(worst, dev);
