@@ -342,19 +342,17 @@ std::vector<double> spring_config(std::mt19937 &rng, int kind, const bool joint[
     sc.nnode = 6;
     const int same[8] = {0, 1, 2, 3, 0, 1, 2, 3};
     for (int k = 0; k < 8; k++) sc.node[k] = same[k];
-    const double ds = np * u(rng), dt = np * u(rng);
-    if (joint[0]) {
-      sc.node[0] = 4;
-      sc.node[1] = 0;
-      sc.s0 = 1.0 - std::fabs(ds);
-    } else
-      sc.s0 = reflect(c.s + ds);
-    if (joint[1]) {
-      sc.node[2] = 5;
-      sc.node[3] = 2;
-      sc.t0 = 1.0 - std::fabs(dt);
-    } else
-      sc.t0 = reflect(c.t + dt);
+    // each anchor near its fiber's closest point, across the joint for a joint fiber
+    const double shift[2] = {np * u(rng), np * u(rng)}, closest[2] = {c.s, c.t};
+    double *anchor[2] = {&sc.s0, &sc.t0};
+    for (int f = 0; f < 2; f++) {
+      if (joint[f]) {
+        sc.node[2 * f] = 4 + f;
+        sc.node[2 * f + 1] = 2 * f;
+        *anchor[f] = 1.0 - std::fabs(shift[f]);
+      } else
+        *anchor[f] = reflect(closest[f] + shift[f]);
+    }
     return y;
   }
 }
