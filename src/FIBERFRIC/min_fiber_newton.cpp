@@ -153,7 +153,7 @@ int MinFiberNewton::newton_iterations(int maxiter)
 {
   // the stopping norm (min_modify norm) and the merit of steps the energy
   // cannot judge (the 2-norm: max and inf norms are not smooth)
-  double fcurrent = force_norm(), f2current = fnorm_sqr();
+  double f2current = fnorm_sqr(), fcurrent = force_norm(f2current);
   for (int iter = 0; iter < maxiter; iter++) {
     if (timer->check_timeout(niter)) return TIMEOUT;
     if (update->ftol > 0.0 && fcurrent < update->ftol * update->ftol) return FTOL;
@@ -179,8 +179,8 @@ int MinFiberNewton::newton_iterations(int maxiter)
     int k = 0;
     for (;; k++) {
       trial(a);
-      ftrial = force_norm();
       f2trial = fnorm_sqr();
+      ftrial = force_norm(f2trial);
       // the quadratic model's decrease along a dx, per atom where Min's
       // energy is (thermo_modify norm yes)
       double predicted = -(a * model.gp + 0.5 * a * a * model.pHp);
@@ -251,14 +251,15 @@ void MinFiberNewton::adapt(double rho, bool shortened)
 }
 
 /* ----------------------------------------------------------------------
-   the force norm of the minimizer's norm style, squared
+   the force norm of the minimizer's norm style, squared (f2: the 2-norm's,
+   already reduced)
 ------------------------------------------------------------------------- */
 
-double MinFiberNewton::force_norm()
+double MinFiberNewton::force_norm(double f2)
 {
   if (normstyle == MAX) return fnorm_max();
   if (normstyle == INF) return fnorm_inf();
-  return fnorm_sqr();
+  return f2;
 }
 
 /* ----------------------------------------------------------------------

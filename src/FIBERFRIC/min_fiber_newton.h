@@ -49,7 +49,7 @@ class MinFiberNewton : public Min {
   Model newton_step();
   int solve(const std::vector<double> &, const std::vector<double> &, std::vector<double> &,
             Model &);
-  double force_norm();
+  double force_norm(double);
   double agreement(double, double, double, bool);
   void adapt(double, bool);
   void trial(double);
