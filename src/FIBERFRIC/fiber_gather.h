@@ -15,10 +15,12 @@
 
 namespace FiberMPI {
 
-/* every rank's values of MPI type `type`, concatenated in rank order: on
-   every rank (root < 0), or on rank root only (empty on the others) */
+/* every rank's values of MPI type `type`, concatenated in rank order into
+   all: on every rank (root < 0), or on rank root only (empty on the others);
+   all keeps its storage from call to call */
 template <class T>
-std::vector<T> gather(const std::vector<T> &mine, MPI_Datatype type, MPI_Comm comm, int root = -1)
+void gather(const std::vector<T> &mine, MPI_Datatype type, MPI_Comm comm, int root,
+            std::vector<T> &all)
 {
   int nprocs, me;
   MPI_Comm_size(comm, &nprocs);
@@ -34,11 +36,18 @@ std::vector<T> gather(const std::vector<T> &mine, MPI_Datatype type, MPI_Comm co
     displs[p] = total;
     total += counts[p];
   }
-  std::vector<T> all(total);
+  all.resize(total);
   if (root < 0)
     MPI_Allgatherv(mine.data(), n, type, all.data(), counts.data(), displs.data(), type, comm);
   else
     MPI_Gatherv(mine.data(), n, type, all.data(), counts.data(), displs.data(), type, root, comm);
+}
+
+template <class T>
+std::vector<T> gather(const std::vector<T> &mine, MPI_Datatype type, MPI_Comm comm, int root = -1)
+{
+  std::vector<T> all;
+  gather(mine, type, comm, root, all);
   return all;
 }
 

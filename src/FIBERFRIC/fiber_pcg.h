@@ -40,21 +40,29 @@ class BlockMatrix {
 
   BlockMatrix(int n, const std::vector<double> &list, int base) : start(n + 1, 0), diag(n)
   {
-    std::vector<std::vector<std::pair<int, int>>> rows(n);    // (column, block)
-    for (size_t b = 0; b < list.size(); b += LIST)
-      rows[(int) list[b] - base].emplace_back((int) list[b + 1] - base, (int) b);
+    // the blocks of each row by counting sort, then each row by column
+    const int nlist = (int) (list.size() / LIST);
+    std::vector<int> first(n + 1, 0);
+    for (int b = 0; b < nlist; b++) first[(int) list[LIST * b] - base + 1]++;
+    for (int i = 0; i < n; i++) first[i + 1] += first[i] + 1;    // + the diagonal
+    std::vector<std::pair<int, int>> entry(first[n]);            // (column, block)
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (int i = 0; i < n; i++) entry[fill[i]++] = {i, -1};    // zero if no term gives it
+    for (int b = 0; b < nlist; b++)
+      entry[fill[(int) list[LIST * b] - base]++] = {(int) list[LIST * b + 1] - base, b};
+    col.reserve(first[n]);
+    val.reserve(9 * (size_t) first[n]);
     for (int i = 0; i < n; i++) {
-      std::vector<std::pair<int, int>> &r = rows[i];
-      r.emplace_back(i, -1);    // the diagonal block, zero if no term gives it
-      std::sort(r.begin(), r.end());
-      for (size_t k = 0; k < r.size(); k++) {
-        if (k == 0 || r[k].first != r[k - 1].first) {
-          if (r[k].first == i) diag[i] = (int) col.size();
-          col.push_back(r[k].first);
+      std::sort(entry.begin() + first[i], entry.begin() + first[i + 1]);
+      for (int k = first[i]; k < first[i + 1]; k++) {
+        if (k == first[i] || entry[k].first != entry[k - 1].first) {
+          if (entry[k].first == i) diag[i] = (int) col.size();
+          col.push_back(entry[k].first);
           val.resize(val.size() + 9, 0.0);
         }
-        if (r[k].second >= 0)
-          for (int e = 0; e < 9; e++) val[val.size() - 9 + e] += list[r[k].second + 2 + e];
+        if (entry[k].second >= 0)
+          for (int e = 0; e < 9; e++)
+            val[val.size() - 9 + e] += list[(size_t) LIST * entry[k].second + 2 + e];
       }
       start[i + 1] = (int) col.size();
     }
@@ -107,22 +115,35 @@ static constexpr double BLOCK_SHIFT_UP = 10.0;
    0 .. ngroup-1), each shifted by a multiple of its mean diagonal until it
    is positive definite: a fiber's stretching and bending, the stiff part
    of H, are then inverted exactly, and its rigid motions (zero modes of
-   the fiber alone) stay finite. */
+   the fiber alone) stay finite. The inverses are kept explicitly: CG
+   applies them once per product, and a dense product of a fiber's size
+   costs less than its two triangular solves. */
 class BlockJacobi {
  public:
   BlockJacobi(const BlockMatrix &H, double sigma, const std::vector<int> &group, int ngroup) :
-      index(ngroup), factor(ngroup)
+      first(ngroup + 1, 0), node(group.size())
   {
-    std::vector<int> local(group.size());
+    for (int g : group) first[g + 1]++;
+    for (int g = 0; g < ngroup; g++) first[g + 1] += first[g];
+    std::vector<int> fill(first.begin(), first.end() - 1), local(group.size());
     for (int i = 0; i < (int) group.size(); i++) {
-      local[i] = (int) index[group[i]].size();
-      index[group[i]].push_back(i);
+      local[i] = fill[group[i]] - first[group[i]];
+      node[fill[group[i]]++] = i;
     }
+    size_t offset = 0;
+    inverse_start.resize(ngroup + 1, 0);
     for (int g = 0; g < ngroup; g++) {
-      const int m = 3 * (int) index[g].size();
+      const int m = 3 * (first[g + 1] - first[g]);
+      offset += (size_t) m * m;
+      inverse_start[g + 1] = offset;
+      mmax = std::max(mmax, m);
+    }
+    inverse.resize(offset);
+    for (int g = 0; g < ngroup; g++) {
+      const int m = 3 * (first[g + 1] - first[g]);
       Eigen::MatrixXd B = sigma * Eigen::MatrixXd::Identity(m, m);
-      for (int a = 0; a < (int) index[g].size(); a++)
-        for (int k = H.row_begin(index[g][a]); k < H.row_end(index[g][a]); k++) {
+      for (int a = 0; a < m / 3; a++)
+        for (int k = H.row_begin(node[first[g] + a]); k < H.row_end(node[first[g] + a]); k++) {
           const int j = H.column(k);
           if (group[j] != g) continue;
           for (int r = 0; r < 3; r++)
@@ -133,10 +154,13 @@ class BlockJacobi {
         B = Eigen::MatrixXd::Identity(m, m);
         mean = 1.0;
       }
+      Eigen::LLT<Eigen::MatrixXd> factor;
       for (double shift = BLOCK_SHIFT * mean;; shift *= BLOCK_SHIFT_UP) {
-        factor[g].compute(B + shift * Eigen::MatrixXd::Identity(m, m));
-        if (factor[g].info() == Eigen::Success) break;
+        factor.compute(B + shift * Eigen::MatrixXd::Identity(m, m));
+        if (factor.info() == Eigen::Success) break;
       }
+      Eigen::Map<Eigen::MatrixXd>(&inverse[inverse_start[g]], m, m) =
+          factor.solve(Eigen::MatrixXd::Identity(m, m));
     }
   }
 
@@ -144,19 +168,29 @@ class BlockJacobi {
   Vector apply(const Vector &r) const
   {
     Vector y(r.size());
-    for (size_t g = 0; g < index.size(); g++) {
-      const int m = 3 * (int) index[g].size();
-      Vector rg(m);
-      for (int a = 0; a < m; a++) rg[a] = r[3 * index[g][a / 3] + a % 3];
-      const Vector yg = factor[g].solve(rg);
-      for (int a = 0; a < m; a++) y[3 * index[g][a / 3] + a % 3] = yg[a];
+    std::vector<double> rg(mmax), yg(mmax);
+    for (size_t g = 0; g + 1 < first.size(); g++) {
+      const int *nodes = &node[first[g]];
+      const int n = first[g + 1] - first[g], m = 3 * n;
+      for (int a = 0; a < n; a++)
+        for (int d = 0; d < 3; d++) rg[3 * a + d] = r[3 * nodes[a] + d];
+      const double *inv = &inverse[inverse_start[g]];    // symmetric: row c is column c
+      for (int c = 0; c < m; c++) {
+        double sum = 0.0;
+        for (int a = 0; a < m; a++) sum += inv[(size_t) c * m + a] * rg[a];
+        yg[c] = sum;
+      }
+      for (int a = 0; a < n; a++)
+        for (int d = 0; d < 3; d++) y[3 * nodes[a] + d] = yg[3 * a + d];
     }
     return y;
   }
 
  private:
-  std::vector<std::vector<int>> index;    // the nodes of each group
-  std::vector<Eigen::LLT<Eigen::MatrixXd>> factor;
+  std::vector<int> first, node;    // the nodes of group g: node[first[g] .. first[g+1]-1]
+  std::vector<size_t> inverse_start;
+  std::vector<double> inverse;    // each group's inverse, m x m
+  int mmax = 0;                   // the largest m
 };
 
 // the result of a solve, with what the caller's quadratic model needs

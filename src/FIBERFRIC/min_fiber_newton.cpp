@@ -65,7 +65,7 @@ static constexpr double BACKTRACK_MIN = 0.1;
 
 MinFiberNewton::MinFiberNewton(LAMMPS *lmp) :
     Min(lmp), maxcg(MAXCG_DEFAULT), lambda(LAMBDA_START), nu(2.0), gprevious(0.0),
-    eta_previous(ETA_MAX), x0(nullptr), dx(nullptr), nproduct(0)
+    eta_previous(ETA_MAX), x0(nullptr), dx(nullptr), nproduct(0), ngroup(0)
 {
 }
 
@@ -140,6 +140,7 @@ int MinFiberNewton::iterate(int maxiter)
   gprevious = 0.0;
   eta_previous = ETA_MAX;
   nproduct = 0;
+  group.clear();
   const int stop = newton_iterations(maxiter);
   // what a Newton iteration cost beyond its force evaluations
   if (comm->me == 0)
@@ -293,21 +294,25 @@ void MinFiberNewton::restore()
 MinFiberNewton::Model MinFiberNewton::newton_step()
 {
   FiberHessianSink sink(atom->tag);
+  sink.blocks.swap(myblocks);
+  sink.blocks.clear();
   for (FiberHessianTerms *t : terms) t->add_hessian(sink);
+  myblocks.swap(sink.blocks);
   const int nlocal = atom->nlocal;
-  std::vector<double> mine(NODE * nlocal);    // atom ID, f, fiber (molecule ID)
+  mynodes.resize(NODE * nlocal);    // atom ID, f, fiber (molecule ID)
   for (int i = 0; i < nlocal; i++) {
-    mine[NODE * i] = (double) atom->tag[i];
-    for (int d = 0; d < 3; d++) mine[NODE * i + 1 + d] = atom->f[i][d];
-    mine[NODE * i + 4] = atom->molecule_flag ? (double) atom->molecule[i] : (double) atom->tag[i];
+    mynodes[NODE * i] = (double) atom->tag[i];
+    for (int d = 0; d < 3; d++) mynodes[NODE * i + 1 + d] = atom->f[i][d];
+    mynodes[NODE * i + 4] = atom->molecule_flag ? (double) atom->molecule[i]
+                                                : (double) atom->tag[i];
   }
-  const std::vector<double> blocks = FiberMPI::gather(sink.blocks, MPI_DOUBLE, world, 0);
-  const std::vector<double> nodes = FiberMPI::gather(mine, MPI_DOUBLE, world, 0);
+  FiberMPI::gather(myblocks, MPI_DOUBLE, world, 0, blocks);
+  FiberMPI::gather(mynodes, MPI_DOUBLE, world, 0, nodes);
 
-  std::vector<double> step(3 * atom->natoms, 0.0);
+  step.assign(3 * atom->natoms, 0.0);
   Model model{0.0, 0.0};
   int ok = 0;
-  if (comm->me == 0) ok = solve(blocks, nodes, step, model);
+  if (comm->me == 0) ok = solve(model);
   double scalars[4] = {model.gp, model.pHp, lambda, (double) ok};
   MPI_Bcast(scalars, 4, MPI_DOUBLE, 0, world);
   if (scalars[3] == 0.0)
@@ -330,8 +335,7 @@ MinFiberNewton::Model MinFiberNewton::newton_step()
    until CG meets only positive curvature; returns 0 if it never does
 ------------------------------------------------------------------------- */
 
-int MinFiberNewton::solve(const std::vector<double> &blocks, const std::vector<double> &nodes,
-                          std::vector<double> &step, Model &model)
+int MinFiberNewton::solve(Model &model)
 {
   static_assert(FiberHessianSink::BLOCK == FiberPCG::BlockMatrix::LIST,
                 "the sink's blocks are the matrix's list");
@@ -339,12 +343,16 @@ int MinFiberNewton::solve(const std::vector<double> &blocks, const std::vector<d
   const FiberPCG::BlockMatrix H(n, blocks, 1);    // nodes are atom IDs
 
   Vector g(3 * n);
-  std::vector<int> group(n);
-  std::map<double, int> fiber;    // molecule ID -> group
   for (size_t k = 0; k < nodes.size(); k += NODE) {
     const int i = (int) nodes[k] - 1;
-    group[i] = fiber.emplace(nodes[k + 4], (int) fiber.size()).first->second;
     for (int d = 0; d < 3; d++) g[3 * i + d] = -nodes[k + 1 + d];
+  }
+  if ((int) group.size() != n) {
+    group.resize(n);
+    std::map<double, int> fiber;    // molecule ID -> group
+    for (size_t k = 0; k < nodes.size(); k += NODE)
+      group[(int) nodes[k] - 1] = fiber.emplace(nodes[k + 4], (int) fiber.size()).first->second;
+    ngroup = (int) fiber.size();
   }
   const double gnorm = g.norm();
   double eta = ETA_MAX;
@@ -363,7 +371,7 @@ int MinFiberNewton::solve(const std::vector<double> &blocks, const std::vector<d
   const double scale = mean > 0.0 ? mean : 1.0;
   for (; lambda <= LAMBDA_MAX; lambda *= LAMBDA_UP) {
     const double sigma = lambda * scale;
-    const FiberPCG::BlockJacobi M(H, sigma, group, (int) fiber.size());
+    const FiberPCG::BlockJacobi M(H, sigma, group, ngroup);
     const FiberPCG::Step s = FiberPCG::solve(H, sigma, M, g, tol, maxcg);
     nproduct += s.iterations;
     if (s.negative) continue;

@@ -44,11 +44,16 @@ class MinFiberNewton : public Min {
   double *x0;                                // positions before the trial step (fix_minimize)
   double *dx;                                // the step of the owned atoms (fix_minimize)
   bigint nproduct;                           // products with H in this minimization
+  // kept from iteration to iteration: this rank's Hessian blocks and
+  // nodes, all of them (rank 0), the step, and each node's fiber (rank 0,
+  // from the molecule IDs at the first iteration)
+  std::vector<double> myblocks, blocks, mynodes, nodes, step;
+  std::vector<int> group;
+  int ngroup;
 
   int newton_iterations(int);
   Model newton_step();
-  int solve(const std::vector<double> &, const std::vector<double> &, std::vector<double> &,
-            Model &);
+  int solve(Model &);
   double force_norm(double);
   double agreement(double, double, double, bool);
   void adapt(double, bool);
