@@ -13,6 +13,9 @@
 
 #include "lammps_fixture.h"
 
+#include "min.h"
+#include "update.h"
+
 using namespace FiberTest;
 using ::testing::HasSubstr;
 
@@ -39,14 +42,21 @@ void jammed_state(Lammps &L)
 
 struct Relaxed {
   double P, fmax, fn, niter;
+  double einitial, eprevious, efinal;    // as Min::run reports them
 };
 
 Relaxed newton(Lammps &L)
 {
   const double step0 = L.thermo("step");
   L.cmds({"min_style fiber/newton", "min_modify norm max", "minimize 0 1.0e-12 300 1000"});
-  return {L.compute_scalar("pv"), L.thermo("fmax"), L.compute_vector("st", 11),
-          L.thermo("step") - step0};
+  const LAMMPS_NS::Min *m = L.lmp->update->minimize;
+  return {L.compute_scalar("pv"),
+          L.thermo("fmax"),
+          L.compute_vector("st", 11),
+          L.thermo("step") - step0,
+          m->einitial,
+          m->eprevious,
+          m->efinal};
 }
 
 }    // namespace
@@ -60,6 +70,13 @@ TEST(MinFiberNewton, ForceBalanceOfAJammedAssembly)
   EXPECT_GT(r.P, 0.0);
   EXPECT_LT(r.fmax, 1e-9 * r.fn);
   EXPECT_LT(r.niter, 300.0);
+  // the energies of the log's "initial, next-to-last, final" line (the
+  // next-to-last was once never set: 1e-311 in the 19 Dec main job); the
+  // last steps, below the energy's resolution (1e-12 relative), are judged
+  // by the force norm and may raise the energy by that much
+  EXPECT_GT(r.efinal, 0.0);
+  EXPECT_LE(r.efinal, r.eprevious * (1.0 + 1.0e-12));
+  EXPECT_LE(r.eprevious, r.einitial);
   // ten times longer with cg: the state does not move
   L.cmds({"min_style cg", "min_modify line forcezero norm max", "minimize 0 0 3000 6000"});
   EXPECT_NEAR(L.compute_scalar("pv"), r.P, 1e-8 * r.P);

@@ -155,6 +155,7 @@ int MinFiberNewton::newton_iterations(int maxiter)
   // the stopping norm (min_modify norm) and the merit of steps the energy
   // cannot judge (the 2-norm: max and inf norms are not smooth)
   double f2current = fnorm_sqr(), fcurrent = force_norm(f2current);
+  eprevious = ecurrent;
   for (int iter = 0; iter < maxiter; iter++) {
     if (timer->check_timeout(niter)) return TIMEOUT;
     if (update->ftol > 0.0 && fcurrent < update->ftol * update->ftol) return FTOL;
@@ -162,7 +163,8 @@ int MinFiberNewton::newton_iterations(int maxiter)
     niter++;
 
     const Model model = newton_step();
-    const double eprevious = ecurrent;
+    // Min's member: Min::run reports it as the next-to-last energy
+    eprevious = ecurrent;
     fix_minimize->store_box();
     for (int i = 0; i < nvec; i++) x0[i] = xvec[i];
     double dmax_atom = 0.0, dmax_all;
@@ -223,10 +225,10 @@ int MinFiberNewton::newton_iterations(int maxiter)
    -1 if not)
 ------------------------------------------------------------------------- */
 
-double MinFiberNewton::agreement(double actual, double predicted, double eprevious, bool force_fell)
+double MinFiberNewton::agreement(double actual, double predicted, double ebefore, bool force_fell)
 {
   // every energy term is positive: the rounding of their sum is relative
-  const double eres = ENERGY_RESOLUTION * std::fabs(eprevious);
+  const double eres = ENERGY_RESOLUTION * std::fabs(ebefore);
   if (std::fabs(actual) <= eres && predicted <= eres) return force_fell ? 1.0 : -1.0;
   return predicted > 0.0 ? actual / predicted : -1.0;
 }
