@@ -6,10 +6,13 @@
 #   check_cycle_physics.sh LMP REPO WORKDIR
 # Checks and tolerances (pressures in K_B l0/L^4, Pmax = 140):
 #   equilibrium (tools/relax.lmp): frictionless, every state is one (column
-#       converged = 1) except at most NEARJAM = 2 states near jamming (1e-3 <
-#       P < PJAM), whose relaxation paths are longer than in.cycle's budget
-#       (doc/relaxation.md; measured: 0 of 51 states on 4 Feb 2025, 1 of 52
-#       at P 0.43 on 29 Sep 2021); in both runs the column converged
+#       converged = 1) except at most NEARJAM = 2 states near jamming (P <
+#       PJAM with force-bearing contacts per fiber z >= ZJAM = 4, half the
+#       paper's N_C: a state unbalanced while unjamming may have P ~ 0 or
+#       below, -0.002 at z 7.95 on 29 Sep 2021), whose relaxation paths are
+#       longer than in.cycle's budget (doc/relaxation.md; measured with
+#       fiber/newton in every round on 23 Dec 2026: 1 of 49 states on 4 Feb
+#       2025, 2 of 53 on 29 Sep 2021); in both runs the column converged
 #       is the criterion applied to the state's own columns (contacts > 0:
 #       fmax/<F_n> <= FBAL = 1e-6; none: |P| < 1e-6). With friction states
 #       may be flagged: the Newton solve of the springs is to come (issue 24)
@@ -49,7 +52,7 @@ set -u
 LMP=$1; REPO=$2; WORK=$3
 . "$REPO/tools/common.sh"
 NF=${NF:-40}; MAXITER=${MAXITER:-500}
-PSTART=1e-3; PJAM=5; PMAX=140; NEARJAM=2; FBAL=1e-6; RHOTOL=1e-3; PTOL=1e-4; MTOL=1e-3
+PSTART=1e-3; PJAM=5; ZJAM=4; PMAX=140; NEARJAM=2; FBAL=1e-6; RHOTOL=1e-3; PTOL=1e-4; MTOL=1e-3
 ZSTART_FRICTION=0.5
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
@@ -85,7 +88,7 @@ unconv() { sed -n 's/^RESULT states \([0-9]*\) unconverged \([0-9]*\).*/\2 \1/p'
 read u n < <(unconv "$WORK/g0")
 echo "g0: $u of $n states not in equilibrium"
 [ -n "$u" ] && [ "$u" -le $NEARJAM ] || bad "g0: $u of $n states not in equilibrium (at most $NEARJAM)"
-awk -v pj=$PJAM '!/^#/ && $14 != 1 && !($5 > 1e-3 && $5 < pj) {b=1; print "  rho " $3 " P " $5}
+awk -v pj=$PJAM -v zj=$ZJAM '!/^#/ && $14 != 1 && !($5 < pj && $4 >= zj) {b=1; print "  rho " $3 " P " $5 " z " $4}
                  END{exit b}' "$WORK/g0/cycle.dat" || bad "g0: a state not in equilibrium away from jamming"
 read u n < <(unconv "$WORK/g05")
 echo "g05: $u of $n states flagged (friction: no Newton solve of the springs yet)"
