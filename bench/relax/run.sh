@@ -25,7 +25,7 @@ export OMP_NUM_THREADS=1
 cd "$here"
 [ -f states/c36.data.gz ] || { "$LMP" -in in.states -log log.states -screen none && gzip -9f states/*.data; }
 version=$("$LMP" -h | sed -n 's/.*Simulator - \([0-9]* [A-Za-z]* [0-9]*\).*/\1/p' | head -1)
-methods=${METHODS:-"cg cg_forcezero fire quickmin cg_fire"}
+methods=${METHODS:-"cg cg_forcezero fire quickmin cg_fire newton auto"}
 # abcfire: LAMMPS 2 Aug 2023 and later
 [ -n "${METHODS:-}" ] || case "$version" in *2021*) ;; *) methods="$methods fire_abc" ;; esac
 cases=${CASES:-"start:none:0 c20:compress:0 c22:compress:0 c35:compress:0 c36:release:0
@@ -43,7 +43,7 @@ import re, sys
 t = open(sys.argv[1]).read()
 start = re.search(r'^START P (\S+)', t, re.M).group(1)
 end = re.search(r'^END P (\S+) fmax (\S+) fbar (\S+) contacts (\S+)', t, re.M)
-t = t[t.index('START P'):]    # the minimizations (method auto: two)
+t = t[t.index('START P'):]    # the minimizations (method auto: one a round)
 stop = re.findall(r'Stopping criterion = (.*)', t)[-1].strip()
 counts = re.findall(r'Iterations, force evaluations = (\d+) (\d+)', t)
 it = str(sum(int(a) for a, b in counts))
@@ -57,7 +57,8 @@ for c in $cases; do
   # reference: cg then fire (with friction fire), 4 times longer
   ref=$(one $st $stp $g ref $FTOL $REFITER | cut -f6)
   for m in $methods; do
-    [ "$g" = 0 ] || [ "$m" != cg_fire ] || continue    # with friction: fire
+    # with friction: fire instead of cg_fire; no newton (the springs have no Hessian yet)
+    [ "$g" = 0 ] || { [ "$m" != cg_fire ] && [ "$m" != newton ]; } || continue
     row=$(one $st $stp $g $m $FTOL $MAXITER)
     IFS=$'\t' read -r stop it ev cpu p0 p fmax fbar nc <<< "$row"
     printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n" "$version" $st $stp $g $m "$stop" $it $ev $cpu $p0 $p $ref $fmax $fbar $nc >> $out
