@@ -6,7 +6,8 @@
    fiber/bend, fiber/hertz) against central differences of LAMMPS's forces,
    H_ij = -d f_i / d x_j, on random bent fibers in a periodic box (contacts
    on, next to and between joints), the same in a tilted cell, and the joint
-   crossings of the reference scenes. Columns of 60 random coordinates, step
+   crossings of the reference scenes, and held tangential springs (their
+   Jacobian is not symmetric). Columns of 60 random coordinates, step
    h = 1e-6: the truncation error h^2 |E''''| and the rounding error
    eps |f| / h stay below 1e-8 of the largest entry, so the tolerance is
    1e-6 of it (the issue's criterion; the largest deviation is printed).
@@ -111,6 +112,26 @@ void parallel_fibers(Lammps &L)
   add_fiber(L, b, 2);
   styles(L);
 }
+/* the bent fibers with static friction, held as fiber/newton holds them
+   within a solve: the springs form unloaded at a first evaluation, then
+   every node moves by up to 0.02 (a tenth of the largest overlap) and the
+   anchors' separation loads them, past the Coulomb bound of gamma_S 0.1 at
+   some contacts (held, they do not break). The Jacobian of their forces,
+   not symmetric, is added to H. */
+void sticking_springs(Lammps &L)
+{
+  bent_fibers(L, false, 404);
+  L.cmds({"pair_style fiber/hertz/history segmax 1.3", "pair_coeff 1 1 0.6 100.0 0.1"});
+  L.run0();
+  dynamic_cast<LAMMPS_NS::FiberHessianTerms *>(L.lmp->force->pair)->hold_springs(true, true);
+  L.run0();
+  std::vector<double> x = L.gather3("x");
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.02, 0.02);
+  for (double &v : x) v += u(rng);
+  L.scatter_x(x);
+}
+
 // largest |H_ij + d f_i / d x_j| over random columns j, relative to max |H|
 double fd_deviation(Lammps &L, const std::vector<double> &H, int ncol)
 {
@@ -143,11 +164,17 @@ double fd_deviation(Lammps &L, const std::vector<double> &H, int ncol)
   return worst / scale;
 }
 
-void check_scene(const char *name, const std::function<void(Lammps &)> &make, int min_contacts)
+// the Hessian of a scene against central differences, and on 2 or 4 ranks
+// against 1; returns the instance for further checks
+std::vector<double> check_scene(const char *name, const std::function<void(Lammps &)> &make,
+                                int min_contacts, const char *pair = "fiber/hertz")
 {
   Lammps L;
   make(L);
-  L.cmds({"compute p all pair fiber/hertz", "thermo_style custom step pe c_p[1]"});
+  const bool history = std::string(pair) != "fiber/hertz";
+  L.cmds({fmt::format("compute p all pair {}", pair),
+          history ? "thermo_style custom step pe c_p[1] c_p[2] c_p[3] c_p[4] c_p[5]"
+                  : "thermo_style custom step pe c_p[1]"});
   L.run0();
   const double ncontact = L.compute_vector("p", 0);
   EXPECT_GE(ncontact, min_contacts) << name;
@@ -170,6 +197,10 @@ void check_scene(const char *name, const std::function<void(Lammps &)> &make, in
   }
   if (L.lmp->comm->me == 0)
     std::printf("  %s: %g contacts, largest |H + df/dx| / max |H| = %.3g\n", name, ncontact, dev);
+  std::vector<double> pv;
+  for (int k = 0; k < 5 && history; k++)
+    pv.push_back(L.compute_vector("p", k));
+  return pv;
 }
 
 }    // namespace
@@ -192,4 +223,14 @@ TEST(FiberHessianSystem, JointCrossings)
 TEST(FiberHessianSystem, NearlyParallelFibers)
 {
   check_scene("nearly parallel fibers", parallel_fibers, 1);
+}
+
+TEST(FiberHessianSystem, StickingSprings)
+{
+  const std::vector<double> pv =
+      check_scene("sticking springs", sticking_springs, 20, "fiber/hertz/history");
+  // the springs carry load and none broke (held)
+  EXPECT_GE(pv[1], 20.0);
+  EXPECT_EQ(pv[2], 0.0);
+  EXPECT_GT(pv[4], 0.0);
 }

@@ -8,7 +8,8 @@
    shift of 1e-8), CG solves H p = -g of a positive definite H to its
    tolerance within N products and returns the model's terms g.p and p.H
    p, and an indefinite H is reported while its blocks are made positive
-   definite, and solved once shifted. Tolerances: the CG tolerance where CG stops on it, 1e-12
+   definite, and solved once shifted; GMRES solves a non-symmetric H.
+   Tolerances: the CG tolerance where CG stops on it, 1e-12
    relative for the rounding of the model's terms and 1e-13 for products
    in 30 x 30 systems.
 ------------------------------------------------------------------------- */
@@ -151,4 +152,40 @@ TEST(FiberPCG, NegativeCurvatureIsReportedAndShiftedAway)
   EXPECT_FALSE(s.negative);
   EXPECT_LE((H * s.p + sigma * s.p + g).norm(), 1e-9 * g.norm() * (1.0 + 1e-6));
   EXPECT_NEAR(s.pHp, s.p.dot(H * s.p), 1e-12 * std::fabs(s.pHp));
+}
+
+// GMRES on a non-symmetric H (a symmetric positive definite part plus an
+// antisymmetric one of comparable size, as the held springs add): it
+// reaches its tolerance (the true residual, being right-preconditioned),
+// within N products plus one per restart in exact arithmetic, across
+// restarts, and returns the terms of the model of |g|^2
+TEST(FiberPCG, GmresSolvesANonSymmetricSystem)
+{
+  const Eigen::MatrixXd S = random_matrix(0.5, 10.0, false, 11);
+  std::mt19937 gen(12);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd A(N, N);
+  for (int i = 0; i < N; i++)
+    for (int j = 0; j < N; j++) A(i, j) = u(gen);
+  const Eigen::MatrixXd H = S + 0.5 * (A - A.transpose());
+  ASSERT_GT((H - H.transpose()).norm(), 0.3 * H.norm());
+  const BlockMatrix B = blocks_of(H);
+  const BlockJacobi M(B, 0.0, groups(), 5, false);
+  const Vector g = random_vector(14);
+  const double tol = 1e-9 * g.norm();
+  for (const int restart : {N, 7}) {
+    const Step s = gmres(B, 0.0, M, g, tol, 400, restart);
+    EXPECT_LE((H * s.p + g).norm(), tol * (1.0 + 1e-6)) << "restart " << restart;
+    if (restart == N) EXPECT_LE(s.iterations, N + 2);
+    const Vector Hp = H * s.p;
+    EXPECT_NEAR(s.gHp, g.dot(Hp), 1e-12 * g.norm() * Hp.norm());
+    EXPECT_NEAR(s.Hp2, Hp.squaredNorm(), 1e-12 * Hp.squaredNorm());
+    EXPECT_FALSE(s.negative);
+  }
+  // shifted: the residual of (H + sigma I) p = -g
+  const BlockJacobi MS(B, 3.0, groups(), 5, false);
+  const Step s = gmres(B, 3.0, MS, g, tol, 400, N);
+  EXPECT_LE((H * s.p + 3.0 * s.p + g).norm(), tol * (1.0 + 1e-6));
+  // the cap is a cap (products, the last residual's included)
+  EXPECT_LE(gmres(B, 0.0, M, g, 1e-14 * g.norm(), 5, N).iterations, 6);
 }

@@ -7,8 +7,9 @@
    the mean contact force, in fewer than 300 iterations (77 measured); relaxing the
    result ten times longer with cg does not move its pressure (by less than
    1e-8 relative: at that force balance the remaining energy change is of
-   order fmax^2 / k). On 2 ranks the result is the same as on 1. Styles
-   without a Hessian are refused by name.
+   order fmax^2 / k). On 2 ranks the result is the same as on 1. The same
+   state with static friction is brought to balance under the Coulomb rule.
+   Styles without a Hessian are refused by name.
 ------------------------------------------------------------------------- */
 
 #include "lammps_fixture.h"
@@ -25,11 +26,18 @@ namespace {
    aspect 20): 40 fibers of in.cycle's assembly relaxed, compressed by
    0.72^3 with fix fiber/affine and relaxed by 3000 cg iterations, where
    fmax / <F_n> is still 0.44 (reference/jammed40.data) */
+constexpr double l0 = 4.75, KB = 1.0, D = 1.0;
+
+// the Hertz stiffness of the paper's material (potentials/paper_reduced)
+double paper_kn()
+{
+  const double Estar = KB * l0 / (M_PI * std::pow(D, 4) / 64.0) / (2.0 * (1.0 - 0.3 * 0.3));
+  return 4.0 / 3.0 * Estar * std::sqrt(D / 2.0);
+}
+
 void jammed_state(Lammps &L)
 {
-  const double l0 = 4.75, KB = 1.0, D = 1.0;
-  const double Estar = KB * l0 / (M_PI * std::pow(D, 4) / 64.0) / (2.0 * (1.0 - 0.3 * 0.3));
-  const double kn = 4.0 / 3.0 * Estar * std::sqrt(D / 2.0);
+  const double kn = paper_kn();
   L.cmds({"units lj", "atom_style angle", "atom_modify map array", "special_bonds lj 1 1 1",
           "read_data " FIBERFRIC_TEST_REFERENCE "/jammed40.data", "bond_style fiber/stretch",
           fmt::format("bond_coeff 1 {} {}", 16.0 * l0 * l0 * KB, l0), "angle_style fiber/bend",
@@ -38,6 +46,16 @@ void jammed_state(Lammps &L)
           "neigh_modify every 1 delay 0 check yes", "compute st all fiber/stats 1.0 fmin 1e-12",
           "compute pv all pressure NULL virial", "thermo_style custom step pe c_pv fmax c_st[12]",
           "thermo_modify norm no"});
+}
+
+// the same with gamma_S 0.5 (k_t: the pair's default)
+void frictional_state(Lammps &L)
+{
+  jammed_state(L);
+  L.cmds({"pair_style fiber/hertz/history",
+          fmt::format("pair_coeff 1 1 {} {:.17g} 0.5", D, paper_kn()),
+          "compute p all pair fiber/hertz/history",
+          "thermo_style custom step pe c_pv fmax c_st[12] c_p[2] c_p[3] c_p[4]"});
 }
 
 struct Relaxed {
@@ -94,6 +112,45 @@ TEST(MinFiberNewton, ForceBalanceOfAJammedAssembly)
   }
 }
 
+/* with static friction (gamma_S 0.5, in.cycle's k_t): the springs form
+   unloaded at the first evaluation and load as the fibers move. The held
+   solves (GMRES on the non-symmetric Jacobian) and their slips end in a
+   state that balances under the Coulomb rule itself: evaluated again
+   without hold, no spring breaks and fmax stays below 1e-9 of the mean
+   contact force. Fire for 3000 steps afterwards (ten times the cap) moves P
+   by less than 1e-8 relative, as in the frictionless test: at that balance
+   the steps are of order fmax / k, and no spring comes near a slip. */
+TEST(MinFiberNewton, ForceBalanceWithFriction)
+{
+  Lammps L;
+  frictional_state(L);
+  const Relaxed r = newton(L);
+  const double slips = L.compute_vector("p", 3);
+  EXPECT_GT(r.fn, 0.0);
+  EXPECT_LT(r.fmax, 1e-9 * r.fn);
+  EXPECT_LT(r.niter, 300.0);
+  EXPECT_GT(L.compute_vector("p", 1), 0.0);    // sticking springs carry the state
+  L.run0();
+  EXPECT_EQ(L.compute_vector("p", 2), 0.0);    // no spring breaks
+  EXPECT_LT(L.thermo("fmax"), 1e-9 * r.fn);
+  L.cmds({"min_style fire", "min_modify norm max", "minimize 0 0 3000 3000"});
+  EXPECT_NEAR(L.compute_scalar("pv"), r.P, 1e-8 * r.P);
+  int nprocs;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  if (L.lmp->comm->me == 0)
+    std::printf("  newton with friction: %g iterations, P %.10g, fmax / <F_n> %.3g, %g slips, "
+                "%g sticking; after fire P %.10g (%d ranks)\n",
+                r.niter, r.P, r.fmax / r.fn, slips, L.compute_vector("p", 1),
+                L.compute_scalar("pv"), nprocs);
+  if (nprocs > 1) {
+    Lammps S(MPI_COMM_SELF);
+    frictional_state(S);
+    const Relaxed s = newton(S);
+    EXPECT_NEAR(s.P, r.P, 1e-9 * r.P);
+    EXPECT_EQ(S.compute_vector("p", 3), slips);
+  }
+}
+
 // with thermo_modify norm yes LAMMPS's minimizer energy is per atom: the
 // model's predicted decrease must be too, or every step looks 200 times
 // worse than predicted and the shift never falls (before: 300 iterations,
@@ -117,10 +174,8 @@ TEST(MinFiberNewton, StylesWithoutHessian)
   EXPECT_THAT(L.error_of("minimize 0 1e-8 10 10"),
               HasSubstr("angle style harmonic has none (allowed: bond fiber/stretch"));
   L.cmds({"angle_style fiber/bend", "angle_coeff 1 1.0"});
+  // the springs of fiber/hertz/history have their Jacobian
   L.cmds({"pair_style fiber/hertz/history", "pair_coeff 1 1 1.0 50.0 0.5"});
-  EXPECT_THAT(L.error_of("minimize 0 1e-8 10 10"),
-              HasSubstr("gamma_S > 0 has no Hessian of its tangential springs yet"));
-  L.cmds({"pair_style fiber/hertz", "pair_coeff 1 1 1.0 50.0"});
   EXPECT_THAT(L.error_of("minimize 0 1e-8 10 10"), HasSubstr("no error"));
 }
 

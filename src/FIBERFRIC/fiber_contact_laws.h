@@ -172,8 +172,8 @@ struct CoulombSpring {
   double kt, mu;
 
   // tangential force ft on the first fiber from anchor separation sep and
-  // unit normal n; returns false if the spring breaks (ft is then zero)
-  bool force(const double sep[3], const double n[3], double fn, double ft[3]) const
+  // unit normal n, whatever its size (a held spring); returns |ft|^2
+  double held(const double sep[3], const double n[3], double ft[3]) const
   {
     const double sn = sep[0] * n[0] + sep[1] * n[1] + sep[2] * n[2];
     double ft2 = 0.0;
@@ -181,7 +181,13 @@ struct CoulombSpring {
       ft[d] = -kt * (sep[d] - sn * n[d]);
       ft2 += ft[d] * ft[d];
     }
-    if (ft2 <= mu * mu * fn * fn) return true;
+    return ft2;
+  }
+  // the same under the Coulomb bound; returns false if the spring breaks
+  // (ft is then zero)
+  bool force(const double sep[3], const double n[3], double fn, double ft[3]) const
+  {
+    if (held(sep, n, ft) <= mu * mu * fn * fn) return true;
     ft[0] = ft[1] = ft[2] = 0.0;
     return false;
   }

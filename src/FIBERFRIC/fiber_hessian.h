@@ -189,6 +189,15 @@ inline ClosestMotion closest_motion(const double p0[3], const double p1[3], cons
   return cm;
 }
 
+/* the closest-point parameters of contact k that move with its nodes: not
+   one on a segment end (a joint, a fiber end) or of a point (a joint
+   given as node[0] = node[1]) */
+inline void free_parameters(const FiberContact::Contact &k, bool &free_s, bool &free_t)
+{
+  free_s = k.node[0] != k.node[1] && k.c.s > 0.0 && k.c.s < 1.0;
+  free_t = k.c.t > 0.0 && k.c.t < 1.0;
+}
+
 /* sign E(delta) of the closest points c of segments (p0,p1) and (q0,q1),
    E = 2/5 k_n delta^(5/2), delta = D - d: H over (p0, p1, q0, q1). The
    closest points move with the nodes (closest_motion): the distance's

@@ -42,6 +42,7 @@ class FiberHessianSink {
   }
 
   std::vector<double> blocks;    // BLOCK doubles per block, duplicates to be summed
+  bool symmetric = true;         // false once a term is not (a held spring)
 
  private:
   const tagint *tag;
@@ -53,6 +54,15 @@ class FiberHessianTerms {
   // add this rank's terms (each term of the system on one rank) at the
   // configuration of the last force evaluation
   virtual void add_hessian(FiberHessianSink &) = 0;
+
+  // Static friction as a return mapping: within a solve the springs are
+  // held (no break at the Coulomb bound: the force is smooth and has a
+  // Jacobian), between solves they slip. keep: each evaluation keeps what
+  // add_hessian needs of its springs.
+  virtual bool has_springs() const { return false; }
+  virtual void hold_springs(bool /*hold*/, bool /*keep*/) {}
+  // springs that broke in the last force evaluation, on this rank
+  virtual int slips() const { return 0; }
 
  protected:
   // styles are deleted as styles, never through this interface

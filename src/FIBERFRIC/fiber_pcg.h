@@ -29,7 +29,7 @@ namespace FiberPCG {
 
 using Vector = Eigen::VectorXd;
 
-/* A symmetric matrix of 3x3 blocks between n nodes, rows in node order and
+/* A matrix of 3x3 blocks between n nodes, rows in node order and
    each row's blocks in column order, from a list of blocks of LIST doubles
    each (row node, column node, 9 entries row-major), nodes numbered from
    base (1 for atom IDs); repeats are summed. Every row holds its diagonal
@@ -115,12 +115,14 @@ static constexpr double BLOCK_SHIFT_UP = 10.0;
    0 .. ngroup-1), each shifted by a multiple of its mean diagonal until it
    is positive definite: a fiber's stretching and bending, the stiff part
    of H, are then inverted exactly, and its rigid motions (zero modes of
-   the fiber alone) stay finite. The inverses are kept explicitly: CG
-   applies them once per product, and a dense product of a fiber's size
-   costs less than its two triangular solves. */
+   the fiber alone) stay finite. Where H is not symmetric (symmetric
+   false) M is made of the blocks' symmetric parts. The inverses are kept
+   explicitly: CG applies them once per product, and a dense product of a
+   fiber's size costs less than its two triangular solves. */
 class BlockJacobi {
  public:
-  BlockJacobi(const BlockMatrix &H, double sigma, const std::vector<int> &group, int ngroup) :
+  BlockJacobi(const BlockMatrix &H, double sigma, const std::vector<int> &group, int ngroup,
+              bool symmetric = true) :
       first(ngroup + 1, 0), node(group.size())
   {
     for (int g : group) first[g + 1]++;
@@ -149,6 +151,7 @@ class BlockJacobi {
           for (int r = 0; r < 3; r++)
             for (int c = 0; c < 3; c++) B(3 * a + r, 3 * local[j] + c) += H.block(k)[3 * r + c];
         }
+      if (!symmetric) B = (0.5 * (B + B.transpose())).eval();
       double mean = m ? B.trace() / m : 0.0;
       if (mean <= 0.0) {
         B = Eigen::MatrixXd::Identity(m, m);
@@ -193,13 +196,24 @@ class BlockJacobi {
   int mmax = 0;                   // the largest m
 };
 
-// the result of a solve, with what the caller's quadratic model needs
+// the result of a solve, with what the caller's models need
 struct Step {
   Vector p;
-  double gp, pHp;    // g.p and p.H p (H without the shift)
-  int iterations;    // products with H
-  bool negative;     // H + sigma I has non-positive curvature along a CG direction
+  double gp, pHp;      // g.p and p.H p (H without the shift): the energy's model
+  double gHp, Hp2;     // g.Hp and |Hp|^2: the model of |g|^2, |g + Hp|^2
+  int iterations;      // products with H
+  bool negative;       // H + sigma I has non-positive curvature along a CG direction
 };
+
+// the models' terms of a solution p
+inline void model_terms(const BlockMatrix &H, const Vector &g, Step &s)
+{
+  const Vector Hp = H.times(s.p, 0.0);
+  s.gp = g.dot(s.p);
+  s.pHp = s.p.dot(Hp);
+  s.gHp = g.dot(Hp);
+  s.Hp2 = Hp.squaredNorm();
+}
 
 /* CG on (H + sigma I) p = -g from p = 0, preconditioned by M, to |r| <= tol
    or maxit products; it stops at the first direction of non-positive
@@ -209,7 +223,7 @@ inline Step solve(const BlockMatrix &H, double sigma, const BlockJacobi &M, cons
                   double tol, int maxit)
 {
   const int n = (int) g.size();
-  Step s{Vector::Zero(n), 0.0, 0.0, 0, false};
+  Step s{Vector::Zero(n), 0.0, 0.0, 0.0, 0.0, 0, false};
   Vector r = g, y = M.apply(r), d = -y;
   double ry = r.dot(y);
   while (r.norm() > tol && s.iterations < maxit) {
@@ -228,8 +242,65 @@ inline Step solve(const BlockMatrix &H, double sigma, const BlockJacobi &M, cons
     d = -y + (ry_next / ry) * d;
     ry = ry_next;
   }
-  s.gp = g.dot(s.p);
-  s.pHp = s.p.dot(H.times(s.p, 0.0));
+  model_terms(H, g, s);
+  return s;
+}
+
+/* GMRES(restart) on (H + sigma I) p = -g from p = 0, preconditioned by M
+   from the right (so that |r| is the true residual's norm), to |r| <= tol
+   or maxit products; H need not be symmetric. Modified Gram-Schmidt and
+   Givens rotations (Saad, Iterative Methods for Sparse Linear Systems,
+   6.5). negative is never set: the caller judges p by its model of |g|^2. */
+inline Step gmres(const BlockMatrix &H, double sigma, const BlockJacobi &M, const Vector &g,
+                  double tol, int maxit, int restart)
+{
+  const int n = (int) g.size();
+  Step s{Vector::Zero(n), 0.0, 0.0, 0.0, 0.0, 0, false};
+  Vector r = -g;
+  double beta = r.norm();
+  std::vector<Vector> V, Z;
+  while (beta > tol && s.iterations < maxit) {
+    V.assign(1, r / beta);
+    Z.clear();
+    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(restart + 1, restart);
+    Vector cs(restart), sn(restart), e = Vector::Zero(restart + 1);
+    e[0] = beta;
+    int j = 0;
+    while (j < restart && s.iterations < maxit) {
+      Z.push_back(M.apply(V[j]));
+      Vector w = H.times(Z[j], sigma);
+      s.iterations++;
+      for (int i = 0; i <= j; i++) {
+        R(i, j) = w.dot(V[i]);
+        w -= R(i, j) * V[i];
+      }
+      const double wnorm = w.norm();
+      for (int i = 0; i < j; i++) {
+        const double t = cs[i] * R(i, j) + sn[i] * R(i + 1, j);
+        R(i + 1, j) = -sn[i] * R(i, j) + cs[i] * R(i + 1, j);
+        R(i, j) = t;
+      }
+      const double den = std::hypot(R(j, j), wnorm);
+      if (den == 0.0) break;    // the Krylov space holds the solution already
+      cs[j] = R(j, j) / den;
+      sn[j] = wnorm / den;
+      R(j, j) = den;
+      e[j + 1] = -sn[j] * e[j];
+      e[j] *= cs[j];
+      j++;
+      if (std::fabs(e[j]) <= tol || wnorm == 0.0) break;
+      V.push_back(w / wnorm);
+    }
+    if (j == 0) break;
+    const Vector y = R.topLeftCorner(j, j).triangularView<Eigen::Upper>().solve(e.head(j));
+    for (int i = 0; i < j; i++) s.p += y[i] * Z[i];
+    r = -g - H.times(s.p, sigma);
+    s.iterations++;
+    const double last = beta;
+    beta = r.norm();
+    if (beta >= last) break;    // stagnation: a restart would repeat the cycle
+  }
+  model_terms(H, g, s);
   return s;
 }
 

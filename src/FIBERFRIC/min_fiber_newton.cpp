@@ -19,6 +19,17 @@
 // through their neighbours' gaps, which the Hessian of the current
 // contacts cannot see. The force evaluations stay LAMMPS's own (and
 // parallel); only the linear algebra is gathered.
+//
+// Static friction is a return mapping: within a solve the tangential
+// springs are held (no break at the Coulomb bound), so that the force is
+// smooth; its Jacobian is not symmetric (the springs act across the
+// contact normal, which turns with the nodes: no energy has these forces),
+// so the step is solved by GMRES and judged by |f|^2 instead of the
+// energy. (H + sigma I) p = f is then an implicit Euler step of quenched
+// dynamics of time step 1/sigma, Newton's step as sigma -> 0. Once the
+// held state balances, one evaluation lets the springs past the bound
+// slip (the pair style's rule); the solve goes on until a balanced state
+// has no slip.
 
 #include "min_fiber_newton.h"
 
@@ -60,13 +71,19 @@ static constexpr int MAXCG_DEFAULT = 500;
 // shortened trials of one Newton step, and their shortest fraction per try
 static constexpr int MAX_BACKTRACK = 3;
 static constexpr double BACKTRACK_MIN = 0.1;
+// Krylov vectors kept by GMRES before it restarts
+static constexpr int GMRES_RESTART = 30;
 
 /* ---------------------------------------------------------------------- */
 
 MinFiberNewton::MinFiberNewton(LAMMPS *lmp) :
     Min(lmp), maxcg(MAXCG_DEFAULT), lambda(LAMBDA_START), nu(2.0), gprevious(0.0),
-    eta_previous(ETA_MAX), x0(nullptr), dx(nullptr), nproduct(0), ngroup(0)
+    eta_previous(ETA_MAX), x0(nullptr), dx(nullptr), nproduct(0), frictional(false),
+    symmetric(true), nslip(0), npass(0), ngroup(0)
 {
+  // evaluations repeated within an iteration (trial steps) start from the
+  // springs the iteration started with (fix FIBER_SPRINGS)
+  searchflag = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -116,6 +133,10 @@ void MinFiberNewton::setup_style()
 {
   fix_minimize->add_vector(3);    // x0
   fix_minimize->add_vector(3);    // dx
+  // before the setup evaluation: the first step needs its springs
+  frictional = false;
+  for (FiberHessianTerms *t : terms) frictional = frictional || t->has_springs();
+  hold(true);
 }
 
 /* ----------------------------------------------------------------------
@@ -139,13 +160,49 @@ int MinFiberNewton::iterate(int maxiter)
   nu = 2.0;
   gprevious = 0.0;
   eta_previous = ETA_MAX;
-  nproduct = 0;
+  nproduct = nslip = npass = 0;
   group.clear();
   const int stop = newton_iterations(maxiter);
+  // Min::run evaluates the state it leaves again, except after MAXITER,
+  // whose last iteration did (release)
+  hold(false);
   // what a Newton iteration cost beyond its force evaluations
-  if (comm->me == 0)
+  if (comm->me == 0) {
     utils::logmesg(lmp, "  fiber/newton: {} Hessian products in {} iterations\n", nproduct, niter);
+    if (frictional)
+      utils::logmesg(lmp, "  fiber/newton: {} slips after {} balanced solves\n", nslip, npass);
+  }
   return stop;
+}
+
+/* ----------------------------------------------------------------------
+   the springs held (within a solve) or not, and kept for the Hessian
+   while fiber/newton runs
+------------------------------------------------------------------------- */
+
+void MinFiberNewton::hold(bool on)
+{
+  if (frictional)
+    for (FiberHessianTerms *t : terms) t->hold_springs(on, on);
+}
+
+/* ----------------------------------------------------------------------
+   the held state balances: one evaluation lets the springs past the
+   Coulomb bound slip; returns their number (0: a true equilibrium)
+------------------------------------------------------------------------- */
+
+bigint MinFiberNewton::release()
+{
+  for (FiberHessianTerms *t : terms) t->hold_springs(false, true);
+  ecurrent = energy_force(0);
+  neval++;
+  bigint mine = 0, all;
+  for (FiberHessianTerms *t : terms) mine += t->slips();
+  MPI_Allreduce(&mine, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  hold(true);
+  npass++;
+  nslip += all;
+  return all;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -158,57 +215,22 @@ int MinFiberNewton::newton_iterations(int maxiter)
   eprevious = ecurrent;
   for (int iter = 0; iter < maxiter; iter++) {
     if (timer->check_timeout(niter)) return TIMEOUT;
-    if (update->ftol > 0.0 && fcurrent < update->ftol * update->ftol) return FTOL;
+    const bool balanced = update->ftol > 0.0 && fcurrent < update->ftol * update->ftol;
+    if (balanced && !frictional) return FTOL;
     const bigint ntimestep = ++update->ntimestep;
     niter++;
-
-    const Model model = newton_step();
-    // Min's member: Min::run reports it as the next-to-last energy
-    eprevious = ecurrent;
-    fix_minimize->store_box();
-    for (int i = 0; i < nvec; i++) x0[i] = xvec[i];
-    double dmax_atom = 0.0, dmax_all;
-    for (int i = 0; i < nvec; i += 3)
-      dmax_atom =
-          std::fmax(dmax_atom, dx[i] * dx[i] + dx[i + 1] * dx[i + 1] + dx[i + 2] * dx[i + 2]);
-    MPI_Allreduce(&dmax_atom, &dmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
-    const double dxmax = std::sqrt(std::fmax(dmax_all, 1.0e-300));
-    const double alpha = std::fmin(1.0, dmax / dxmax);
-    // a step the model overrates (most often one that drives fibers into
-    // a gap the Hessian of the current contacts cannot see) is first
-    // shortened along its direction, which the shift would turn away from
-    // the soft modes that make the progress
-    double a = alpha, rho = -1.0, ftrial = fcurrent, f2trial = f2current;
-    int k = 0;
-    for (;; k++) {
-      trial(a);
-      f2trial = fnorm_sqr();
-      ftrial = force_norm(f2trial);
-      // the quadratic model's decrease along a dx, per atom where Min's
-      // energy is (thermo_modify norm yes)
-      double predicted = -(a * model.gp + 0.5 * a * a * model.pHp);
-      if (output->thermo->normflag) predicted /= atom->natoms;
-      const double actual = eprevious - ecurrent;
-      rho = agreement(actual, predicted, eprevious, f2trial < f2current);
-      if (rho > 0.0 || k == MAX_BACKTRACK) break;
-      // the minimum of the parabola through E(0), its slope and E(a)
-      double lin = -a * model.gp;
-      if (output->thermo->normflag) lin /= atom->natoms;
-      const double amin = lin > actual ? 0.5 * a * lin / (lin - actual) : 0.5 * a;
-      a = std::fmax(BACKTRACK_MIN * a, std::fmin(0.5 * a, amin));
+    if (balanced) {
+      // this iteration is the return mapping's: slips, or the equilibrium
+      if (release() == 0) return FTOL;
+      f2current = fnorm_sqr();
+      fcurrent = force_norm(f2current);
+      gprevious = 0.0;    // the slips changed the system: a loose first solve
+    } else {
+      const int stop = newton_iteration(f2current, fcurrent);
+      if (stop) return stop;
+      // the state left after the last iteration obeys the Coulomb bound
+      if (frictional && iter == maxiter - 1) release();
     }
-    adapt(rho, k > 0);
-    if (rho > 0.0) {
-      fcurrent = ftrial;
-      f2current = f2trial;
-    } else
-      restore();
-    if (neval >= update->max_eval) return MAXEVAL;
-    if (update->etol > 0.0 && ecurrent != eprevious &&
-        std::fabs(ecurrent - eprevious) <
-            update->etol * 0.5 * (std::fabs(ecurrent) + std::fabs(eprevious) + 1.0e-8))
-      return ETOL;
-
     if (output->next == ntimestep) {
       timer->stamp();
       output->write(ntimestep);
@@ -216,6 +238,71 @@ int MinFiberNewton::newton_iterations(int maxiter)
     }
   }
   return MAXITER;
+}
+
+/* ----------------------------------------------------------------------
+   one Newton step from the current state, taken, shortened or rejected;
+   returns a stop condition or 0
+------------------------------------------------------------------------- */
+
+int MinFiberNewton::newton_iteration(double &f2current, double &fcurrent)
+{
+  const Model model = newton_step();
+  // Min's member: Min::run reports it as the next-to-last energy
+  eprevious = ecurrent;
+  fix_minimize->store_box();
+  for (int i = 0; i < nvec; i++) x0[i] = xvec[i];
+  double dmax_atom = 0.0, dmax_all;
+  for (int i = 0; i < nvec; i += 3)
+    dmax_atom =
+        std::fmax(dmax_atom, dx[i] * dx[i] + dx[i + 1] * dx[i + 1] + dx[i + 2] * dx[i + 2]);
+  MPI_Allreduce(&dmax_atom, &dmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  const double dxmax = std::sqrt(std::fmax(dmax_all, 1.0e-300));
+  const double alpha = std::fmin(1.0, dmax / dxmax);
+  // a step the model overrates (most often one that drives fibers into
+  // a gap the Hessian of the current contacts cannot see) is first
+  // shortened along its direction, which the shift would turn away from
+  // the soft modes that make the progress
+  double a = alpha, rho = -1.0, ftrial = fcurrent, f2trial = f2current;
+  int k = 0;
+  for (;; k++) {
+    trial(a);
+    f2trial = fnorm_sqr();
+    ftrial = force_norm(f2trial);
+    // the model's decrease along a dx (of the energy, per atom where
+    // Min's energy is: thermo_modify norm yes; or of |g|^2) and its
+    // linear part
+    double predicted, lin, actual;
+    if (model.residual) {
+      predicted = -(2.0 * a * model.gHp + a * a * model.Hp2);
+      lin = -2.0 * a * model.gHp;
+      actual = f2current - f2trial;
+      rho = predicted > 0.0 ? actual / predicted : -1.0;
+    } else {
+      const double per = output->thermo->normflag ? 1.0 / atom->natoms : 1.0;
+      predicted = -(a * model.gp + 0.5 * a * a * model.pHp) * per;
+      lin = -a * model.gp * per;
+      actual = eprevious - ecurrent;
+      rho = agreement(actual, predicted, eprevious, f2trial < f2current);
+    }
+    if (rho > 0.0 || k == MAX_BACKTRACK) break;
+    // the minimum of the parabola through the merit at 0, its slope and
+    // its value at a
+    const double amin = lin > actual ? 0.5 * a * lin / (lin - actual) : 0.5 * a;
+    a = std::fmax(BACKTRACK_MIN * a, std::fmin(0.5 * a, amin));
+  }
+  adapt(rho, k > 0);
+  if (rho > 0.0) {
+    fcurrent = ftrial;
+    f2current = f2trial;
+  } else
+    restore();
+  if (neval >= update->max_eval) return MAXEVAL;
+  if (update->etol > 0.0 && ecurrent != eprevious &&
+      std::fabs(ecurrent - eprevious) <
+          update->etol * 0.5 * (std::fabs(ecurrent) + std::fabs(eprevious) + 1.0e-8))
+    return ETOL;
+  return 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -300,6 +387,9 @@ MinFiberNewton::Model MinFiberNewton::newton_step()
   sink.blocks.clear();
   for (FiberHessianTerms *t : terms) t->add_hessian(sink);
   myblocks.swap(sink.blocks);
+  int mine = sink.symmetric ? 1 : 0, all;
+  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, world);
+  symmetric = all == 1;
   const int nlocal = atom->nlocal;
   mynodes.resize(NODE * nlocal);    // atom ID, f, fiber (molecule ID)
   for (int i = 0; i < nlocal; i++) {
@@ -312,18 +402,18 @@ MinFiberNewton::Model MinFiberNewton::newton_step()
   FiberMPI::gather(mynodes, MPI_DOUBLE, world, 0, nodes);
 
   step.assign(3 * atom->natoms, 0.0);
-  Model model{0.0, 0.0};
+  Model model{0.0, 0.0, 0.0, 0.0, !symmetric};
   int ok = 0;
   if (comm->me == 0) ok = solve(model);
-  double scalars[4] = {model.gp, model.pHp, lambda, (double) ok};
-  MPI_Bcast(scalars, 4, MPI_DOUBLE, 0, world);
-  if (scalars[3] == 0.0)
+  double scalars[6] = {model.gp, model.pHp, model.gHp, model.Hp2, lambda, (double) ok};
+  MPI_Bcast(scalars, 6, MPI_DOUBLE, 0, world);
+  if (scalars[5] == 0.0)
     error->all(FLERR,
-               "Min style fiber/newton: CG meets non-positive curvature of H + lambda I even "
-               "at lambda {}",
+               "Min style fiber/newton: no step of H + lambda I decreases its model even at "
+               "lambda {}",
                LAMBDA_MAX);
-  model = {scalars[0], scalars[1]};
-  lambda = scalars[2];
+  model = {scalars[0], scalars[1], scalars[2], scalars[3], !symmetric};
+  lambda = scalars[4];
   MPI_Bcast(&nproduct, 1, MPI_LMP_BIGINT, 0, world);
   MPI_Bcast(step.data(), (int) step.size(), MPI_DOUBLE, 0, world);
   for (int i = 0; i < nlocal; i++)
@@ -334,7 +424,8 @@ MinFiberNewton::Model MinFiberNewton::newton_step()
 /* ----------------------------------------------------------------------
    on rank 0: H from the gathered blocks (summed where they repeat), then
    the step of H + lambda <diag H> I for the gradient -f, lambda raised
-   until CG meets only positive curvature; returns 0 if it never does
+   until CG meets only positive curvature (GMRES where H is not symmetric:
+   until the step decreases the model of |g|^2); returns 0 if it never does
 ------------------------------------------------------------------------- */
 
 int MinFiberNewton::solve(Model &model)
@@ -373,12 +464,13 @@ int MinFiberNewton::solve(Model &model)
   const double scale = mean > 0.0 ? mean : 1.0;
   for (; lambda <= LAMBDA_MAX; lambda *= LAMBDA_UP) {
     const double sigma = lambda * scale;
-    const FiberPCG::BlockJacobi M(H, sigma, group, ngroup);
-    const FiberPCG::Step s = FiberPCG::solve(H, sigma, M, g, tol, maxcg);
+    const FiberPCG::BlockJacobi M(H, sigma, group, ngroup, symmetric);
+    const FiberPCG::Step s = symmetric ? FiberPCG::solve(H, sigma, M, g, tol, maxcg)
+                                       : FiberPCG::gmres(H, sigma, M, g, tol, maxcg, GMRES_RESTART);
     nproduct += s.iterations;
-    if (s.negative) continue;
+    if (s.negative || (!symmetric && 2.0 * s.gHp + s.Hp2 >= 0.0)) continue;
     for (int i = 0; i < 3 * n; i++) step[i] = s.p[i];
-    model = {s.gp, s.pHp};
+    model = {s.gp, s.pHp, s.gHp, s.Hp2, !symmetric};
     return 1;
   }
   return 0;

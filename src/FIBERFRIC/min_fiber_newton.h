@@ -30,9 +30,12 @@ class MinFiberNewton : public Min {
   int modify_param(int, char **) override;
 
  protected:
-  // the quadratic model of a step p: g.p and p.H p
+  // the quadratic models of a step p: of the energy (g.p, p.H p) and,
+  // where H is not symmetric (held springs: no energy), of |g|^2 (g.Hp,
+  // |Hp|^2)
   struct Model {
-    double gp, pHp;
+    double gp, pHp, gHp, Hp2;
+    bool residual;    // judge the step by |g|^2
   };
   static constexpr int NODE = 5;    // gathered per atom: ID, force, molecule ID
 
@@ -44,6 +47,9 @@ class MinFiberNewton : public Min {
   double *x0;                                // positions before the trial step (fix_minimize)
   double *dx;                                // the step of the owned atoms (fix_minimize)
   bigint nproduct;                           // products with H in this minimization
+  bool frictional;                           // a style holds springs (return mapping)
+  bool symmetric;                            // H of this iteration is symmetric
+  bigint nslip, npass;                       // slips and solves ending in slips
   // kept from iteration to iteration: this rank's Hessian blocks and
   // nodes, all of them (rank 0), the step, and each node's fiber (rank 0,
   // from the molecule IDs at the first iteration)
@@ -52,6 +58,7 @@ class MinFiberNewton : public Min {
   int ngroup;
 
   int newton_iterations(int);
+  int newton_iteration(double &, double &);
   Model newton_step();
   int solve(Model &);
   double force_norm(double);
@@ -59,6 +66,8 @@ class MinFiberNewton : public Min {
   void adapt(double, bool);
   void trial(double);
   void restore();
+  void hold(bool);
+  bigint release();
 };
 
 }    // namespace LAMMPS_NS

@@ -1008,9 +1008,8 @@ void PairFiberHertz::add_hessian(FiberHessianSink &sink)
   const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   visit_terms(
       [&](Candidate &, const FiberContact::Model &m, const Contact &k, double sign, bool) {
-        const bool point = k.node[0] == k.node[1];
-        const bool free_s = !point && k.c.s > 0.0 && k.c.s < 1.0;
-        const bool free_t = k.c.t > 0.0 && k.c.t < 1.0;
+        bool free_s, free_t;
+        FiberHessian::free_parameters(k, free_s, free_t);
         double H[12][12];
         FiberHessian::hertz(x[k.node[0]], x[k.node[1]], x[k.node[2]], x[k.node[3]], k.c, free_s,
                             free_t, m.normal.kn, m.diam, sign, H);

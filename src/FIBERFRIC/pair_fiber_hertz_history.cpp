@@ -16,6 +16,7 @@
 #include "fiber_compat.h"
 #include "fiber_contact_laws.h"
 #include "fiber_gather.h"
+#include "fiber_hessian.h"
 #include "fiber_rows.h"
 #include "fix_fiber_springs.h"
 #include "force.h"
@@ -46,7 +47,7 @@ static constexpr double KT_OVERLAP = 0.01;
 
 PairFiberHertzHistory::PairFiberHertzHistory(LAMMPS *lmp) :
     PairFiberHertz(lmp), mu(nullptr), kt_set(nullptr), kt(nullptr), springs(nullptr), placed(false),
-    nstick(0), nbreak(0), nbreak_total(0.0), espring(0.0)
+    nstick(0), nbreak(0), nbreak_total(0.0), espring(0.0), hold(false), keep_terms(false)
 {
   delete[] pvector;
   nextra = 5;
@@ -103,6 +104,7 @@ void PairFiberHertzHistory::compute(int eflag, int vflag)
   }
   nstick = nbreak = 0;
   espring = 0.0;
+  spring_terms.clear();
   PairFiberHertz::compute(eflag, vflag);
   nbreak_total += nbreak;
   pvector[1] = nstick;
@@ -162,7 +164,9 @@ int PairFiberHertzHistory::pull(int e, int orient, const Contact &k, const Fiber
                "ghost atom; segments may be longer than segmax",
                (tagint) s.a0, (tagint) s.b0);
   double ft[3];
-  if (!m.spring.force(sep, k.c.n, fn, ft)) {
+  if (hold)
+    m.spring.held(sep, k.c.n, ft);
+  else if (!m.spring.force(sep, k.c.n, fn, ft)) {
     entry.used = -1;
     nbreak++;
     return 0;
@@ -180,6 +184,17 @@ int PairFiberHertzHistory::pull(int e, int orient, const Contact &k, const Fiber
   const FiberLammps::Rows f = FiberLammps::rows(atom->f);
   for (int n = 0; n < 4; n++)
     for (int d = 0; d < 3; d++) f[anchors.node[n]][d] += anchors.w[n] * ft[d];
+  if (keep_terms) {
+    SpringTerm t{{node[0], node[1], node[2], node[3], k.node[0], k.node[1], k.node[2], k.node[3]},
+                 s.s0,
+                 s.t0,
+                 m.spring.kt,
+                 k.c,
+                 false,
+                 false};
+    FiberHessian::free_parameters(k, t.free_s, t.free_t);
+    spring_terms.push_back(t);
+  }
   nstick++;
   espring += m.spring.energy(ft);
   ftmag = sqrt(FiberGeometry::dot(ft, ft));
@@ -600,15 +615,34 @@ void PairFiberHertzHistory::write_data_all(FILE *fp)
     }
 }
 
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertzHistory::hold_springs(bool hold_, bool keep)
+{
+  hold = hold_;
+  keep_terms = keep;
+}
+
 /* ----------------------------------------------------------------------
-   the Hessian of the normal terms; the springs have none yet
+   the Hessian of the normal terms and the Jacobian of the springs of the
+   last evaluation (kept: hold_springs), which is not symmetric
 ------------------------------------------------------------------------- */
 
 void PairFiberHertzHistory::add_hessian(FiberHessianSink &sink)
 {
-  if (springs)
-    error->all(FLERR,
-               "Min style fiber/newton: pair fiber/hertz/history with gamma_S > 0 has no Hessian "
-               "of its tangential springs yet; minimize it with cg or fire (tools/relax.lmp)");
+  if (springs && !keep_terms)
+    error->all(FLERR, "Pair fiber/hertz/history: the Hessian of the springs needs hold_springs");
   PairFiberHertz::add_hessian(sink);
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
+  for (const SpringTerm &t : spring_terms) {
+    double J[24][24];
+    FiberHessian::spring_jacobian(x[t.node[0]], x[t.node[1]], x[t.node[2]], x[t.node[3]], t.s0,
+                                  t.t0, x[t.node[4]], x[t.node[5]], x[t.node[6]], x[t.node[7]],
+                                  t.c, t.free_s, t.free_t, t.kt, J);
+    // the system's Hessian is minus the force's Jacobian
+    for (auto &row : J)
+      for (double &h : row) h = -h;
+    sink.add(t.node, J);
+    sink.symmetric = false;
+  }
 }

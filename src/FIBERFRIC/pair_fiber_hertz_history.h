@@ -32,6 +32,9 @@ class PairFiberHertzHistory : public PairFiberHertz {
   void write_data_all(FILE *) override;
   void *extract(const char *, int &) override;
   void add_hessian(FiberHessianSink &) override;
+  bool has_springs() const override { return springs != nullptr; }
+  void hold_springs(bool, bool) override;
+  int slips() const override { return nbreak; }
 
  protected:
   double **mu;                       // static friction coefficient gamma_S
@@ -44,6 +47,17 @@ class PairFiberHertzHistory : public PairFiberHertz {
   int nstick, nbreak;     // this force evaluation, this rank
   double nbreak_total;    // since the pair style was defined
   double espring;         // energy stored in the springs
+
+  // the springs of the last evaluation as their Jacobian takes them:
+  // anchor nodes (a0, a1, b0, b1) and contact nodes (p0, p1, q0, q1)
+  struct SpringTerm {
+    int node[8];
+    double s0, t0, kt;
+    FiberGeometry::SegmentPair c;
+    bool free_s, free_t;
+  };
+  bool hold, keep_terms;    // hold_springs
+  std::vector<SpringTerm> spring_terms;
 
   void allocate() override;
   void candidates_built() override;
