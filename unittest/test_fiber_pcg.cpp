@@ -8,7 +8,8 @@
    shift of 1e-8), CG solves H p = -g of a positive definite H to its
    tolerance within N products and returns the model's terms g.p and p.H
    p, and an indefinite H is reported while its blocks are made positive
-   definite, and solved once shifted; GMRES solves a non-symmetric H.
+   definite, and solved once shifted; GMRES solves a non-symmetric H, and
+   its Cauchy step decreases |g + H p|^2 as it should.
    Tolerances: the CG tolerance where CG stops on it, 1e-12
    relative for the rounding of the model's terms and 1e-13 for products
    in 30 x 30 systems.
@@ -188,4 +189,16 @@ TEST(FiberPCG, GmresSolvesANonSymmetricSystem)
   EXPECT_LE((H * s.p + 3.0 * s.p + g).norm(), tol * (1.0 + 1e-6));
   // the cap is a cap (products, the last residual's included)
   EXPECT_LE(gmres(B, 0.0, M, g, 1e-14 * g.norm(), 5, N).iterations, 6);
+
+  // the transposed product, and the Cauchy step of |g + H p|^2: along
+  // -H^T g, decreasing it by |H^T g|^4 / |H H^T g|^2
+  const Vector x = random_vector(15);
+  EXPECT_LT((B.times_transpose(x) - H.transpose() * x).norm(), 1e-13 * (H.transpose() * x).norm());
+  const Step c = cauchy(B, g);
+  const Vector d = -H.transpose() * g;
+  EXPECT_LT((c.p - d * (d.squaredNorm() / (H * d).squaredNorm())).norm(), 1e-12 * c.p.norm());
+  EXPECT_NEAR(g.squaredNorm() - (g + H * c.p).squaredNorm(),
+              std::pow(d.squaredNorm(), 2) / (H * d).squaredNorm(), 1e-10 * g.squaredNorm());
+  EXPECT_NEAR(-(2.0 * c.gHp + c.Hp2), g.squaredNorm() - (g + H * c.p).squaredNorm(),
+              1e-10 * g.squaredNorm());
 }

@@ -183,11 +183,13 @@ struct CoulombSpring {
     }
     return ft2;
   }
+  // the Coulomb bound on |ft|^2 = ft2
+  bool within(double ft2, double fn) const { return ft2 <= mu * mu * fn * fn; }
   // the same under the Coulomb bound; returns false if the spring breaks
   // (ft is then zero)
   bool force(const double sep[3], const double n[3], double fn, double ft[3]) const
   {
-    if (held(sep, n, ft) <= mu * mu * fn * fn) return true;
+    if (within(held(sep, n, ft), fn)) return true;
     ft[0] = ft[1] = ft[2] = 0.0;
     return false;
   }

@@ -61,7 +61,8 @@ class FiberHessianTerms {
   // add_hessian needs of its springs.
   virtual bool has_springs() const { return false; }
   virtual void hold_springs(bool /*hold*/, bool /*keep*/) {}
-  // springs that broke in the last force evaluation, on this rank
+  // springs of the last force evaluation that slip, on this rank: broken,
+  // or past the Coulomb bound while held
   virtual int slips() const { return 0; }
 
  protected:

@@ -92,6 +92,21 @@ class BlockMatrix {
     return y;
   }
 
+  // y = H^T x
+  Vector times_transpose(const Vector &x) const
+  {
+    Vector y = Vector::Zero(x.size());
+    for (int i = 0; i < nodes(); i++) {
+      const double *xi = &x[3 * i];
+      for (int k = start[i]; k < start[i + 1]; k++) {
+        const double *a = &val[9 * k];
+        double *yj = &y[3 * col[k]];
+        for (int c = 0; c < 3; c++) yj[c] += a[c] * xi[0] + a[3 + c] * xi[1] + a[6 + c] * xi[2];
+      }
+    }
+    return y;
+  }
+
   // the mean of the diagonal
   double mean_diagonal() const
   {
@@ -242,6 +257,24 @@ inline Step solve(const BlockMatrix &H, double sigma, const BlockJacobi &M, cons
     d = -y + (ry_next / ry) * d;
     ry = ry_next;
   }
+  model_terms(H, g, s);
+  return s;
+}
+
+/* The Cauchy step of |g + H p|^2: its minimum along its steepest descent
+   -H^T g, a decrease of |H^T g|^4 / |H H^T g|^2 whatever H is (zero only
+   where H^T g is) */
+inline Step cauchy(const BlockMatrix &H, const Vector &g)
+{
+  const Vector d = -H.times_transpose(g), Hd = H.times(d, 0.0);
+  const double hd2 = Hd.squaredNorm();
+  Step s{hd2 > 0.0 ? Vector(d * (d.squaredNorm() / hd2)) : Vector(Vector::Zero(g.size())),
+         0.0,
+         0.0,
+         0.0,
+         0.0,
+         3,    // products: H^T g, H d and the model's
+         false};
   model_terms(H, g, s);
   return s;
 }

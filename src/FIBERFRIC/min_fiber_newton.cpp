@@ -26,10 +26,12 @@
 // contact normal, which turns with the nodes: no energy has these forces),
 // so the step is solved by GMRES and judged by |f|^2 instead of the
 // energy. (H + sigma I) p = f is then an implicit Euler step of quenched
-// dynamics of time step 1/sigma, Newton's step as sigma -> 0. Once the
-// held state balances, one evaluation lets the springs past the bound
-// slip (the pair style's rule); the solve goes on until a balanced state
-// has no slip.
+// dynamics of time step 1/sigma, Newton's step as sigma -> 0. After each
+// iteration whose state holds springs past the bound, one evaluation lets
+// them slip (the pair style's rule), as quenched dynamics would have on
+// the way: held past the bound, a spring whose contact opens would take
+// its force away at once, a jump no Newton model foresees. A state is an
+// equilibrium when it balances with no spring past the bound.
 
 #include "min_fiber_newton.h"
 
@@ -163,14 +165,15 @@ int MinFiberNewton::iterate(int maxiter)
   nproduct = nslip = npass = 0;
   group.clear();
   const int stop = newton_iterations(maxiter);
-  // Min::run evaluates the state it leaves again, except after MAXITER,
-  // whose last iteration did (release)
+  // Min::run evaluates the state it leaves again (except after MAXITER):
+  // as the state obeys the bound, that changes no spring
   hold(false);
   // what a Newton iteration cost beyond its force evaluations
   if (comm->me == 0) {
     utils::logmesg(lmp, "  fiber/newton: {} Hessian products in {} iterations\n", nproduct, niter);
     if (frictional)
-      utils::logmesg(lmp, "  fiber/newton: {} slips after {} balanced solves\n", nslip, npass);
+      utils::logmesg(lmp, "  fiber/newton: {} slips in {} iterations that had them\n", nslip,
+                     npass);
   }
   return stop;
 }
@@ -187,22 +190,35 @@ void MinFiberNewton::hold(bool on)
 }
 
 /* ----------------------------------------------------------------------
-   the held state balances: one evaluation lets the springs past the
-   Coulomb bound slip; returns their number (0: a true equilibrium)
+   the springs of the last evaluation that slip: past the Coulomb bound
+   while held, broken if not (all ranks)
 ------------------------------------------------------------------------- */
 
-bigint MinFiberNewton::release()
+bigint MinFiberNewton::slips()
 {
-  for (FiberHessianTerms *t : terms) t->hold_springs(false, true);
-  ecurrent = energy_force(0);
-  neval++;
   bigint mine = 0, all;
   for (FiberHessianTerms *t : terms) mine += t->slips();
   MPI_Allreduce(&mine, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  hold(true);
-  npass++;
-  nslip += all;
   return all;
+}
+
+/* ----------------------------------------------------------------------
+   the return mapping: if the held state has springs past the Coulomb
+   bound, evaluate it again letting them slip (at the same time step: from
+   the springs the iteration started with, fix FIBER_SPRINGS); returns
+   whether it did
+------------------------------------------------------------------------- */
+
+bool MinFiberNewton::release()
+{
+  if (!frictional || slips() == 0) return false;
+  for (FiberHessianTerms *t : terms) t->hold_springs(false, true);
+  ecurrent = energy_force(0);
+  neval++;
+  nslip += slips();
+  npass++;
+  hold(true);
+  return true;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -211,25 +227,20 @@ int MinFiberNewton::newton_iterations(int maxiter)
 {
   // the stopping norm (min_modify norm) and the merit of steps the energy
   // cannot judge (the 2-norm: max and inf norms are not smooth)
+  release();
   double f2current = fnorm_sqr(), fcurrent = force_norm(f2current);
   eprevious = ecurrent;
   for (int iter = 0; iter < maxiter; iter++) {
     if (timer->check_timeout(niter)) return TIMEOUT;
-    const bool balanced = update->ftol > 0.0 && fcurrent < update->ftol * update->ftol;
-    if (balanced && !frictional) return FTOL;
+    if (update->ftol > 0.0 && fcurrent < update->ftol * update->ftol) return FTOL;
     const bigint ntimestep = ++update->ntimestep;
     niter++;
-    if (balanced) {
-      // this iteration is the return mapping's: slips, or the equilibrium
-      if (release() == 0) return FTOL;
+    const int stop = newton_iteration(f2current, fcurrent);
+    if (stop) return stop;
+    if (release()) {
       f2current = fnorm_sqr();
       fcurrent = force_norm(f2current);
       gprevious = 0.0;    // the slips changed the system: a loose first solve
-    } else {
-      const int stop = newton_iteration(f2current, fcurrent);
-      if (stop) return stop;
-      // the state left after the last iteration obeys the Coulomb bound
-      if (frictional && iter == maxiter - 1) release();
     }
     if (output->next == ntimestep) {
       timer->stamp();
@@ -462,16 +473,25 @@ int MinFiberNewton::solve(Model &model)
   // negative, and freeze every other coordinate with it
   const double mean = H.mean_diagonal();
   const double scale = mean > 0.0 ? mean : 1.0;
+  const auto take = [&](const FiberPCG::Step &s) {
+    for (int i = 0; i < 3 * n; i++) step[i] = s.p[i];
+    model = {s.gp, s.pHp, s.gHp, s.Hp2, !symmetric};
+    return 1;
+  };
+  // without symmetry a large shift helps only where |g|^2 falls along the
+  // gradient flow's -g, i.e. g.Hg > 0; else the Cauchy step of |g|^2
+  const bool flow_descends = symmetric || g.dot(H.times(g, 0.0)) > 0.0;
   for (; lambda <= LAMBDA_MAX; lambda *= LAMBDA_UP) {
     const double sigma = lambda * scale;
     const FiberPCG::BlockJacobi M(H, sigma, group, ngroup, symmetric);
     const FiberPCG::Step s = symmetric ? FiberPCG::solve(H, sigma, M, g, tol, maxcg)
                                        : FiberPCG::gmres(H, sigma, M, g, tol, maxcg, GMRES_RESTART);
     nproduct += s.iterations;
-    if (s.negative || (!symmetric && 2.0 * s.gHp + s.Hp2 >= 0.0)) continue;
-    for (int i = 0; i < 3 * n; i++) step[i] = s.p[i];
-    model = {s.gp, s.pHp, s.gHp, s.Hp2, !symmetric};
-    return 1;
+    if (!s.negative && (symmetric || 2.0 * s.gHp + s.Hp2 < 0.0)) return take(s);
+    if (!flow_descends) break;
   }
-  return 0;
+  if (symmetric) return 0;
+  const FiberPCG::Step s = FiberPCG::cauchy(H, g);
+  nproduct += s.iterations;
+  return take(s);
 }

@@ -49,7 +49,7 @@ class MinFiberNewton : public Min {
   bigint nproduct;                           // products with H in this minimization
   bool frictional;                           // a style holds springs (return mapping)
   bool symmetric;                            // H of this iteration is symmetric
-  bigint nslip, npass;                       // slips and solves ending in slips
+  bigint nslip, npass;                       // slips, and iterations that had them
   // kept from iteration to iteration: this rank's Hessian blocks and
   // nodes, all of them (rank 0), the step, and each node's fiber (rank 0,
   // from the molecule IDs at the first iteration)
@@ -67,7 +67,8 @@ class MinFiberNewton : public Min {
   void trial(double);
   void restore();
   void hold(bool);
-  bigint release();
+  bigint slips();
+  bool release();
 };
 
 }    // namespace LAMMPS_NS

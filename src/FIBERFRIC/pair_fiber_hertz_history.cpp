@@ -47,7 +47,7 @@ static constexpr double KT_OVERLAP = 0.01;
 
 PairFiberHertzHistory::PairFiberHertzHistory(LAMMPS *lmp) :
     PairFiberHertz(lmp), mu(nullptr), kt_set(nullptr), kt(nullptr), springs(nullptr), placed(false),
-    nstick(0), nbreak(0), nbreak_total(0.0), espring(0.0), hold(false), keep_terms(false)
+    nstick(0), nbreak(0), nover(0), nbreak_total(0.0), espring(0.0), hold(false), keep_terms(false)
 {
   delete[] pvector;
   nextra = 5;
@@ -102,7 +102,7 @@ void PairFiberHertzHistory::compute(int eflag, int vflag)
     if (ev.renumbered)
       for (Candidate &c : candidates) c.spring = -1;
   }
-  nstick = nbreak = 0;
+  nstick = nbreak = nover = 0;
   espring = 0.0;
   spring_terms.clear();
   PairFiberHertz::compute(eflag, vflag);
@@ -164,9 +164,9 @@ int PairFiberHertzHistory::pull(int e, int orient, const Contact &k, const Fiber
                "ghost atom; segments may be longer than segmax",
                (tagint) s.a0, (tagint) s.b0);
   double ft[3];
-  if (hold)
-    m.spring.held(sep, k.c.n, ft);
-  else if (!m.spring.force(sep, k.c.n, fn, ft)) {
+  if (hold) {
+    if (!m.spring.within(m.spring.held(sep, k.c.n, ft), fn)) nover++;
+  } else if (!m.spring.force(sep, k.c.n, fn, ft)) {
     entry.used = -1;
     nbreak++;
     return 0;

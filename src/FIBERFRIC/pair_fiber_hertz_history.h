@@ -34,7 +34,7 @@ class PairFiberHertzHistory : public PairFiberHertz {
   void add_hessian(FiberHessianSink &) override;
   bool has_springs() const override { return springs != nullptr; }
   void hold_springs(bool, bool) override;
-  int slips() const override { return nbreak; }
+  int slips() const override { return hold ? nover : nbreak; }
 
  protected:
   double **mu;                       // static friction coefficient gamma_S
@@ -45,6 +45,7 @@ class PairFiberHertzHistory : public PairFiberHertz {
   void place_history();
 
   int nstick, nbreak;     // this force evaluation, this rank
+  int nover;              // held springs past the Coulomb bound, the same
   double nbreak_total;    // since the pair style was defined
   double espring;         // energy stored in the springs
 

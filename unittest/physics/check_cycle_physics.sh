@@ -15,7 +15,10 @@
 #       2025, 2 of 53 on 29 Sep 2021); in both runs the column converged
 #       is the criterion applied to the state's own columns (contacts > 0:
 #       fmax/<F_n> <= FBAL = 1e-6; none: |P| < 1e-6). With friction states
-#       may be flagged: the Newton solve of the springs is to come (issue 24)
+#       near jamming may be flagged: their springs slip in every Newton
+#       iteration (creep, doc/relaxation.md; 8 of 44 states on 23 Dec
+#       2026, all at P < 6); every state jammed deeper, P >= PDEEP = 20,
+#       is in equilibrium
 #   the criterion means equilibrium: in.moduli on two saved frictionless
 #       states (near jamming, the first with P > PJAM, and the deepest),
 #       once at fbal 1e-6 and once at 1e-8, each state then relaxed about
@@ -52,7 +55,7 @@ set -u
 LMP=$1; REPO=$2; WORK=$3
 . "$REPO/tools/common.sh"
 NF=${NF:-40}; MAXITER=${MAXITER:-500}
-PSTART=1e-3; PJAM=5; ZJAM=4; PMAX=140; NEARJAM=2; FBAL=1e-6; RHOTOL=1e-3; PTOL=1e-4; MTOL=1e-3
+PSTART=1e-3; PJAM=5; PDEEP=20; ZJAM=4; PMAX=140; NEARJAM=2; FBAL=1e-6; RHOTOL=1e-3; PTOL=1e-4; MTOL=1e-3
 ZSTART_FRICTION=0.5
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
@@ -91,7 +94,9 @@ echo "g0: $u of $n states not in equilibrium"
 awk -v pj=$PJAM -v zj=$ZJAM '!/^#/ && $14 != 1 && !($5 < pj && $4 >= zj) {b=1; print "  rho " $3 " P " $5 " z " $4}
                  END{exit b}' "$WORK/g0/cycle.dat" || bad "g0: a state not in equilibrium away from jamming"
 read u n < <(unconv "$WORK/g05")
-echo "g05: $u of $n states flagged (friction: no Newton solve of the springs yet)"
+echo "g05: $u of $n states flagged (friction: creep near jamming)"
+awk -v pd=$PDEEP '!/^#/ && $14 != 1 && $5 >= pd {b=1; print "  rho " $3 " P " $5 " z " $4 " slips " $16}
+                 END{exit b}' "$WORK/g05/cycle.dat" || bad "g05: a state jammed deeper than P $PDEEP not in equilibrium"
 for g in g0 g05; do
   # the flag is the criterion of the state's own columns
   awk -v f=$FBAL '!/^#/ {eq = ($11 > 0) ? ($15 <= f) : ($5 < 1e-6 && $5 > -1e-6)
