@@ -57,8 +57,8 @@ for c in $cases; do
   # reference: cg then fire (with friction fire), 4 times longer
   ref=$(one $st $stp $g ref $FTOL $REFITER | cut -f6)
   for m in $methods; do
-    # with friction: fire instead of cg_fire; no newton (the springs have no Hessian yet)
-    [ "$g" = 0 ] || { [ "$m" != cg_fire ] && [ "$m" != newton ]; } || continue
+    # with friction: fire instead of cg_fire
+    [ "$g" = 0 ] || [ "$m" != cg_fire ] || continue
     row=$(one $st $stp $g $m $FTOL $MAXITER)
     IFS=$'\t' read -r stop it ev cpu p0 p fmax fbar nc <<< "$row"
     printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n" "$version" $st $stp $g $m "$stop" $it $ev $cpu $p0 $p $ref $fmax $fbar $nc >> $out
