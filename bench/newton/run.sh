@@ -5,7 +5,7 @@
 # (one line per run) and RESULTS.md (bench/report.py puts it into
 # doc/performance.md); with GAMMA (gamma_S > 0) results.gamma$GAMMA.tsv and
 # RESULTS.gamma$GAMMA.md.
-#   bench/newton/run.sh      (env: LMP=build/lmp SIZES="1:1:1 2:2:1 4:2:2" RANKS="1 2" GAMMA=0)
+#   bench/newton/run.sh      (env: LMP=build/lmp SIZES="1:1:1 2:2:1 4:2:2" RANKS="1 2" GAMMA=0 NROUND=6)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -13,6 +13,7 @@ LMP=${LMP:-$root/build/lmp}
 SIZES=${SIZES:-"1:1:1 2:2:1 4:2:2"}
 RANKS=${RANKS:-"1 2"}
 GAMMA=${GAMMA:-0}
+NROUND=${NROUND:-6}
 suffix=""
 [ "$GAMMA" = 0 ] || suffix=".gamma$GAMMA"
 export OMP_NUM_THREADS=1
@@ -28,7 +29,7 @@ for size in $SIZES; do
     log=log.scale$suffix.$nf.$np
     load=$(cut -d' ' -f1 /proc/loadavg)
     /usr/bin/time -f "%M" -o rss.tmp "${mpi[@]}" -np $np "$LMP" -in in.scale -var rep "$rep" \
-      -var gamma "$GAMMA" -log $log -screen none > /dev/null
+      -var gamma "$GAMMA" -var nround "$NROUND" -log $log -screen none > /dev/null
     rss=$(tail -1 rss.tmp); rm -f rss.tmp
     /usr/bin/python3 report.py --row "$log" "$nf" "$np" "$rss" "$load" >> $out
     tail -1 $out >&2
