@@ -52,7 +52,8 @@ void styles(Lammps &L)
 {
   L.cmds({"bond_style fiber/stretch", "bond_coeff 1 400.0 1.0", "angle_style fiber/bend",
           "angle_coeff 1 2.0", "special_bonds lj 1 1 1", "pair_style fiber/hertz segmax 1.3",
-          "pair_coeff 1 1 0.6 100.0", "neighbor 0.3 bin", "neigh_modify every 1 delay 0 check yes"});
+          "pair_coeff 1 1 0.6 100.0", "neighbor 0.3 bin",
+          "neigh_modify every 1 delay 0 check yes"});
 }
 
 void bent_fibers(Lammps &L, bool tilted, unsigned seed)
@@ -82,10 +83,14 @@ void joint_crossings(Lammps &L)
   int mol = 1;
   for (int k = 0; k < 3; k++) {
     const double x0 = 10.0 * k, bend = 0.25 * (k + 1);
-    add_fiber(L, {{x0 - std::cos(bend), -std::sin(bend), 0}, {x0, 0, 0},
-                  {x0 + std::cos(bend), -std::sin(bend), 0}}, mol++);
+    add_fiber(L,
+              {{x0 - std::cos(bend), -std::sin(bend), 0},
+               {x0, 0, 0},
+               {x0 + std::cos(bend), -std::sin(bend), 0}},
+              mol++);
     const double xs[3] = {x0, x0 + 0.05, x0 - 0.3}, ys[3] = {0.1, 0.1, -0.2};
-    add_fiber(L, {{xs[k], ys[k] - 1.3, 0.52}, {xs[k], ys[k] - 0.3, 0.5}, {xs[k], ys[k] + 0.7, 0.53}},
+    add_fiber(L,
+              {{xs[k], ys[k] - 1.3, 0.52}, {xs[k], ys[k] - 0.3, 0.5}, {xs[k], ys[k] + 0.7, 0.53}},
               mol++);
   }
   styles(L);
@@ -198,8 +203,7 @@ std::vector<double> check_scene(const char *name, const std::function<void(Lammp
   if (L.lmp->comm->me == 0)
     std::printf("  %s: %g contacts, largest |H + df/dx| / max |H| = %.3g\n", name, ncontact, dev);
   std::vector<double> pv;
-  for (int k = 0; k < 5 && history; k++)
-    pv.push_back(L.compute_vector("p", k));
+  for (int k = 0; k < 5 && history; k++) pv.push_back(L.compute_vector("p", k));
   return pv;
 }
 
@@ -207,12 +211,22 @@ std::vector<double> check_scene(const char *name, const std::function<void(Lammp
 
 TEST(FiberHessianSystem, BentFibers)
 {
-  check_scene("bent fibers", [](Lammps &L) { bent_fibers(L, false, 202); }, 20);
+  check_scene(
+      "bent fibers",
+      [](Lammps &L) {
+        bent_fibers(L, false, 202);
+      },
+      20);
 }
 
 TEST(FiberHessianSystem, TiltedCell)
 {
-  check_scene("tilted cell", [](Lammps &L) { bent_fibers(L, true, 303); }, 20);
+  check_scene(
+      "tilted cell",
+      [](Lammps &L) {
+        bent_fibers(L, true, 303);
+      },
+      20);
 }
 
 TEST(FiberHessianSystem, JointCrossings)

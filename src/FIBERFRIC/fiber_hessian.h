@@ -80,11 +80,11 @@ inline void bend(const double a[3], const double b[3], double kb, double H[9][9]
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++) {
       const double id = (i == j) ? 1.0 : 0.0;
-      C[i][j] = -(ah[i] * (bh[j] - c * ah[j]) + (bh[i] - c * ah[i]) * ah[j] +
-                  c * (id - ah[i] * ah[j])) /
+      C[i][j] =
+          -(ah[i] * (bh[j] - c * ah[j]) + (bh[i] - c * ah[i]) * ah[j] + c * (id - ah[i] * ah[j])) /
           (ra * ra);
-      C[i + 3][j + 3] = -(bh[i] * (ah[j] - c * bh[j]) + (ah[i] - c * bh[i]) * bh[j] +
-                          c * (id - bh[i] * bh[j])) /
+      C[i + 3][j + 3] =
+          -(bh[i] * (ah[j] - c * bh[j]) + (ah[i] - c * bh[i]) * bh[j] + c * (id - bh[i] * bh[j])) /
           (rb * rb);
       C[i][j + 3] = ((id - bh[i] * bh[j]) - ah[i] * (ah[j] - c * bh[j])) / (ra * rb);
       C[j + 3][i] = C[i][j + 3];

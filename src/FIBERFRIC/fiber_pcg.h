@@ -138,7 +138,8 @@ class BlockJacobi {
  public:
   BlockJacobi(const BlockMatrix &H, double sigma, const std::vector<int> &group, int ngroup,
               bool symmetric = true) :
-      first(ngroup + 1, 0), node(group.size())
+      first(ngroup + 1, 0),
+      node(group.size())
   {
     for (int g : group) first[g + 1]++;
     for (int g = 0; g < ngroup; g++) first[g + 1] += first[g];
@@ -214,10 +215,10 @@ class BlockJacobi {
 // the result of a solve, with what the caller's models need
 struct Step {
   Vector p;
-  double gp, pHp;      // g.p and p.H p (H without the shift): the energy's model
-  double gHp, Hp2;     // g.Hp and |Hp|^2: the model of |g|^2, |g + Hp|^2
-  int iterations;      // products with H
-  bool negative;       // H + sigma I has non-positive curvature along a CG direction
+  double gp, pHp;     // g.p and p.H p (H without the shift): the energy's model
+  double gHp, Hp2;    // g.Hp and |Hp|^2: the model of |g|^2, |g + Hp|^2
+  int iterations;     // products with H
+  bool negative;      // H + sigma I has non-positive curvature along a CG direction
 };
 
 // the models' terms of a solution p

@@ -225,9 +225,9 @@ bool MinFiberNewton::release()
 
 int MinFiberNewton::newton_iterations(int maxiter)
 {
+  release();    // the setup evaluation may hold springs past the bound
   // the stopping norm (min_modify norm) and the merit of steps the energy
   // cannot judge (the 2-norm: max and inf norms are not smooth)
-  release();
   double f2current = fnorm_sqr(), fcurrent = force_norm(f2current);
   eprevious = ecurrent;
   for (int iter = 0; iter < maxiter; iter++) {
@@ -265,8 +265,7 @@ int MinFiberNewton::newton_iteration(double &f2current, double &fcurrent)
   for (int i = 0; i < nvec; i++) x0[i] = xvec[i];
   double dmax_atom = 0.0, dmax_all;
   for (int i = 0; i < nvec; i += 3)
-    dmax_atom =
-        std::fmax(dmax_atom, dx[i] * dx[i] + dx[i + 1] * dx[i + 1] + dx[i + 2] * dx[i + 2]);
+    dmax_atom = std::fmax(dmax_atom, dx[i] * dx[i] + dx[i + 1] * dx[i + 1] + dx[i + 2] * dx[i + 2]);
   MPI_Allreduce(&dmax_atom, &dmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
   const double dxmax = std::sqrt(std::fmax(dmax_all, 1.0e-300));
   const double alpha = std::fmin(1.0, dmax / dxmax);

@@ -637,8 +637,8 @@ void PairFiberHertzHistory::add_hessian(FiberHessianSink &sink)
   for (const SpringTerm &t : spring_terms) {
     double J[24][24];
     FiberHessian::spring_jacobian(x[t.node[0]], x[t.node[1]], x[t.node[2]], x[t.node[3]], t.s0,
-                                  t.t0, x[t.node[4]], x[t.node[5]], x[t.node[6]], x[t.node[7]],
-                                  t.c, t.free_s, t.free_t, t.kt, J);
+                                  t.t0, x[t.node[4]], x[t.node[5]], x[t.node[6]], x[t.node[7]], t.c,
+                                  t.free_s, t.free_t, t.kt, J);
     // the system's Hessian is minus the force's Jacobian
     for (auto &row : J)
       for (double &h : row) h = -h;
