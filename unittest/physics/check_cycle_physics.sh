@@ -15,12 +15,15 @@
 #       2025, 2 of 53 on 29 Sep 2021); in both runs the column converged
 #       is the criterion applied to the state's own columns (contacts > 0:
 #       fmax/<F_n> <= FBAL = 1e-6; none: |P| < 1e-6). With friction states
-#       near jamming may be flagged: their springs slip in every Newton
-#       iteration (creep, doc/relaxation.md; 8 of 44 states on 23 Dec
-#       2026, all at P < 6); every state jammed deeper, P >= PDEEP = 20,
-#       is in equilibrium
-#   the criterion means equilibrium: in.moduli on two saved states of each
-#       run (near jamming, the first accepted with P > PJAM, and the deepest),
+#       may be flagged (the default cg and fire rounds: 15 of 46 on 23 Dec
+#       2026). The same cycle with -var min newton_cg (g05n: fiber/newton
+#       with its return mapping, alternating with cg) flags only states
+#       near jamming, whose springs slip in every Newton iteration (creep,
+#       doc/relaxation.md; 6 of 46, all at P < 6): every state jammed
+#       deeper, P >= PDEEP = 20, is in equilibrium
+#   the criterion means equilibrium: in.moduli on two saved states of the
+#       g0 and g05n runs (near jamming, the first accepted with P > PJAM,
+#       and the deepest; g05n's relaxed with newton_cg too),
 #       once at fbal 1e-6 and once at 1e-8, each state then relaxed about
 #       100 times closer to balance: P moves by less than 1e-4 relative,
 #       B and G by less than 1e-3 (from the 4 strain increments of 0.0025:
@@ -81,6 +84,8 @@ run_cycle() {  # gamma dir save [maxiter Pmax [lmp arguments]]
 # runs, and each run takes a few seconds
 run_cycle 0 g0 1 || report "in.cycle gamma_S 0" "$WORK/g0" $?
 run_cycle 0.5 g05 1 || report "in.cycle gamma_S 0.5" "$WORK/g05" $?
+run_cycle 0.5 g05n 1 $MAXITER $PMAX -var min newton_cg ||
+  report "in.cycle gamma_S 0.5 newton_cg" "$WORK/g05n" $?
 # too few iterations: the states are flagged, not silently kept
 run_cycle 0 short 0 2 1 || report "in.cycle maxiter 2" "$WORK/short" $?
 # N = 8 with K_B = N/4 (the material of N = 4), states saved for in.moduli
@@ -94,10 +99,12 @@ echo "g0: $u of $n states not in equilibrium"
 awk -v pj=$PJAM -v zj=$ZJAM '!/^#/ && $14 != 1 && !($5 < pj && $4 >= zj) {b=1; print "  rho " $3 " P " $5 " z " $4}
                  END{exit b}' "$WORK/g0/cycle.dat" || bad "g0: a state not in equilibrium away from jamming"
 read u n < <(unconv "$WORK/g05")
-echo "g05: $u of $n states flagged (friction: creep near jamming)"
+echo "g05: $u of $n states flagged (friction, cg and fire rounds)"
+read u n < <(unconv "$WORK/g05n")
+echo "g05n: $u of $n states flagged (friction, fiber/newton and cg rounds: creep near jamming)"
 awk -v pd=$PDEEP '!/^#/ && $14 != 1 && $5 >= pd {b=1; print "  rho " $3 " P " $5 " z " $4 " slips " $16}
-                 END{exit b}' "$WORK/g05/cycle.dat" || bad "g05: a state jammed deeper than P $PDEEP not in equilibrium"
-for g in g0 g05; do
+                 END{exit b}' "$WORK/g05n/cycle.dat" || bad "g05n: a state jammed deeper than P $PDEEP not in equilibrium"
+for g in g0 g05 g05n; do
   # the flag is the criterion of the state's own columns
   awk -v f=$FBAL '!/^#/ {eq = ($11 > 0) ? ($15 <= f) : ($5 < 1e-6 && $5 > -1e-6)
                    if (eq != $14) {b = 1; print "  state rho " $3 ": converged " $14 ", criterion " eq}}
@@ -114,20 +121,22 @@ awk '!/^#/ && $14 == 0 {b=1} END{exit !b}' "$WORK/short/cycle.dat" || bad "maxit
 
 # the criterion means equilibrium: moduli of two accepted states, at fbal
 # 1e-6 and 1e-8 (k: the restart's compression state number)
-moduli() {  # restart dir fbal -> "P B G unconverged"
+moduli() {  # restart dir fbal [method] -> "P B G unconverged"
   mkdir -p "$WORK/$2" && cd "$WORK/$2" &&
   "$LMP" -in "$REPO/examples/moduli/in.moduli" -nocite -screen none -log log.lammps \
-    -var file "$1" -var fbal "$3" -var tools "$REPO/tools" \
+    -var file "$1" -var fbal "$3" -var min "${4:-auto}" -var tools "$REPO/tools" \
     -var potentials "$REPO/potentials" > output 2>&1 || { report "in.moduli $2" "$WORK/$2" $?; return 1; }
   sed -n 's/^# B \(\S*\) G \(\S*\) rho \S* z \S* P \(\S*\) states [0-9]* unconverged \([0-9]*\).*/\3 \1 \2 \4/p' moduli.dat
 }
-for g in g0 g05; do
+for g in g0 g05n; do
+  method=auto
+  [ $g = g0 ] || method=newton_cg
   # the first accepted compression state past PJAM, and the deepest
   kjam=$(awk -v pj=$PJAM '!/^#/ && $2==1 {k++; if ($5 > pj && $14 == 1) {print k; exit}}' "$WORK/$g/cycle.dat")
   kdeep=$(awk '!/^#/ && $2==1 {k++} END{print k}' "$WORK/$g/cycle.dat")
   for k in $kjam $kdeep; do
-    read Pa Ba Ga ua < <(moduli "$WORK/$g/restart.1.$k" $g.m$k.a 1e-6)
-    read Pb Bb Gb ub < <(moduli "$WORK/$g/restart.1.$k" $g.m$k.b 1e-8)
+    read Pa Ba Ga ua < <(moduli "$WORK/$g/restart.1.$k" $g.m$k.a 1e-6 $method)
+    read Pb Bb Gb ub < <(moduli "$WORK/$g/restart.1.$k" $g.m$k.b 1e-8 $method)
     echo "$g state $k: fbal 1e-6: P $Pa B $Ba G $Ga ($ua unconverged); fbal 1e-8: P $Pb B $Bb G $Gb ($ub)"
     [ "${ua:-1}" = 0 ] && [ "${ub:-1}" = 0 ] || bad "$g state $k: moduli states not in equilibrium"
     awk -v a="$Pa" -v b="$Pb" -v t=$PTOL 'BEGIN{d = (b - a) / a; exit !(d < t && -d < t)}' ||
@@ -137,7 +146,7 @@ for g in g0 g05; do
     # from the last volume increment (P 5.451 against 5.378, the other 15
     # states within 1e-7). There the relaxed state and the first increment
     # of each branch (the linear response) must agree to PTOL.
-    if [ $g = g05 ] && [ $k = "$kjam" ]; then
+    if [ $g = g05n ] && [ $k = "$kjam" ]; then
       paste <(grep -v '^#' "$WORK/$g.m$k.a/moduli.dat") <(grep -v '^#' "$WORK/$g.m$k.b/moduli.dat") |
         awk -v t=$PTOL -v n=14 '$2 == 0 || $2 == 0.0025 || $2 == -0.0025 {
             d = ($(n + 5) - $5) / $5; if (d > t || -d > t) {b = 1; print "  branch " $1 " strain " $2 ": P " $5 " / " $(n + 5)}}
