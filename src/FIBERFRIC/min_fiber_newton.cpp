@@ -283,7 +283,7 @@ int MinFiberNewton::newton_iteration(double &f2current, double &fcurrent)
     // Min's energy is: thermo_modify norm yes; or of |g|^2) and its
     // linear part
     double predicted, lin, actual;
-    if (model.residual) {
+    if (!symmetric) {
       predicted = -(2.0 * a * model.gHp + a * a * model.Hp2);
       lin = -2.0 * a * model.gHp;
       actual = f2current - f2trial;
@@ -412,7 +412,7 @@ MinFiberNewton::Model MinFiberNewton::newton_step()
   FiberMPI::gather(mynodes, MPI_DOUBLE, world, 0, nodes);
 
   step.assign(3 * atom->natoms, 0.0);
-  Model model{0.0, 0.0, 0.0, 0.0, !symmetric};
+  Model model{0.0, 0.0, 0.0, 0.0};
   int ok = 0;
   if (comm->me == 0) ok = solve(model);
   double scalars[6] = {model.gp, model.pHp, model.gHp, model.Hp2, lambda, (double) ok};
@@ -422,7 +422,7 @@ MinFiberNewton::Model MinFiberNewton::newton_step()
                "Min style fiber/newton: no step of H + lambda I decreases its model even at "
                "lambda {}",
                LAMBDA_MAX);
-  model = {scalars[0], scalars[1], scalars[2], scalars[3], !symmetric};
+  model = {scalars[0], scalars[1], scalars[2], scalars[3]};
   lambda = scalars[4];
   MPI_Bcast(&nproduct, 1, MPI_LMP_BIGINT, 0, world);
   MPI_Bcast(step.data(), (int) step.size(), MPI_DOUBLE, 0, world);
@@ -474,7 +474,7 @@ int MinFiberNewton::solve(Model &model)
   const double scale = mean > 0.0 ? mean : 1.0;
   const auto take = [&](const FiberPCG::Step &s) {
     for (int i = 0; i < 3 * n; i++) step[i] = s.p[i];
-    model = {s.gp, s.pHp, s.gHp, s.Hp2, !symmetric};
+    model = {s.gp, s.pHp, s.gHp, s.Hp2};
     return 1;
   };
   // without symmetry a large shift helps only where |g|^2 falls along the

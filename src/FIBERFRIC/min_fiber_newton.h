@@ -32,10 +32,9 @@ class MinFiberNewton : public Min {
  protected:
   // the quadratic models of a step p: of the energy (g.p, p.H p) and,
   // where H is not symmetric (held springs: no energy), of |g|^2 (g.Hp,
-  // |Hp|^2)
+  // |Hp|^2), which then judges the step
   struct Model {
     double gp, pHp, gHp, Hp2;
-    bool residual;    // judge the step by |g|^2
   };
   static constexpr int NODE = 5;    // gathered per atom: ID, force, molecule ID
 

@@ -123,6 +123,9 @@ awk '!/^#/ && $14 == 0 {b=1} END{exit !b}' "$WORK/short/cycle.dat" || bad "maxit
 
 # the criterion means equilibrium: moduli of two accepted states, at fbal
 # 1e-6 and 1e-8 (k: the restart's compression state number)
+near() {  # a b tol: |b - a| < tol |a|
+  awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN{d = (b - a) / a; exit !(d < t && -d < t)}'
+}
 moduli() {  # restart dir fbal [method] -> "P B G unconverged"
   mkdir -p "$WORK/$2" && cd "$WORK/$2" &&
   "$LMP" -in "$REPO/examples/moduli/in.moduli" -nocite -screen none -log log.lammps \
@@ -148,16 +151,16 @@ for g in g0 g05n; do
     if [ $g = g05n ]; then
       P0a=$(awk '!/^#/ && $1 == 0 {print $5}' "$WORK/$g.m$k.a/moduli.dat")
       P0b=$(awk '!/^#/ && $1 == 0 {print $5}' "$WORK/$g.m$k.b/moduli.dat")
-      awk -v a="$P0a" -v b="$P0b" -v t=$PTOL 'BEGIN{d = (b - a) / a; exit !(d < t && -d < t)}' ||
+      near "$P0a" "$P0b" $PTOL ||
         bad "$g state $k: the relaxed state's P moved from $P0a to $P0b relaxing 100 times closer to balance (> $PTOL)"
       continue
     fi
     [ "${ua:-1}" = 0 ] && [ "${ub:-1}" = 0 ] || bad "$g state $k: moduli states not in equilibrium"
-    awk -v a="$Pa" -v b="$Pb" -v t=$PTOL 'BEGIN{d = (b - a) / a; exit !(d < t && -d < t)}' ||
+    near "$Pa" "$Pb" $PTOL ||
       bad "$g state $k: P moved from $Pa to $Pb relaxing 100 times closer to balance (> $PTOL)"
     for m in "B $Ba $Bb" "G $Ga $Gb"; do
       set -- $m
-      awk -v a="$2" -v b="$3" -v t=$MTOL 'BEGIN{d = (b - a) / a; exit !(d < t && -d < t)}' ||
+      near "$2" "$3" $MTOL ||
         bad "$g state $k: $1 moved from $2 to $3 relaxing 100 times closer to balance (> $MTOL)"
     done
   done
