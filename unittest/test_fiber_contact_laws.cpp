@@ -35,7 +35,7 @@ TEST(FiberContactLaws, HertzForceIsEnergyDerivative)
 // part gives -k_t times itself while k_t |u_t| <= gamma_S F_n, nothing above
 TEST(FiberContactLaws, CoulombSpringThreshold)
 {
-  const CoulombSpring law{10.0, 0.5};
+  const CoulombSpring law{10.0, 0.5, false};
   const double n[3] = {0.0, 0.0, 1.0}, fn = 2.0;
   const double limit = law.mu * fn / law.kt;    // largest tangential stretch that holds
   double ft[3];
@@ -59,6 +59,45 @@ TEST(FiberContactLaws, CoulombSpringThreshold)
       EXPECT_EQ(ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2], 0.0) << f;
     }
   }
+}
+
+// slip truncate (Cundall-Strack): the anchors' shift along the two segments
+// puts the spring's tangential separation at the bound in its old
+// direction (rounding only: 1e-14 of the bound); where the segments give
+// one direction only (parallel, a joint) the part along it is kept exactly
+// and the rest let go; a spring at the bound counts as within, one at
+// 1 + 1e-6 of it does not
+TEST(FiberContactLaws, CoulombSpringSlidesToTheBound)
+{
+  const CoulombSpring law{10.0, 0.5, true};
+  const double n[3] = {0.0, 0.0, 1.0}, fn = 0.1, bound = law.mu * fn;
+  const double sep[3] = {0.03, -0.02, 0.5};    // |F_t| = 0.36 > bound 0.05
+  double ft[3];
+  ASSERT_FALSE(law.force(sep, n, fn, ft));
+  const double st = std::hypot(sep[0], sep[1]),
+               w[2] = {sep[0] * bound / (law.kt * st), sep[1] * bound / (law.kt * st)};
+  double ds, dt;
+  // crossing segments, one tilted out of the tangent plane
+  const double u[3] = {2.0, 0.0, 0.7}, v[3] = {0.5, 3.0, 0.0};
+  law.slide(sep, n, fn, u, v, ds, dt);
+  const double moved[3] = {ds * u[0] - dt * v[0], ds * u[1] - dt * v[1], 0.3};
+  EXPECT_NEAR(moved[0], w[0], 1e-14 * bound / law.kt);
+  EXPECT_NEAR(moved[1], w[1], 1e-14 * bound / law.kt);
+  EXPECT_NEAR(std::sqrt(law.held(moved, n, ft)), bound, 1e-14 * bound);
+  EXPECT_TRUE(law.within(law.held(moved, n, ft), fn));
+  const double past[3] = {moved[0] * (1.0 + 1e-6), moved[1] * (1.0 + 1e-6), 0.0};
+  EXPECT_FALSE(law.within(law.held(past, n, ft), fn));
+  // parallel segments: only the part along them (x) is kept, with the
+  // smallest shifts (ds, dt) along (1, -2) for v = 2 u
+  const double p[3] = {1.0, 0.0, 0.0}, q[3] = {2.0, 0.0, 0.0};
+  law.slide(sep, n, fn, p, q, ds, dt);
+  EXPECT_NEAR(ds - 2.0 * dt, w[0], 1e-16);
+  EXPECT_NEAR(dt, -2.0 * ds, 1e-16);
+  // a joint (no edge of its own) against a segment along y
+  const double none[3] = {0.0, 0.0, 0.0}, y[3] = {0.0, 3.0, 0.0};
+  law.slide(sep, n, fn, none, y, ds, dt);
+  EXPECT_EQ(ds, 0.0);
+  EXPECT_NEAR(-3.0 * dt, w[1], 1e-16);
 }
 
 // the weights of a segment contact rebuild p - q = d n from the nodes, and
@@ -113,7 +152,7 @@ TEST(FiberContactLaws, SpringLayout)
   EXPECT_EQ(sp.holds(4, 5, 11, 12), 1);     // across the joint at node 4
   EXPECT_EQ(sp.holds(2, 3, 10, 11), 1);     // across joints on both fibers
   EXPECT_EQ(sp.holds(10, 11, 4, 5), -1);
-  EXPECT_EQ(sp.holds(5, 6, 11, 12), 0);     // two joints away
+  EXPECT_EQ(sp.holds(5, 6, 11, 12), 0);    // two joints away
   EXPECT_EQ(sp.holds(3, 4, 13, 14), 0);
   EXPECT_EQ(sp.held_by(4, 5, 11, 12), 1);    // its last holder, in either orientation
   EXPECT_EQ(sp.held_by(11, 12, 4, 5), -1);

@@ -226,6 +226,14 @@ namespace {
 struct SpringCase {
   double kt, s0, t0;
   int node[8], nnode;
+  // mu > 0: the spring slides at the bound mu F_n, F_n = kn (1 - d)^(3/2)
+  // (D = 1), as slip truncate leaves it
+  double mu = 0.0, kn = 10.0;
+
+  double normal_force(const FiberGeometry::SegmentPair &c) const
+  {
+    return kn * std::pow(1.0 - c.dist, 1.5);
+  }
 
   std::vector<double> force(const std::vector<double> &x) const
   {
@@ -234,8 +242,12 @@ struct SpringCase {
     double sep[3], ft[3];
     for (int d = 0; d < 3; d++)
       sep[d] = (x[d] + s0 * (x[3 + d] - x[d])) - (x[6 + d] + t0 * (x[9 + d] - x[6 + d]));
-    const FiberContact::CoulombSpring law{kt, 1.0};
+    const FiberContact::CoulombSpring law{kt, 1.0, false};
     EXPECT_TRUE(law.force(sep, c.n, 1e100, ft));
+    if (mu > 0.0) {
+      const double scale = mu * normal_force(c) / std::sqrt(FiberGeometry::dot(ft, ft));
+      for (double &v : ft) v *= scale;
+    }
     const FiberContact::Contact anchors =
         FiberContact::segment_contact(0, 1, 2, 3, {s0, t0, 0.0, {}}, 0.0);
     std::vector<double> f(24, 0.0);
@@ -249,8 +261,10 @@ struct SpringCase {
         FiberGeometry::segment_closest(&x[12], &x[15], &x[18], &x[21]);
     const bool free_s = c.s > 0.0 && c.s < 1.0, free_t = c.t > 0.0 && c.t < 1.0;
     nfree = (free_s ? 1 : 0) + (free_t ? 1 : 0);
+    const double fn = normal_force(c);
+    const FiberHessian::Slide slide{mu, fn, -1.5 * fn / (1.0 - c.dist)};
     FiberHessian::spring_jacobian(&x[0], &x[3], &x[6], &x[9], s0, t0, &x[12], &x[15], &x[18],
-                                  &x[21], c, free_s, free_t, kt, J);
+                                  &x[21], c, free_s, free_t, kt, J, mu > 0.0 ? &slide : nullptr);
   }
   // slot coordinates from node coordinates, and a slot block summed into nodes
   std::vector<double> slots(const std::vector<double> &y) const
@@ -404,6 +418,32 @@ TEST(FiberHessian, SpringJacobianMatchesFiniteDifferences)
       std::printf("  spring %s, anchors %s: largest relative deviation %.3g\n", what[k], where[p],
                   worst[k][p]);
   std::printf("  spring, summed into fiber nodes: largest relative deviation %.3g\n", worst_nodes);
+}
+
+/* The same for a spring that slides at the bound (slip truncate: the
+   consistent tangent of FiberHessian::Slide), over the same kinds of
+   contact and anchors, gamma_S 0.3 and 0.8, overlaps 0.1 .. 0.7 D */
+TEST(FiberHessian, SlidingSpringJacobianMatchesFiniteDifferences)
+{
+  std::mt19937 rng(7);
+  double worst = 0.0;
+  for (int n = 0; n < 90; n++) {
+    const int kind = n % 3, place = (n / 3) % 3;
+    const bool joint[2] = {place >= 1, place == 2};
+    SpringCase sc{5.0, 0.0, 0.0, {}, 0};
+    sc.mu = (n / 9) % 2 ? 0.8 : 0.3;
+    const double len = (n / 18) % 2 ? 4.75 : 1.0;
+    const std::vector<double> y = spring_config(rng, kind, joint, len, 0.0, 0.15 * len, sc);
+    const std::vector<double> x = sc.slots(y);
+    double J[24][24];
+    int nfree;
+    sc.jacobian(x, J, nfree);
+    const double dev = fd_deviation([&](const std::vector<double> &z) { return sc.force(z); }, x,
+                                    &J[0][0], 24);
+    EXPECT_LT(dev, 1e-6) << "kind " << kind << ", place " << place << ", case " << n;
+    worst = std::max(worst, dev);
+  }
+  std::printf("  sliding spring: largest relative deviation %.3g\n", worst);
 }
 
 /* How far the held spring's force is from a gradient: ||J - J^T|| / ||J||

@@ -103,9 +103,11 @@ struct Scene {
   double height(double fn) const { return D - std::pow(fn / kn, 2.0 / 3.0); }
 };
 
-void threshold_scene(Lammps &L, const Scene &S, double gamma, double theta_deg, double fn)
+void threshold_scene(Lammps &L, const Scene &S, double gamma, double theta_deg, double fn,
+                     const std::string &slip = "remove")
 {
-  friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f", "fiber/hertz/history segmax 2.5",
+  friction_setup(L, {-10, -10, -10}, {10, 10, 10}, "f f f",
+                 "fiber/hertz/history segmax 2.5 slip " + slip,
                  fmt::format("{} {} {}", S.D, S.kn, gamma));
   add_fiber(L, {{-3, 0, 0}, {-1, 0, 0}, {1, 0, 0}, {3, 0, 0}}, 1);
   const double th = theta_deg * M_PI / 180.0, h = S.height(fn);
@@ -233,6 +235,46 @@ TEST(PairFiberFriction, StickSlipSawTooth)
     }
     for (double f : ft) EXPECT_LE(f, (1.0 + 1e-9) * gamma * fn);
   }
+}
+
+/* ---------------------------------------------------------------------- */
+// The same pull with slip truncate (Cundall-Strack): the spring loads as
+// before, and once it reaches the bound the contact slides at it: every
+// later step slips at least once and ends with F_t = gamma_S F_n to 1e-6
+// (F_n is the load to the minimizer's 1e-10, and a slid spring sits at
+// the bound to CoulombSpring::AT_BOUND = 1e-9), never above it.
+TEST(PairFiberFriction, TruncatedSpringSlidesAtTheBound)
+{
+  const double gamma = 0.5;
+  Lammps L(MPI_COMM_SELF);
+  Scene S;
+  const double fn = 1.0, du = 2e-4, ktdu = S.kt() * du;
+  threshold_scene(L, S, gamma, 90.0, fn, "truncate");
+  L.cmds({fmt::format("fix load B addforce 0.0 0.0 {:.17g}", -0.5 * fn),
+          "fix hold B setforce 0.0 0.0 NULL"});
+  L.cmd("minimize 0.0 1.0e-10 1000 2000");
+  const int nstep = (int) std::ceil(3.5 * gamma * fn / ktdu);
+  int first = -1;
+  for (int k = 0; k < nstep; k++) {
+    const double before = cP(L, 4);
+    L.cmd(fmt::format("displace_atoms B move {:.17g} 0.0 0.0 units box", du));
+    L.cmd("minimize 0.0 1.0e-10 1000 2000");
+    auto *v = (double *) lammps_extract_fix(L.lmp, (char *) "hold", LMP_STYLE_GLOBAL,
+                                            LMP_TYPE_VECTOR, 0, 0);
+    ASSERT_NE(v, nullptr);
+    const double ft = -*v;
+    lammps_free(v);
+    EXPECT_LE(ft, (1.0 + 1e-9) * gamma * fn) << k;
+    EXPECT_EQ(cP(L, 2), 1.0) << "the contact keeps a spring " << k;
+    if (first < 0 && cP(L, 4) > before) first = k;
+    if (first >= 0) {
+      EXPECT_GT(cP(L, 4), before) << "slides in step " << k;
+      EXPECT_NEAR(ft, gamma * fn, 1e-6 * gamma * fn) << k;
+    } else
+      EXPECT_NEAR(ft, (k + 1) * ktdu, 1e-6 * ktdu) << k;
+  }
+  // the bound is reached after gamma F_n / (k_t du) = 125 steps
+  EXPECT_NEAR(first, gamma * fn / ktdu, 1.0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -678,6 +720,10 @@ TEST(PairFiberFriction, BadInput)
                 HasSubstr("diameter D = -1 must be > 0"));
     EXPECT_THAT(L.error_of("pair_style fiber/hertz/history segmax"),
                 HasSubstr("segmax needs a value"));
+    EXPECT_THAT(L.error_of("pair_style fiber/hertz/history slip slide"),
+                HasSubstr("slip slide unknown (allowed: remove, truncate)"));
+    EXPECT_THAT(L.error_of("pair_style fiber/hertz/history skin 1.0"),
+                HasSubstr("unknown keyword skin (allowed: segmax, slip)"));
   }
   {
     Lammps L(MPI_COMM_SELF);

@@ -167,9 +167,16 @@ inline bool parallel_blend(const double p0[3], const double p1[3], const double 
    anchors fixed on the fibers. Its force acts on the anchors' separation
    perpendicular to the contact normal, so a rigid motion of the pair, which
    carries anchors and normal along, creates none. Coulomb: the spring holds
-   while |F_t| <= gamma_S F_n. */
+   while |F_t| <= gamma_S F_n. Past the bound the paper removes it (a new one
+   forms unloaded); with truncate it slides instead (Cundall-Strack): the
+   anchors move so that it sits at the bound. */
 struct CoulombSpring {
   double kt, mu;
+  bool truncate;
+
+  // a slid spring sits at the bound to rounding: within this fraction of
+  // it, it counts as within, or the return mapping would never end
+  static constexpr double AT_BOUND = 1.0e-9;
 
   // tangential force ft on the first fiber from anchor separation sep and
   // unit normal n, whatever its size (a held spring); returns |ft|^2
@@ -184,7 +191,11 @@ struct CoulombSpring {
     return ft2;
   }
   // the Coulomb bound on |ft|^2 = ft2
-  bool within(double ft2, double fn) const { return ft2 <= mu * mu * fn * fn; }
+  bool within(double ft2, double fn) const
+  {
+    const double bound = truncate ? mu * fn * (1.0 + AT_BOUND) : mu * fn;
+    return ft2 <= bound * bound;
+  }
   // the same under the Coulomb bound; returns false if the spring breaks
   // (ft is then zero)
   bool force(const double sep[3], const double n[3], double fn, double ft[3]) const
@@ -197,6 +208,45 @@ struct CoulombSpring {
   {
     return 0.5 * (ft[0] * ft[0] + ft[1] * ft[1] + ft[2] * ft[2]) / kt;
   }
+  /* The slide of a spring of separation sep past the bound: new anchors
+     at the contact points moved by ds along u and dt along v (the contact
+     segments' edge vectors), whose tangential separation is the spring's
+     shortened to the bound, gamma_S F_n / k_t. The least-squares solution
+     of P (ds u - dt v) = w, P the projection off n; where P u and P v lie
+     on one line (parallel segments, or a joint, u = 0) it is the
+     minimum-norm one, and the part of w across that line is let go. */
+  void slide(const double sep[3], const double n[3], double fn, const double u[3],
+             const double v[3], double &ds, double &dt) const
+  {
+    double ft[3];
+    const double ftmag = std::sqrt(held(sep, n, ft));
+    const double r = ftmag > 0.0 ? mu * fn / ftmag : 0.0;
+    const double un = u[0] * n[0] + u[1] * n[1] + u[2] * n[2];
+    const double vn = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
+    double a[3], b[3], w[3];
+    for (int d = 0; d < 3; d++) {
+      a[d] = u[d] - un * n[d];
+      b[d] = -(v[d] - vn * n[d]);
+      w[d] = -r * ft[d] / kt;
+    }
+    const double aa = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
+    const double bb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2];
+    const double ab = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    const double aw = a[0] * w[0] + a[1] * w[1] + a[2] * w[2];
+    const double bw = b[0] * w[0] + b[1] * w[1] + b[2] * w[2];
+    const double det = aa * bb - ab * ab;
+    if (det > RANK_TWO * aa * bb) {
+      ds = (bb * aw - ab * bw) / det;
+      dt = (aa * bw - ab * aw) / det;
+    } else if (aa + bb > 0.0) {
+      // rank one: the pseudo-inverse is the transpose over |A|_F^2
+      ds = aw / (aa + bb);
+      dt = bw / (aa + bb);
+    } else
+      ds = dt = 0.0;
+  }
+  // below this sin^2 of their angle P u and P v count as one line
+  static constexpr double RANK_TWO = 1.0e-12;
 };
 
 // The contact model of one pair of atom types: fiber diameter D, the normal

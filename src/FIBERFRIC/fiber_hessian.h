@@ -257,11 +257,20 @@ inline void hertz(const double p0[3], const double p1[3], const double q0[3], co
    1 at l = D, for a contact inside a segment: test_fiber_hessian): the
    force is no gradient of an energy, of |ft|^2 / 2 k_t neither. Where the axes meet (d = 0) n has no
    derivative: only the P dsep term is kept. */
+/* A spring that slides at the bound (slip truncate) has ft = -gamma_S F_n
+   P sep / |P sep|, F_n the contact's normal force: with its held ft_h and
+   t = ft / |ft|, the consistent tangent d ft = (gamma_S F_n / |ft_h|)
+   (I - t t^T) d ft_h + gamma_S t dF_n, dF_n = (dF_n/dd) grad d over the
+   contact nodes (grad of d at node m: w_m n). */
+struct Slide {
+  double mu, fn, dfn_dd;
+};
+
 inline void spring_jacobian(const double a0[3], const double a1[3], const double b0[3],
                             const double b1[3], double s0, double t0, const double p0[3],
                             const double p1[3], const double q0[3], const double q1[3],
                             const FiberGeometry::SegmentPair &c, bool free_s, bool free_t,
-                            double kt, double J[24][24])
+                            double kt, double J[24][24], const Slide *slide = nullptr)
 {
   for (int i = 0; i < 24; i++)
     for (int j = 0; j < 24; j++) J[i][j] = 0.0;
@@ -288,6 +297,25 @@ inline void spring_jacobian(const double a0[3], const double a1[3], const double
     for (int col = 0; col < 12; col++) {
       const double sdn = sep[0] * Dn[0][col] + sep[1] * Dn[1][col] + sep[2] * Dn[2][col];
       for (int i = 0; i < 3; i++) dft[i][12 + col] = kt * (sn * Dn[i][col] + n[i] * sdn);
+    }
+  }
+  if (slide) {
+    double ft[3], ftmag = 0.0;
+    for (int i = 0; i < 3; i++) {
+      ft[i] = -kt * (P[i][0] * sep[0] + P[i][1] * sep[1] + P[i][2] * sep[2]);
+      ftmag += ft[i] * ft[i];
+    }
+    ftmag = std::sqrt(ftmag);
+    if (ftmag > 0.0) {
+      const double r = slide->mu * slide->fn / ftmag;
+      double t[3], dfn[24] = {0.0};
+      for (int i = 0; i < 3; i++) t[i] = ft[i] / ftmag;
+      FiberContact::add_distance_gradient(c, slide->dfn_dd, dfn + 12);
+      for (int col = 0; col < 24; col++) {
+        const double td = t[0] * dft[0][col] + t[1] * dft[1][col] + t[2] * dft[2][col];
+        for (int i = 0; i < 3; i++)
+          dft[i][col] = r * (dft[i][col] - t[i] * td) + slide->mu * t[i] * dfn[col];
+      }
     }
   }
   for (int k = 0; k < 4; k++)

@@ -46,8 +46,9 @@ static constexpr double KT_OVERLAP = 0.01;
 /* ---------------------------------------------------------------------- */
 
 PairFiberHertzHistory::PairFiberHertzHistory(LAMMPS *lmp) :
-    PairFiberHertz(lmp), mu(nullptr), kt_set(nullptr), kt(nullptr), springs(nullptr), placed(false),
-    nstick(0), nbreak(0), nover(0), nbreak_total(0.0), espring(0.0), hold(false), keep_terms(false)
+    PairFiberHertz(lmp), mu(nullptr), kt_set(nullptr), kt(nullptr), truncate(0), springs(nullptr),
+    placed(false), nstick(0), nbreak(0), nover(0), nbreak_total(0.0), espring(0.0), hold(false),
+    keep_terms(false)
 {
   delete[] pvector;
   nextra = 5;
@@ -141,21 +142,20 @@ int PairFiberHertzHistory::tangential(Candidate &cand, const Contact &k,
         {k, fn, &m, static_cast<int>(&cand - candidates.data()), keep_contacts ? nrecord : -1});
     return 0;
   }
-  cand.spring = e;
-  return pull(e, orient, k, m, fn, ftmag);
+  return pull(cand, e, orient, k, m, fn, ftmag);
 }
 
 /* ----------------------------------------------------------------------
    spring e (orientation orient) pulled by the separation of its anchors,
    material points of the two fibers, across contact k; it holds (returns 1,
-   its force applied) until Coulomb breaks it
+   its force applied, and it is cand's spring) until Coulomb breaks it, or
+   slides to the bound as a new spring (slip truncate)
 ------------------------------------------------------------------------- */
 
-int PairFiberHertzHistory::pull(int e, int orient, const Contact &k, const FiberContact::Model &m,
-                                double fn, double &ftmag)
+int PairFiberHertzHistory::pull(Candidate &cand, int e, int orient, const Contact &k,
+                                const FiberContact::Model &m, double fn, double &ftmag)
 {
-  FixFiberSprings::Entry &entry = springs->table[e];
-  Spring s = orient > 0 ? entry.spring : entry.spring.swapped();
+  Spring s = orient > 0 ? springs->table[e].spring : springs->table[e].spring.swapped();
   int node[4];
   double sep[3];
   if (!anchors_at(s, k, node, sep))
@@ -163,16 +163,35 @@ int PairFiberHertzHistory::pull(int e, int orient, const Contact &k, const Fiber
                "Pair fiber/hertz/history: an anchor node of the spring at atoms {} {} is not a "
                "ghost atom; segments may be longer than segmax",
                (tagint) s.a0, (tagint) s.b0);
+  const tagint *tag = atom->tag;
   double ft[3];
-  if (hold) {
+  cand.spring = e;
+  bool slid = false;
+  // a truncated spring is never held: its slide is continuous in the
+  // positions, and its Jacobian (the consistent tangent) is known
+  if (hold && !m.spring.truncate) {
     if (!m.spring.within(m.spring.held(sep, k.c.n, ft), fn)) nover++;
   } else if (!m.spring.force(sep, k.c.n, fn, ft)) {
-    entry.used = -1;
+    springs->table[e].used = -1;
     nbreak++;
-    return 0;
+    if (!m.spring.truncate) return 0;
+    const FiberLammps::Rows x = FiberLammps::rows(atom->x);
+    double u[3], v[3], ds, dt;
+    for (int d = 0; d < 3; d++) {
+      u[d] = x[k.node[1]][d] - x[k.node[0]][d];
+      v[d] = x[k.node[3]][d] - x[k.node[2]][d];
+    }
+    m.spring.slide(sep, k.c.n, fn, u, v, ds, dt);
+    const tagint seg[4] = {tag[k.node[0]], tag[k.node[1]], tag[k.node[2]], tag[k.node[3]]};
+    s = {seg[0], seg[1], seg[2], seg[3], k.c.s + ds, k.c.t + dt, seg[0], seg[1], seg[2], seg[3]};
+    e = cand.spring = springs->add(s);
+    orient = springs->table[e].spring.a0 == s.a0 ? 1 : -1;
+    anchors_at(s, k, node, sep);
+    m.spring.held(sep, k.c.n, ft);
+    slid = true;
   }
+  FixFiberSprings::Entry &entry = springs->table[e];
   entry.used = springs->evaluation;
-  const tagint *tag = atom->tag;
   s.h0 = tag[k.node[0]];
   s.h1 = tag[k.node[1]];
   s.h2 = tag[k.node[2]];
@@ -191,7 +210,10 @@ int PairFiberHertzHistory::pull(int e, int orient, const Contact &k, const Fiber
                  m.spring.kt,
                  k.c,
                  false,
-                 false};
+                 false,
+                 slid ? m.spring.mu : 0.0,
+                 fn,
+                 k.delta > 0.0 ? -1.5 * fn / k.delta : 0.0};    // F_n = k_n delta^(3/2)
     FiberHessian::free_parameters(k, t.free_s, t.free_t);
     spring_terms.push_back(t);
   }
@@ -296,9 +318,8 @@ void PairFiberHertzHistory::contacts_done()
     int stick = 1;
     if (given[p] >= 0) {
       const int e = springs->add(let_go[given[p]]);
-      cand.spring = e;
-      stick = pull(e, springs->table[e].spring.holds(seg[0], seg[1], seg[2], seg[3]), k, *pc.model,
-                   pc.fn, ft);
+      stick = pull(cand, e, springs->table[e].spring.holds(seg[0], seg[1], seg[2], seg[3]), k,
+                   *pc.model, pc.fn, ft);
     } else {
       // new spring at the contact points: no tangential force yet
       cand.spring = springs->add(
@@ -466,6 +487,37 @@ void PairFiberHertzHistory::allocate()
 }
 
 /* ----------------------------------------------------------------------
+   pair_style fiber/hertz/history [segmax L] [slip remove|truncate]
+------------------------------------------------------------------------- */
+
+void PairFiberHertzHistory::settings(int narg, char **arg)
+{
+  truncate = 0;
+  std::vector<char *> base;    // fiber/hertz's own keywords
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (iarg + 2 > narg)
+      error->all(FLERR, "Pair style fiber/hertz/history: keyword {} needs a value", arg[iarg]);
+    if (strcmp(arg[iarg], "slip") == 0) {
+      if (strcmp(arg[iarg + 1], "remove") == 0)
+        truncate = 0;
+      else if (strcmp(arg[iarg + 1], "truncate") == 0)
+        truncate = 1;
+      else
+        error->all(FLERR,
+                   "Pair style fiber/hertz/history: slip {} unknown (allowed: remove, truncate)",
+                   arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "segmax") == 0) {
+      base.push_back(arg[iarg]);
+      base.push_back(arg[iarg + 1]);
+    } else
+      error->all(FLERR,
+                 "Pair style fiber/hertz/history: unknown keyword {} (allowed: segmax, slip)",
+                 arg[iarg]);
+  }
+  PairFiberHertz::settings(static_cast<int>(base.size()), base.data());
+}
+
+/* ----------------------------------------------------------------------
    pair_coeff I J D k_n gamma_S [k_t]
 ------------------------------------------------------------------------- */
 
@@ -542,7 +594,7 @@ double PairFiberHertzHistory::init_one(int i, int j)
   mu[j][i] = mu[i][j];
   kt_set[j][i] = kt_set[i][j];
   kt[j][i] = kt[i][j];
-  model[i][j].spring = model[j][i].spring = {kt[i][j], mu[i][j]};
+  model[i][j].spring = model[j][i].spring = {kt[i][j], mu[i][j], truncate == 1};
   return cut;
 }
 
@@ -574,6 +626,23 @@ void PairFiberHertzHistory::read_restart(FILE *fp)
         MPI_Bcast(&mu[i][j], 1, MPI_DOUBLE, 0, world);
         MPI_Bcast(&kt_set[i][j], 1, MPI_DOUBLE, 0, world);
       }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertzHistory::write_restart_settings(FILE *fp)
+{
+  PairFiberHertz::write_restart_settings(fp);
+  fwrite(&truncate, sizeof(int), 1, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFiberHertzHistory::read_restart_settings(FILE *fp)
+{
+  PairFiberHertz::read_restart_settings(fp);
+  if (comm->me == 0) utils::sfread(FLERR, &truncate, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&truncate, 1, MPI_INT, 0, world);
 }
 
 /* ----------------------------------------------------------------------
@@ -636,9 +705,10 @@ void PairFiberHertzHistory::add_hessian(FiberHessianSink &sink)
   const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   for (const SpringTerm &t : spring_terms) {
     double J[24][24];
+    const FiberHessian::Slide slide{t.mu, t.fn, t.dfn_dd};
     FiberHessian::spring_jacobian(x[t.node[0]], x[t.node[1]], x[t.node[2]], x[t.node[3]], t.s0,
                                   t.t0, x[t.node[4]], x[t.node[5]], x[t.node[6]], x[t.node[7]], t.c,
-                                  t.free_s, t.free_t, t.kt, J);
+                                  t.free_s, t.free_t, t.kt, J, t.mu > 0.0 ? &slide : nullptr);
     // the system's Hessian is minus the force's Jacobian
     for (auto &row : J)
       for (double &h : row) h = -h;

@@ -23,11 +23,14 @@ class PairFiberHertzHistory : public PairFiberHertz {
   PairFiberHertzHistory(class LAMMPS *);
   ~PairFiberHertzHistory() override;
   void compute(int, int) override;
+  void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
   double init_one(int, int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
   void *extract(const char *, int &) override;
@@ -40,6 +43,7 @@ class PairFiberHertzHistory : public PairFiberHertz {
   double **mu;                       // static friction coefficient gamma_S
   double **kt_set;                   // tangential stiffness as given; 0 = default from k_n
   double **kt;                       // tangential stiffness in use
+  int truncate;                      // slip: 0 remove (the paper), 1 truncate (Cundall-Strack)
   class FixFiberSprings *springs;    // the contact history; none without friction
   bool placed;                       // this style made the placeholder fix (place_history)
   void place_history();
@@ -50,12 +54,15 @@ class PairFiberHertzHistory : public PairFiberHertz {
   double espring;         // energy stored in the springs
 
   // the springs of the last evaluation as their Jacobian takes them:
-  // anchor nodes (a0, a1, b0, b1) and contact nodes (p0, p1, q0, q1)
+  // anchor nodes (a0, a1, b0, b1) and contact nodes (p0, p1, q0, q1);
+  // a spring that slid (slip truncate) also with gamma_S (0 for one that
+  // held), F_n and dF_n/dd (FiberHessian::Slide)
   struct SpringTerm {
     int node[8];
     double s0, t0, kt;
     FiberGeometry::SegmentPair c;
     bool free_s, free_t;
+    double mu, fn, dfn_dd;
   };
   bool hold, keep_terms;    // hold_springs
   std::vector<SpringTerm> spring_terms;
@@ -65,7 +72,8 @@ class PairFiberHertzHistory : public PairFiberHertz {
   int tangential(Candidate &, const FiberContact::Contact &, const FiberContact::Model &, double,
                  double &) override;
   void contacts_done() override;
-  int pull(int, int, const FiberContact::Contact &, const FiberContact::Model &, double, double &);
+  int pull(Candidate &, int, int, const FiberContact::Contact &, const FiberContact::Model &,
+           double, double &);
   static void unique_springs(std::vector<FiberContact::Spring> &);
   double separation(const FiberContact::Spring &, const FiberContact::Contact &) const;
   void gather(const std::vector<FiberContact::Spring> &, std::vector<FiberContact::Spring> &) const;
