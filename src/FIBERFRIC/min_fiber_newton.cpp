@@ -80,7 +80,8 @@ static constexpr int GMRES_RESTART = 30;
 
 MinFiberNewton::MinFiberNewton(LAMMPS *lmp) :
     Min(lmp), maxcg(MAXCG_DEFAULT), lambda(LAMBDA_START), nu(2.0), gprevious(0.0),
-    eta_previous(ETA_MAX), x0(nullptr), dx(nullptr), nproduct(0), frictional(false),
+    eta_previous(ETA_MAX), x0(nullptr), dx(nullptr), nproduct(0), tassemble(0.0), tsolve(0.0),
+    frictional(false),
     symmetric(true), nslip(0), npass(0), ngroup(0)
 {
   // evaluations repeated within an iteration (trial steps) start from the
@@ -163,6 +164,7 @@ int MinFiberNewton::iterate(int maxiter)
   gprevious = 0.0;
   eta_previous = ETA_MAX;
   nproduct = nslip = npass = 0;
+  tassemble = tsolve = 0.0;
   group.clear();
   const int stop = newton_iterations(maxiter);
   // Min::run evaluates the state it leaves again (except after MAXITER):
@@ -170,7 +172,10 @@ int MinFiberNewton::iterate(int maxiter)
   hold(false);
   // what a Newton iteration cost beyond its force evaluations
   if (comm->me == 0) {
-    utils::logmesg(lmp, "  fiber/newton: {} Hessian products in {} iterations\n", nproduct, niter);
+    utils::logmesg(lmp,
+                   "  fiber/newton: {} Hessian products in {} iterations; {:.3f} s assembling H, "
+                   "{:.3f} s solving\n",
+                   nproduct, niter, tassemble, tsolve);
     if (frictional)
       utils::logmesg(lmp, "  fiber/newton: {} slips in {} iterations that had them\n", nslip,
                      npass);
@@ -392,6 +397,7 @@ void MinFiberNewton::restore()
 
 MinFiberNewton::Model MinFiberNewton::newton_step()
 {
+  const double t0 = MPI_Wtime();
   FiberHessianSink sink(atom->tag);
   sink.blocks.swap(myblocks);
   sink.blocks.clear();
@@ -410,11 +416,15 @@ MinFiberNewton::Model MinFiberNewton::newton_step()
   }
   FiberMPI::gather(myblocks, MPI_DOUBLE, world, 0, blocks);
   FiberMPI::gather(mynodes, MPI_DOUBLE, world, 0, nodes);
+  const double t1 = MPI_Wtime();
 
   step.assign(3 * atom->natoms, 0.0);
   Model model{0.0, 0.0, 0.0, 0.0};
   int ok = 0;
   if (comm->me == 0) ok = solve(model);
+  const double t2 = MPI_Wtime();
+  tassemble += t1 - t0;
+  tsolve += t2 - t1;
   double scalars[6] = {model.gp, model.pHp, model.gHp, model.Hp2, lambda, (double) ok};
   MPI_Bcast(scalars, 6, MPI_DOUBLE, 0, world);
   if (scalars[5] == 0.0)

@@ -46,6 +46,7 @@ class MinFiberNewton : public Min {
   double *x0;                                // positions before the trial step (fix_minimize)
   double *dx;                                // the step of the owned atoms (fix_minimize)
   bigint nproduct;                           // products with H in this minimization
+  double tassemble, tsolve;                  // seconds in add_hessian and gather, and in solve
   bool frictional;                           // a style holds springs (return mapping)
   bool symmetric;                            // H of this iteration is symmetric
   bigint nslip, npass;                       // slips, and iterations that had them
