@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -75,11 +76,32 @@ class BlockMatrix {
   const double *block(int k) const { return &val[9 * k]; }
   const double *diagonal(int i) const { return block(diag[i]); }
 
+  /* Products split over processes that each hold all of H and x: this
+     one computes rows [first, last) of y and share(y) fills in the other
+     processes' rows. Each row is the same sum in the same order as
+     unsplit, so y is the same to the bit. */
+  void split(int first, int last, std::function<void(Vector &)> share_rows)
+  {
+    row0 = first;
+    row1 = last;
+    share = std::move(share_rows);
+  }
+  // rows [first, last) of part `part` of `parts`: equal shares of blocks
+  std::pair<int, int> rows_of(int part, int parts) const
+  {
+    const auto at = [&](int p) {
+      const long target = (long) start.back() * p / parts;
+      return (int) (std::lower_bound(start.begin(), start.end() - 1, target) - start.begin());
+    };
+    return {at(part), part + 1 == parts ? nodes() : at(part + 1)};
+  }
+
   // y = (H + sigma I) x
   Vector times(const Vector &x, double sigma) const
   {
     Vector y(x.size());
-    for (int i = 0; i < nodes(); i++) {
+    const int last = share ? row1 : nodes();
+    for (int i = share ? row0 : 0; i < last; i++) {
       double yi[3] = {sigma * x[3 * i], sigma * x[3 * i + 1], sigma * x[3 * i + 2]};
       for (int k = start[i]; k < start[i + 1]; k++) {
         const double *a = &val[9 * k];
@@ -89,10 +111,11 @@ class BlockMatrix {
       }
       for (int r = 0; r < 3; r++) y[3 * i + r] = yi[r];
     }
+    if (share) share(y);
     return y;
   }
 
-  // y = H^T x
+  // y = H^T x (every process all of it: a Cauchy step's rare product)
   Vector times_transpose(const Vector &x) const
   {
     Vector y = Vector::Zero(x.size());
@@ -118,6 +141,8 @@ class BlockMatrix {
  private:
   std::vector<int> start, col, diag;
   std::vector<double> val;
+  int row0 = 0, row1 = 0;
+  std::function<void(Vector &)> share;    // none: not split
 };
 
 // diagonal shift of every block relative to its mean diagonal (it keeps a

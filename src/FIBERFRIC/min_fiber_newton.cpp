@@ -414,35 +414,32 @@ MinFiberNewton::Model MinFiberNewton::newton_step()
     mynodes[NODE * i + 4] = atom->molecule_flag ? (double) atom->molecule[i]
                                                 : (double) atom->tag[i];
   }
-  FiberMPI::gather(myblocks, MPI_DOUBLE, world, 0, blocks);
-  FiberMPI::gather(mynodes, MPI_DOUBLE, world, 0, nodes);
+  FiberMPI::gather(myblocks, MPI_DOUBLE, world, -1, blocks);
+  FiberMPI::gather(mynodes, MPI_DOUBLE, world, -1, nodes);
   const double t1 = MPI_Wtime();
 
+  // every rank solves with the same data and arithmetic, and so takes the
+  // same decisions: no broadcast
   step.assign(3 * atom->natoms, 0.0);
   Model model{0.0, 0.0, 0.0, 0.0};
-  int ok = 0;
-  if (comm->me == 0) ok = solve(model);
+  const int ok = solve(model);
   const double t2 = MPI_Wtime();
   tassemble += t1 - t0;
   tsolve += t2 - t1;
-  double scalars[6] = {model.gp, model.pHp, model.gHp, model.Hp2, lambda, (double) ok};
-  MPI_Bcast(scalars, 6, MPI_DOUBLE, 0, world);
-  if (scalars[5] == 0.0)
+  if (!ok)
     error->all(FLERR,
                "Min style fiber/newton: no step of H + lambda I decreases its model even at "
                "lambda {}",
                LAMBDA_MAX);
-  model = {scalars[0], scalars[1], scalars[2], scalars[3]};
-  lambda = scalars[4];
-  MPI_Bcast(&nproduct, 1, MPI_LMP_BIGINT, 0, world);
-  MPI_Bcast(step.data(), (int) step.size(), MPI_DOUBLE, 0, world);
   for (int i = 0; i < nlocal; i++)
     for (int d = 0; d < 3; d++) dx[3 * i + d] = step[3 * (atom->tag[i] - 1) + d];
   return model;
 }
 
 /* ----------------------------------------------------------------------
-   on rank 0: H from the gathered blocks (summed where they repeat), then
+   on every rank: H from the gathered blocks (summed where they repeat), its
+   products split over the ranks by rows (each rank's rows, then an
+   allgather), then
    the step of H + lambda <diag H> I for the gradient -f, lambda raised
    until CG meets only positive curvature (GMRES where H is not symmetric:
    until the step decreases the model of |g|^2); returns 0 if it never does
@@ -453,7 +450,21 @@ int MinFiberNewton::solve(Model &model)
   static_assert(FiberHessianSink::BLOCK == FiberPCG::BlockMatrix::LIST,
                 "the sink's blocks are the matrix's list");
   const int n = (int) step.size() / 3;
-  const FiberPCG::BlockMatrix H(n, blocks, 1);    // nodes are atom IDs
+  FiberPCG::BlockMatrix H(n, blocks, 1);    // nodes are atom IDs
+  if (comm->nprocs > 1) {
+    rowcounts.resize(comm->nprocs);
+    rowdispls.resize(comm->nprocs);
+    for (int p = 0; p < comm->nprocs; p++) {
+      const std::pair<int, int> rows = H.rows_of(p, comm->nprocs);
+      rowdispls[p] = 3 * rows.first;
+      rowcounts[p] = 3 * (rows.second - rows.first);
+    }
+    const std::pair<int, int> mine = H.rows_of(comm->me, comm->nprocs);
+    H.split(mine.first, mine.second, [this](Vector &y) {
+      MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, y.data(), rowcounts.data(),
+                     rowdispls.data(), MPI_DOUBLE, world);
+    });
+  }
 
   Vector g(3 * n);
   for (size_t k = 0; k < nodes.size(); k += NODE) {

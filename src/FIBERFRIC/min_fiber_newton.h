@@ -51,10 +51,10 @@ class MinFiberNewton : public Min {
   bool symmetric;                            // H of this iteration is symmetric
   bigint nslip, npass;                       // slips, and iterations that had them
   // kept from iteration to iteration: this rank's Hessian blocks and
-  // nodes, all of them (rank 0), the step, and each node's fiber (rank 0,
-  // from the molecule IDs at the first iteration)
+  // nodes, all of them, the step, each node's fiber (from the molecule IDs
+  // at the first iteration), and each rank's rows of a product with H
   std::vector<double> myblocks, blocks, mynodes, nodes, step;
-  std::vector<int> group;
+  std::vector<int> group, rowcounts, rowdispls;
   int ngroup;
 
   int newton_iterations(int);
