@@ -39,33 +39,45 @@ class BlockMatrix {
  public:
   static constexpr int LIST = 11;
 
-  BlockMatrix(int n, const std::vector<double> &list, int base) : start(n + 1, 0), diag(n)
+  BlockMatrix() = default;
+  BlockMatrix(int n, const std::vector<double> &list, int base) { assemble(n, list, base); }
+
+  // H from a list as above, in the storage of the last one (a Newton
+  // iteration assembles one per step: no allocation once it has grown)
+  void assemble(int n, const std::vector<double> &list, int base)
   {
     // the blocks of each row by counting sort, then each row by column
     const int nlist = (int) (list.size() / LIST);
-    std::vector<int> first(n + 1, 0);
+    first.assign(n + 1, 0);
     for (int b = 0; b < nlist; b++) first[(int) list[LIST * b] - base + 1]++;
     for (int i = 0; i < n; i++) first[i + 1] += first[i] + 1;    // + the diagonal
-    std::vector<std::pair<int, int>> entry(first[n]);            // (column, block)
-    std::vector<int> fill(first.begin(), first.end() - 1);
+    entry.resize(first[n]);                                      // (column, block)
+    fill.assign(first.begin(), first.end() - 1);
     for (int i = 0; i < n; i++) entry[fill[i]++] = {i, -1};    // zero if no term gives it
     for (int b = 0; b < nlist; b++)
       entry[fill[(int) list[LIST * b] - base]++] = {(int) list[LIST * b + 1] - base, b};
-    col.reserve(first[n]);
-    val.reserve(9 * (size_t) first[n]);
+    start.assign(n + 1, 0);
     for (int i = 0; i < n; i++) {
       std::sort(entry.begin() + first[i], entry.begin() + first[i + 1]);
+      int unique = 0;
+      for (int k = first[i]; k < first[i + 1]; k++)
+        if (k == first[i] || entry[k].first != entry[k - 1].first) unique++;
+      start[i + 1] = start[i] + unique;
+    }
+    col.resize(start[n]);
+    val.assign(9 * (size_t) start[n], 0.0);
+    diag.resize(n);
+    for (int i = 0; i < n; i++) {
+      int at = start[i] - 1;
       for (int k = first[i]; k < first[i + 1]; k++) {
         if (k == first[i] || entry[k].first != entry[k - 1].first) {
-          if (entry[k].first == i) diag[i] = (int) col.size();
-          col.push_back(entry[k].first);
-          val.resize(val.size() + 9, 0.0);
+          col[++at] = entry[k].first;
+          if (entry[k].first == i) diag[i] = at;
         }
         if (entry[k].second >= 0)
           for (int e = 0; e < 9; e++)
-            val[val.size() - 9 + e] += list[(size_t) LIST * entry[k].second + 2 + e];
+            val[9 * (size_t) at + e] += list[(size_t) LIST * entry[k].second + 2 + e];
       }
-      start[i + 1] = (int) col.size();
     }
   }
 
@@ -141,6 +153,8 @@ class BlockMatrix {
  private:
   std::vector<int> start, col, diag;
   std::vector<double> val;
+  std::vector<int> first, fill;    // assemble's scratch, kept with its storage
+  std::vector<std::pair<int, int>> entry;
   int row0 = 0, row1 = 0;
   std::function<void(Vector &)> share;    // none: not split
 };

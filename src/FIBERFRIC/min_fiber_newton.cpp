@@ -81,13 +81,15 @@ static constexpr int GMRES_RESTART = 30;
 MinFiberNewton::MinFiberNewton(LAMMPS *lmp) :
     Min(lmp), maxcg(MAXCG_DEFAULT), lambda(LAMBDA_START), nu(2.0), gprevious(0.0),
     eta_previous(ETA_MAX), x0(nullptr), dx(nullptr), nproduct(0), tassemble(0.0), tsolve(0.0),
-    frictional(false),
-    symmetric(true), nslip(0), npass(0), ngroup(0)
+    frictional(false), symmetric(true), nslip(0), npass(0), ngroup(0)
 {
   // evaluations repeated within an iteration (trial steps) start from the
   // springs the iteration started with (fix FIBER_SPRINGS)
   searchflag = 1;
 }
+
+// (here, where the matrix's type is complete)
+MinFiberNewton::~MinFiberNewton() = default;
 
 /* ---------------------------------------------------------------------- */
 
@@ -450,7 +452,9 @@ int MinFiberNewton::solve(Model &model)
   static_assert(FiberHessianSink::BLOCK == FiberPCG::BlockMatrix::LIST,
                 "the sink's blocks are the matrix's list");
   const int n = (int) step.size() / 3;
-  FiberPCG::BlockMatrix H(n, blocks, 1);    // nodes are atom IDs
+  if (!hessian) hessian.reset(new FiberPCG::BlockMatrix());
+  FiberPCG::BlockMatrix &H = *hessian;
+  H.assemble(n, blocks, 1);    // nodes are atom IDs
   if (comm->nprocs > 1) {
     rowcounts.resize(comm->nprocs);
     rowdispls.resize(comm->nprocs);

@@ -14,7 +14,12 @@ MinimizeStyle(fiber/newton,MinFiberNewton);
 
 #include "min.h"
 
+#include <memory>
 #include <vector>
+
+namespace FiberPCG {
+class BlockMatrix;
+}
 
 namespace LAMMPS_NS {
 
@@ -23,6 +28,7 @@ class FiberHessianTerms;
 class MinFiberNewton : public Min {
  public:
   MinFiberNewton(class LAMMPS *);
+  ~MinFiberNewton() override;
   void init() override;
   void setup_style() override;
   void reset_vectors() override;
@@ -55,6 +61,7 @@ class MinFiberNewton : public Min {
   // at the first iteration), and each rank's rows of a product with H
   std::vector<double> myblocks, blocks, mynodes, nodes, step;
   std::vector<int> group, rowcounts, rowdispls;
+  std::unique_ptr<FiberPCG::BlockMatrix> hessian;    // assembled in place every iteration
   int ngroup;
 
   int newton_iterations(int);
