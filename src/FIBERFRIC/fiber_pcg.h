@@ -30,8 +30,8 @@ namespace FiberPCG {
 
 using Vector = Eigen::VectorXd;
 
-/* A matrix of 3x3 blocks between n nodes, rows in node order and
-   each row's blocks in column order, from a list of blocks of LIST doubles
+/* A matrix of 3x3 blocks between n nodes, rows in node order (each
+   row's blocks: see assemble), from a list of blocks of LIST doubles
    each (row node, column node, 9 entries row-major), nodes numbered from
    base (1 for atom IDs); repeats are summed. Every row holds its diagonal
    block. */
@@ -43,41 +43,58 @@ class BlockMatrix {
   BlockMatrix(int n, const std::vector<double> &list, int base) { assemble(n, list, base); }
 
   // H from a list as above, in the storage of the last one (a Newton
-  // iteration assembles one per step: no allocation once it has grown)
+  // iteration assembles one per step: no allocation once it has grown).
+  // A row's blocks: the diagonal, then the others in the order the list
+  // first names them.
   void assemble(int n, const std::vector<double> &list, int base)
   {
-    // the blocks of each row by counting sort, then each row by column
+    // the list's blocks by row (counting sort), with their columns
     const int nlist = (int) (list.size() / LIST);
     first.assign(n + 1, 0);
     for (int b = 0; b < nlist; b++) first[(int) list[LIST * b] - base + 1]++;
-    for (int i = 0; i < n; i++) first[i + 1] += first[i] + 1;    // + the diagonal
-    entry.resize(first[n]);                                      // (column, block)
+    for (int i = 0; i < n; i++) first[i + 1] += first[i];
+    entry.resize(nlist);
     fill.assign(first.begin(), first.end() - 1);
-    for (int i = 0; i < n; i++) entry[fill[i]++] = {i, -1};    // zero if no term gives it
     for (int b = 0; b < nlist; b++)
       entry[fill[(int) list[LIST * b] - base]++] = {(int) list[LIST * b + 1] - base, b};
+
+    // the distinct columns of each row, marked in slot (-1: none yet)
+    slot.assign(n, -1);
+    const auto column_of = [&](int k) {
+      return entry[k].first;
+    };
+    const auto unmark = [&](int i) {
+      slot[i] = -1;
+      for (int k = first[i]; k < first[i + 1]; k++) slot[column_of(k)] = -1;
+    };
     start.assign(n + 1, 0);
     for (int i = 0; i < n; i++) {
-      std::sort(entry.begin() + first[i], entry.begin() + first[i + 1]);
-      int unique = 0;
+      int distinct = 1;
+      slot[i] = 0;
       for (int k = first[i]; k < first[i + 1]; k++)
-        if (k == first[i] || entry[k].first != entry[k - 1].first) unique++;
-      start[i + 1] = start[i] + unique;
+        if (slot[column_of(k)] < 0) slot[column_of(k)] = distinct++;
+      start[i + 1] = start[i] + distinct;
+      unmark(i);
     }
     col.resize(start[n]);
     val.assign(9 * (size_t) start[n], 0.0);
     diag.resize(n);
     for (int i = 0; i < n; i++) {
-      int at = start[i] - 1;
+      int next = start[i];
+      diag[i] = next;
+      col[next] = i;
+      slot[i] = next++;
       for (int k = first[i]; k < first[i + 1]; k++) {
-        if (k == first[i] || entry[k].first != entry[k - 1].first) {
-          col[++at] = entry[k].first;
-          if (entry[k].first == i) diag[i] = at;
+        const int j = column_of(k);
+        if (slot[j] < 0) {
+          col[next] = j;
+          slot[j] = next++;
         }
-        if (entry[k].second >= 0)
-          for (int e = 0; e < 9; e++)
-            val[9 * (size_t) at + e] += list[(size_t) LIST * entry[k].second + 2 + e];
+        const double *block = &list[(size_t) LIST * entry[k].second + 2];
+        double *to = &val[9 * (size_t) slot[j]];
+        for (int e = 0; e < 9; e++) to[e] += block[e];
       }
+      unmark(i);
     }
   }
 
@@ -153,8 +170,8 @@ class BlockMatrix {
  private:
   std::vector<int> start, col, diag;
   std::vector<double> val;
-  std::vector<int> first, fill;    // assemble's scratch, kept with its storage
-  std::vector<std::pair<int, int>> entry;
+  std::vector<int> first, fill, slot;        // assemble's scratch, kept with its storage
+  std::vector<std::pair<int, int>> entry;    // (column, list block) by row
   int row0 = 0, row1 = 0;
   std::function<void(Vector &)> share;    // none: not split
 };
