@@ -277,6 +277,41 @@ TEST(PairFiberFriction, TruncatedSpringSlidesAtTheBound)
   EXPECT_NEAR(first, gamma * fn / ktdu, 1.0);
 }
 
+// slip truncate is kept in restart files: read back, the same contact
+// pulled in steps of 1.2 gamma_S F_n / (5 k_t) loads elastically for four
+// steps and then slides at the bound (slip remove would break it: F_t 0)
+TEST(PairFiberFriction, TruncateSurvivesRestart)
+{
+  const double gamma = 0.5, fn = 1.0;
+  const std::string file = "fiberfric_truncate.restart";
+  Scene S;
+  Lammps L(MPI_COMM_SELF);
+  threshold_scene(L, S, gamma, 90.0, fn, "truncate");
+  L.cmd("run 0");
+  L.cmd("write_restart " + file);
+  L.cmds({"clear", "read_restart " + file, "compute P all pair fiber/hertz/history",
+          "thermo_style custom step pe c_P[1] c_P[2] c_P[3] c_P[4]", "thermo_modify norm no",
+          "min_style fire", "fix fixA A setforce 0.0 0.0 0.0",
+          fmt::format("fix load B addforce 0.0 0.0 {:.17g}", -0.5 * fn),
+          "fix hold B setforce 0.0 0.0 NULL"});
+  std::remove(file.c_str());
+  L.cmd("minimize 0.0 1.0e-10 1000 2000");
+  const double du = 1.2 * gamma * fn / (5.0 * S.kt());
+  for (int k = 0; k < 8; k++) {
+    L.cmd(fmt::format("displace_atoms B move {:.17g} 0.0 0.0 units box", du));
+    L.cmd("minimize 0.0 1.0e-10 1000 2000");
+    auto *v = (double *) lammps_extract_fix(L.lmp, (char *) "hold", LMP_STYLE_GLOBAL,
+                                            LMP_TYPE_VECTOR, 0, 0);
+    ASSERT_NE(v, nullptr);
+    const double ft = -*v;
+    lammps_free(v);
+    if (k < 4)
+      EXPECT_NEAR(ft, (k + 1) * S.kt() * du, 1e-6 * S.kt() * du) << k;
+    else
+      EXPECT_NEAR(ft, gamma * fn, 1e-6 * gamma * fn) << k;
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 // Objectivity. Three touching fibers (two crossings, at 90 and about 60
 // degrees) with gamma_S = 0.8, the same commands on fiber/hertz. Springs
