@@ -130,6 +130,20 @@ double pull(Lammps &L, double T, double fn, int chunk, int maxchunk, double umax
   return u;
 }
 
+/* one step of the quasi-static pull of the stick-slip tests: B moved by du
+   along x, relaxed; the tangential force on it (fix hold's force before
+   it is zeroed) */
+double drag(Lammps &L, double du)
+{
+  L.cmd(fmt::format("displace_atoms B move {:.17g} 0.0 0.0 units box", du));
+  L.cmd("minimize 0.0 1.0e-10 1000 2000");
+  auto *v = (double *) lammps_extract_fix(L.lmp, (char *) "hold", LMP_STYLE_GLOBAL,
+                                          LMP_TYPE_VECTOR, 0, 0);
+  EXPECT_NE(v, nullptr);
+  const double ft = v ? -*v : 0.0;
+  lammps_free(v);
+  return ft;
+}
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -209,13 +223,7 @@ TEST(PairFiberFriction, StickSlipSawTooth)
     const int nstep = (int) std::ceil(3.5 * gamma * fn / ktdu);
     std::vector<double> ft, breaks;
     for (int k = 0; k < nstep; k++) {
-      L.cmd(fmt::format("displace_atoms B move {:.17g} 0.0 0.0 units box", du));
-      L.cmd("minimize 0.0 1.0e-10 1000 2000");
-      auto *v = (double *) lammps_extract_fix(L.lmp, (char *) "hold", LMP_STYLE_GLOBAL,
-                                              LMP_TYPE_VECTOR, 0, 0);
-      ASSERT_NE(v, nullptr);
-      ft.push_back(-*v);
-      lammps_free(v);
+      ft.push_back(drag(L, du));
       breaks.push_back(cP(L, 4));
     }
     std::vector<double> peaks;
@@ -257,13 +265,7 @@ TEST(PairFiberFriction, TruncatedSpringSlidesAtTheBound)
   int first = -1;
   for (int k = 0; k < nstep; k++) {
     const double before = cP(L, 4);
-    L.cmd(fmt::format("displace_atoms B move {:.17g} 0.0 0.0 units box", du));
-    L.cmd("minimize 0.0 1.0e-10 1000 2000");
-    auto *v = (double *) lammps_extract_fix(L.lmp, (char *) "hold", LMP_STYLE_GLOBAL,
-                                            LMP_TYPE_VECTOR, 0, 0);
-    ASSERT_NE(v, nullptr);
-    const double ft = -*v;
-    lammps_free(v);
+    const double ft = drag(L, du);
     EXPECT_LE(ft, (1.0 + 1e-9) * gamma * fn) << k;
     EXPECT_EQ(cP(L, 2), 1.0) << "the contact keeps a spring " << k;
     if (first < 0 && cP(L, 4) > before) first = k;
@@ -298,13 +300,7 @@ TEST(PairFiberFriction, TruncateSurvivesRestart)
   L.cmd("minimize 0.0 1.0e-10 1000 2000");
   const double du = 1.2 * gamma * fn / (5.0 * S.kt());
   for (int k = 0; k < 8; k++) {
-    L.cmd(fmt::format("displace_atoms B move {:.17g} 0.0 0.0 units box", du));
-    L.cmd("minimize 0.0 1.0e-10 1000 2000");
-    auto *v = (double *) lammps_extract_fix(L.lmp, (char *) "hold", LMP_STYLE_GLOBAL,
-                                            LMP_TYPE_VECTOR, 0, 0);
-    ASSERT_NE(v, nullptr);
-    const double ft = -*v;
-    lammps_free(v);
+    const double ft = drag(L, du);
     if (k < 4)
       EXPECT_NEAR(ft, (k + 1) * S.kt() * du, 1e-6 * S.kt() * du) << k;
     else
