@@ -200,6 +200,14 @@ def main():
               machine(), lmp_version, a.start or "(not recorded)", a.load_start or "?",
               ", ".join("%s %d s" % kv for kv in sorted(times.items())) or "not recorded"), ""]
     md.append(parts[0])
+    newton_tradeoff = os.path.join(here, "tradeoff", "results.gamma0.tsv")
+    if os.path.exists(newton_tradeoff):
+        md.append(subprocess.run(
+            [sys.executable, os.path.join(here, "tradeoff", "report.py"), os.path.join(here, "tradeoff"),
+             a.figures, "--tsv", "results.gamma0.tsv", "--tag", "_gamma0", "--heading",
+             "### Without friction: fiber/newton and its force-balance tolerance "
+             "(`GAMMA=0 PMAX=140 bench/tradeoff/run.sh`)"],
+            stdout=subprocess.PIPE, universal_newlines=True, check=True).stdout)
     md.append("### Where the time goes (LAMMPS's timing breakdown)\n")
     md.append("Summed over every minimization of a run: the trade-off baseline (40 fibers, "
               "gamma_S = 0.5, 1 rank) and the main job as shipped in examples/cycle (250 fibers, "

@@ -12,7 +12,7 @@
 #
 # Environment (defaults in brackets):
 #   GAMMAS ["0 0.1 0.2 0.5 0.8"]  SEEDS ["1 2"]   NF [40]  BOX [auto: initial rho 0.118]
-#   NCYCLE [2]  DVV [0.03]  PMAX [140]  PMIN [1e-5]  FTOL [1e-8]  MAXITER [500]
+#   NCYCLE [2]  DVV [0.03]  PMAX [140]  PMIN [1e-5]  FTOL [1e-8]  MAXITER [1000]
 #   N [4]  ASPECT [20]  JOBS [2]  NP [1: MPI ranks per run]  SAVE [0]
 #   OUT [sweep]  LMP [build/lmp]  EXTRA [: more lmp arguments, e.g. "-var kn 200.5"]
 set -eu
@@ -28,7 +28,7 @@ DVV=${DVV:-0.03}
 PMAX=${PMAX:-140}
 PMIN=${PMIN:-1e-5}
 FTOL=${FTOL:-1e-8}
-MAXITER=${MAXITER:-500}
+MAXITER=${MAXITER:-1000}
 JOBS=${JOBS:-2}
 NP=${NP:-1}
 SAVE=${SAVE:-0}

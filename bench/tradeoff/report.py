@@ -4,6 +4,8 @@ against its knob's reference run, the Pareto front, a recommended setting.
 
   py=$(tools/find-python.sh)
   $py bench/tradeoff/report.py bench/tradeoff FIGDIR [--pth 5]  > section.md
+  $py bench/tradeoff/report.py bench/tradeoff FIGDIR --tsv results.gamma0.tsv --tag _gamma0 \
+      --heading "### ..."  > subsection.md      (run.sh with GAMMA=0)
 
 Measures per run, on the compression-release cycle (tools/analyze_cycle.py):
   rho_C  volume fraction where P first exceeds pth on compression
@@ -33,7 +35,7 @@ from analyze_cycle import analyse_run  # noqa: E402
 REF_OF = {"min": "tol"}
 KNOB_TEXT = {"base": "baseline", "N": "segments N", "dvv": "dV/V", "tol": "ftol/maxiter",
              "min": "minimizer", "kn": "k_n factor", "kt": "k_t factor", "skin": "skin (D)",
-             "seed": "seed"}
+             "seed": "seed", "fbal": "fbal"}
 RECOMMEND_ERR = 0.02  # largest |error in rho_C| accepted for the recommended setting
 
 
@@ -62,8 +64,11 @@ def main():
     ap.add_argument("dir")
     ap.add_argument("figdir")
     ap.add_argument("--pth", type=float, default=5.0, help="pressure threshold for rho_C (K_B l0/L^4)")
+    ap.add_argument("--tsv", default="results.tsv", help="run.sh's table in dir")
+    ap.add_argument("--tag", default="", help="appended to the figures' names")
+    ap.add_argument("--heading", default="## 1. Speed against accuracy (`bench/tradeoff/run.sh`)")
     a = ap.parse_args()
-    rows = list(csv.DictReader(open(os.path.join(a.dir, "results.tsv")), delimiter="\t"))
+    rows = list(csv.DictReader(open(os.path.join(a.dir, a.tsv)), delimiter="\t"))
     for r in rows:
         # states flagged unconverged (converged = 0) are left out, as in doc/results.md
         r.update(analyse_run(os.path.join(a.dir, r["dat"]), None, a.pth, converged_only=True))
@@ -92,37 +97,48 @@ def main():
     base_err = {k: errors(base, ref) for k, ref in refs.items() if k != "skin"}
 
     P = print
-    P("## 1. Speed against accuracy (`bench/tradeoff/run.sh`)\n")
-    P("One compression-release cycle of %d fibers (N = %s, aspect 20, `potentials/paper_reduced`), "
-      "gamma_S = %s, from the random assembly at volume fraction %.3f up to P > %g and back, run by "
-      "`examples/cycle/in.cycle`. One knob at a time is changed from the baseline (in.cycle's "
-      "relaxation: with friction rounds of cg and fire in turn, cg first below jamming, to ftol "
-      "1e-8, maxiter 5000 per round, up to 6 rounds, each followed by a 1000-iteration check, "
-      "doc/relaxation.md; N 4, dV/V 0.03, the set's k_n and "
-      "default k_t, skin 0.5 D, seed 1). States that in.cycle flags unconverged are counted "
-      "(column unconverged) and left out of every measure. "
-      "rho_C is where P first exceeds %g K_B l0/L^4. Errors are relative to the knob's reference "
-      "run (its finest setting, marked *); quickmin is compared with the reference of the stopping "
-      "rule; rho_C < x: P exceeds the threshold already at the first state. CPU = user+sys of the lmp process (whole run, including the relaxation of the random "
-      "placement); force evaluations = those of the cycle. Load average at the start of each run "
-      "in `bench/tradeoff/results.tsv`.\n"
-      % (base["Nf"], base["N"], base.get("gamma"), base["comp"][0, 2], max(r["Pmax"] for r in rows),
-         a.pth))
+    P(a.heading + "\n")
+    frictionless = float(base.get("gamma", 0.5)) == 0.0
+    relaxation = ("without friction fiber/newton in every round, at most 500 iterations, up to 6 "
+                  "rounds, to the force-balance criterion fmax <= fbal <F_n> with fbal 1e-6 "
+                  "(below jamming: no force-bearing contact and |P| < 1e-6)" if frictionless else
+                  "with friction rounds of cg and fire in turn, cg first below jamming, to ftol "
+                  "1e-8, maxiter 5000 per round, up to 6 rounds, each followed by a 1000-iteration "
+                  "check")
+    intro = ("One compression-release cycle of %d fibers (N = %s, aspect 20, "
+             "`potentials/paper_reduced`), gamma_S = %s, from the random assembly at volume "
+             "fraction %.3f up to P > %g and back, run by `examples/cycle/in.cycle`. One knob at a "
+             "time is changed from the baseline (in.cycle's relaxation: RELAXATION, "
+             "doc/relaxation.md; N 4, dV/V 0.03, the set's k_n and "
+             "default k_t, skin 0.5 D, seed 1). States that in.cycle flags unconverged are counted "
+             "(column unconverged) and left out of every measure. "
+             "rho_C is where P first exceeds %g K_B l0/L^4; alpha is the exponent of P = A (rho - "
+             "rho_C)^alpha fitted above it (n/a: fewer than 4 states there). Errors are relative to the knob's reference "
+             "run (its finest setting, marked *); quickmin is compared with the reference of the "
+             "stopping rule; rho_C < x: P exceeds the threshold already at the first state. CPU = "
+             "user+sys of the lmp process (whole run, including the relaxation of the random "
+             "placement); force evaluations = those of the cycle. Load average at the start of each "
+             "run in `bench/tradeoff/TSV`.\n"
+             % (base["Nf"], base["N"], base.get("gamma"), base["comp"][0, 2],
+                max(r["Pmax"] for r in rows), a.pth))
+    P(intro.replace("RELAXATION", relaxation).replace("TSV", a.tsv))
     P("| knob | value | CPU (s) | wall (s) | force evaluations | states | unconverged | rho_C | N_C "
-      "| error rho_C | error N_C | error P(rho) | error A_P | CPU / baseline |")
-    P("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+      "| alpha | error rho_C | error N_C | error P(rho) | error A_P | CPU / baseline |")
+    P("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 
     def row(r, e, name, value):
         rho = ("< %.4f" % r["comp"][0, 2]) if r["below"] else "%.4f" % r["rhoC"]
-        P("| %s | %s | %.1f | %.1f | %s | %d | %s | %s | %s | %s | %s | %s | %s | %.2f |" % (
+        P("| %s | %s | %.1f | %.1f | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %.2f |" % (
             name, value, r["cpu"], r["wall"], r["cycle_evals"], int(r["states"]), r["unconverged"], rho,
             ("%.2f" % r["NC"]) if np.isfinite(r["NC"]) else "n/a",
+            ("%.2f" % r["alpha"]) if np.isfinite(r["alpha"]) and (r["comp"][:, 4] > a.pth).sum() >= 4
+            else "n/a",
             pct(e["e_rho"]) if e else "reference", pct(e["e_nc"]) if e else "",
             ("%.3f" % e["e_p"]) if e else "", pct(e["e_a"]) if e else "", r["cpu"] / base["cpu"]))
 
     row(base, None, "baseline", "-")
     for k, e in base_err.items():
-        P("| (baseline vs %s ref) | | | | | | | | | %s | %s | %.3f | %s | |" % (
+        P("| (baseline vs %s ref) | | | | | | | | | | %s | %s | %.3f | %s | |" % (
             KNOB_TEXT[k], pct(e["e_rho"]), pct(e["e_nc"]), e["e_p"], pct(e["e_a"])))
     for r, ref, e in lines:
         if r["knob"] == "seed":
@@ -133,13 +149,16 @@ def main():
     rhos = np.array([r["rhoC"] for r in seeds])
     ncs = np.array([r["NC"] for r in seeds])
     skin = [(r, e) for r, ref, e in lines if r["knob"] == "skin" and e]
-    P("\nNoise floor and scatter: the skin runs (same physics, other summation order) differ from "
-      "the skin reference by %s in rho_C; seeds %s give rho_C = %.4f ± %.4f (%.1f%%) and N_C = "
-      "%.2f ± %.2f (standard deviation). Errors below these are not resolved by a single run of "
-      "this small system.\n" % (
-          ", ".join(pct(e["e_rho"]) for r, e in skin),
-          ", ".join(str(r["seed"]) for r in seeds), rhos.mean(), rhos.std(ddof=1),
-          100 * rhos.std(ddof=1) / rhos.mean(), ncs.mean(), ncs.std(ddof=1)))
+    alphas = np.array([r["alpha"] for r in seeds])
+    floor_text = ("the skin runs (same physics, other summation order) differ from the skin "
+                  "reference by %s in rho_C; " % ", ".join(pct(e["e_rho"]) for r, e in skin)
+                  if skin else "")
+    P("\nNoise floor and scatter: %sseeds %s give rho_C = %.4f ± %.4f (%.1f%%), N_C = "
+      "%.2f ± %.2f and alpha = %.2f ± %.2f (standard deviation). Errors below these are not "
+      "resolved by a single run of this small system.\n" % (
+          floor_text, ", ".join(str(r["seed"]) for r in seeds), rhos.mean(), rhos.std(ddof=1),
+          100 * rhos.std(ddof=1) / rhos.mean(), ncs.mean(), ncs.std(ddof=1), alphas.mean(),
+          alphas.std(ddof=1)))
 
     # N = 1, 2: a bond must be shorter than half the box (minimum image), and
     # pair fiber/hertz asks for a box side > 2 segmax = 2.4 l0
@@ -161,13 +180,13 @@ def main():
 
     # Pareto front over (CPU, |error in rho_C|) for the numerical knobs (same
     # model); the baseline's error is its larger one against their references
-    numeric = ("dvv", "tol", "min")
+    numeric = ("dvv", "tol", "min", "fbal")
     scatter = rhos.std(ddof=1) / rhos.mean()
     pts = [(base["cpu"], max(abs(base_err[k]["e_rho"]) for k in numeric if k in base_err), "baseline")]
     pts += [(r["cpu"], abs(e["e_rho"]), "%s %s" % (r["knob"], r["value"]))
             for r, ref, e in lines if e and r["knob"] in numeric and np.isfinite(e["e_rho"])]
     front = sorted([p for p in pts if not any(q[0] <= p[0] and q[1] <= p[1] and q != p for q in pts)])
-    P("Pareto front of the numerical knobs (dV/V, stopping rule, minimizer; CPU time against "
+    P("Pareto front of the numerical knobs (dV/V, stopping rule or fbal, minimizer; CPU time against "
       "|error in rho_C|, non-dominated runs): " +
       ", ".join("%s (%.1f s, %.2f%%)" % (n, c, 100 * e) for c, e, n in front) + ".\n")
     ok = [p for p in pts if p[1] <= scatter]
@@ -194,9 +213,9 @@ def main():
     ax.axhline(scatter, ls="--", color="C2", label="seed scatter")
     ax.set_xlabel("CPU time of one cycle (s)"); ax.set_ylabel("|relative error in rho_C|")
     ax.legend(fontsize=8); fig.tight_layout()
-    fig.savefig(os.path.join(a.figdir, "tradeoff_pareto.png"), dpi=120)
+    fig.savefig(os.path.join(a.figdir, "tradeoff_pareto%s.png" % a.tag), dpi=120)
 
-    knobs = [k for k in ("N", "dvv", "tol", "kn", "kt", "seed") if any(r["knob"] == k for r in rows)]
+    knobs = [k for k in ("N", "dvv", "tol", "fbal", "kn", "kt", "seed") if any(r["knob"] == k for r in rows)]
     fig, axs = plt.subplots(2, 3, figsize=(11, 6.5), sharex=True, sharey=True)
     for ax, k in zip(axs.flat, knobs):
         for r in [base] + [r for r in rows if r["knob"] == k or (k == "tol" and r["knob"] == "min")]:
@@ -209,9 +228,10 @@ def main():
     for ax in axs[:, 0]:
         ax.set_ylabel("P (K_B l0/L^4)")
     fig.tight_layout()
-    fig.savefig(os.path.join(a.figdir, "tradeoff_curves.png"), dpi=110)
-    P("![Pareto front](figures/tradeoff_pareto.png)\n")
-    P("![P-rho cycles per knob (solid: compression, dashed: release)](figures/tradeoff_curves.png)\n")
+    fig.savefig(os.path.join(a.figdir, "tradeoff_curves%s.png" % a.tag), dpi=110)
+    P("![Pareto front](figures/tradeoff_pareto%s.png)\n" % a.tag)
+    P("![P-rho cycles per knob (solid: compression, dashed: release)](figures/tradeoff_curves%s.png)\n"
+      % a.tag)
 
 
 if __name__ == "__main__":

@@ -3,12 +3,15 @@
 # assembly (examples/cycle/in.cycle) for the settings of one knob at a time
 # around a baseline. Writes bench/tradeoff/results.tsv (one line per run) and
 # keeps each run's per-state output in bench/tradeoff/dat/; the errors against
-# the reference runs are computed by bench/tradeoff/report.py.
+# the reference runs are computed by bench/tradeoff/report.py. With GAMMA
+# other than 0.5, results.gamma$GAMMA.tsv and dat.gamma$GAMMA/ (GAMMA=0:
+# fiber/newton in every round, and the force-balance tolerance fbal as the
+# stopping knob).
 #
 #   bench/tradeoff/run.sh        (env: LMP=build/lmp NF=40 GAMMA=0.5 CASES="knob:value ...")
 #
 # Baseline: in.cycle's relaxation (min auto: with friction cg and fire rounds
-# in turn, cg first below jamming, 10 maxiter = 5000 iterations each; ftol
+# in turn, cg first below jamming, 5 maxiter = 5000 iterations each; ftol
 # 1e-8, up to 6 rounds to the force-balance criterion, every state in
 # equilibrium or flagged: doc/relaxation.md; the table of doc/performance.md
 # was measured with the criterion before it, P moving by less than 1% in a
@@ -19,7 +22,8 @@
 #         material (K_B l0, K_S/l0, k_n) of N = 4
 #   dvv   volume step dV/V
 #   tol   minimizer stopping rule ftol/maxiter (per round; cg and fire rounds
-#         take 10 maxiter)
+#         take 5 maxiter)
+#   fbal  force-balance tolerance of a state (fmax <= fbal <F_n>)
 #   min   minimizer
 #   kn    k_n as a multiple of the set's (k_t follows it: default rule)
 #   kt    k_t as a multiple of its default k_n sqrt(0.01 D)
@@ -35,25 +39,33 @@ root=$(cd "$here/../.." && pwd)
 . "$root/tools/common.sh"
 NF=${NF:-40}; GAMMA=${GAMMA:-0.5}
 BOX=${BOX:-0.8}; PMAX=${PMAX:-15}; PMIN=${PMIN:-1}
-CASES=${CASES:-"base N:8 N:16* dvv:0.01 dvv:0.003* tol:1e-4/100 tol:1e-6/200 tol:1e-10/2000* min:quickmin
-  kn:0.25 kn:4* kt:0.25 kt:4* skin:0.2 skin:1.0* seed:2 seed:3"}
+if [ "$GAMMA" = 0 ]; then
+  cases="base N:8 N:16* dvv:0.01 dvv:0.003* fbal:1e-2 fbal:1e-4 fbal:1e-8* kn:0.25 kn:4* skin:1.0*
+    seed:2 seed:3"
+else
+  cases="base N:8 N:16* dvv:0.01 dvv:0.003* tol:1e-4/200 tol:1e-6/400 tol:1e-10/4000* min:quickmin
+    kn:0.25 kn:4* kt:0.25 kt:4* skin:0.2 skin:1.0* seed:2 seed:3"
+fi
+CASES=${CASES:-$cases}
+tag=""
+[ "$GAMMA" = 0.5 ] || tag=".gamma$GAMMA"
 work=$(mktemp -d /tmp/fiberfric_tradeoff.XXXXXX)
 [ -n "${KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
-mkdir -p "$here/dat"
+mkdir -p "$here/dat$tag"
 fiberfric_private_lmp "$work"
 cp "$root/examples/cycle/in.cycle" "$work/"
 # the material set's k_n (k_t defaults to k_n sqrt(0.01 D) = 0.1 k_n, D = 1)
 KN0=$(fiberfric_material_kn "$work/bin/lmp")
-out=$here/results.tsv
-echo -e "knob\tvalue\tref\tN\tdvv\tmin\tftol\tmaxiter\tkn\tkt\tskin\tseed\twall_s\tcpu_s\tcycle_evals\tstates\tunconverged\tload_start\tload_end\tdat" > "$out"
+out=$here/results$tag.tsv
+echo -e "knob\tvalue\tref\tN\tdvv\tmin\tftol\tmaxiter\tfbal\tkn\tkt\tskin\tseed\twall_s\tcpu_s\tcycle_evals\tstates\tunconverged\tload_start\tload_end\tdat" > "$out"
 cd "$work"
 for c in $CASES; do
   k=${c%%:*}; v=${c#*:}; ref=0
   [ "$k" = "$c" ] && v=-
   case $v in *\*) ref=1; v=${v%\*};; esac
-  N=4; dvv=0.03; min=auto; ftol=1e-8; maxiter=500; kn=$KN0; kt=0; skin=0.5; seed=1
+  N=4; dvv=0.03; min=auto; ftol=1e-8; maxiter=1000; fbal=1e-6; kn=$KN0; kt=0; skin=0.5; seed=1
   case $k in
-    N) N=$v;; dvv) dvv=$v;; min) min=$v;; skin) skin=$v;; seed) seed=$v;;
+    N) N=$v;; dvv) dvv=$v;; min) min=$v;; skin) skin=$v;; seed) seed=$v;; fbal) fbal=$v;;
     tol) ftol=${v%/*}; maxiter=${v#*/};;
     kn) kn=$(python3 -c "print($KN0 * $v)");;
     kt) kt=$(python3 -c "print(0.1 * $KN0 * $v)");;
@@ -64,7 +76,8 @@ for c in $CASES; do
   TIMEFORMAT='%U %S'
   { time "$work/bin/lmp" -in in.cycle -log log.$name -screen none -var gamma $GAMMA -var N $N \
     -var fiber_KB "$(python3 -c "print($N / 4)")" -var Nf $NF -var box $BOX -var seed $seed \
-    -var dvv $dvv -var min $min -var ftol $ftol -var maxiter $maxiter -var kn $kn -var kt $kt \
+    -var dvv $dvv -var min $min -var ftol $ftol -var maxiter $maxiter -var fbal $fbal \
+    -var kn $kn -var kt $kt \
     -var skin $skin -var ncycle 1 -var Pmax $PMAX -var Pmin $PMIN -var out $name.dat \
     -var analyze no -var images no -var tools "$root/tools" -var potentials "$root/potentials"; } 2> time.$name
   t1=$(date +%s.%N)
@@ -74,9 +87,9 @@ for c in $CASES; do
   evals=$(awk '/change_box all/ {c = 1} c && /force evaluations =/ {s += $NF} END {print s}' log.$name)
   states=$(grep -vc '^#' $name.dat)
   unconv=$(awk '!/^#/ && $14 == 0' $name.dat | wc -l)
-  cp $name.dat "$here/dat/"
+  cp $name.dat "$here/dat$tag/"
   # the baseline's log holds LAMMPS's timing breakdown of every minimization
-  [ "$k" = base ] && cp log.$name "$here/dat/log.base"
-  echo -e "$k\t$v\t$ref\t$N\t$dvv\t$min\t$ftol\t$maxiter\t$kn\t$kt\t$skin\t$seed\t$(python3 -c "print('%.1f' % ($t1 - $t0))")\t$cpu\t$evals\t$states\t$unconv\t$load0\t$(cut -d' ' -f1 /proc/loadavg)\tdat/$name.dat" >> "$out"
+  [ "$k" = base ] && cp log.$name "$here/dat$tag/log.base"
+  echo -e "$k\t$v\t$ref\t$N\t$dvv\t$min\t$ftol\t$maxiter\t$fbal\t$kn\t$kt\t$skin\t$seed\t$(python3 -c "print('%.1f' % ($t1 - $t0))")\t$cpu\t$evals\t$states\t$unconv\t$load0\t$(cut -d' ' -f1 /proc/loadavg)\tdat$tag/$name.dat" >> "$out"
   tail -1 "$out"
 done
