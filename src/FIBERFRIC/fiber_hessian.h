@@ -238,6 +238,15 @@ inline void hertz(const double p0[3], const double p1[3], const double q0[3], co
         }
 }
 
+/* A spring that slides at the bound (slip truncate) has ft = -gamma_S F_n
+   P sep / |P sep|, F_n the contact's normal force: with its held ft_h and
+   t = ft / |ft|, the consistent tangent d ft = (gamma_S F_n / |ft_h|)
+   (I - t t^T) d ft_h + gamma_S t dF_n, dF_n = (dF_n/dd) grad d over the
+   contact nodes (grad of d at node m: w_m n). */
+struct Slide {
+  double mu, fn, dfn_dd;
+};
+
 /* The static-friction spring of CoulombSpring::force, held (no Coulomb
    break): ft = -k_t P sep on the first fiber, sep = sum_k v_k a_k the
    separation of the anchors at s0 of (a0,a1) and t0 of (b0,b1), v = (1 - s0,
@@ -256,16 +265,8 @@ inline void hertz(const double p0[3], const double p1[3], const double q0[3], co
    return. J is not symmetric (||J - J^T|| / ||J|| about 0.3 at l = 19 D / 4,
    1 at l = D, for a contact inside a segment: test_fiber_hessian): the
    force is no gradient of an energy, of |ft|^2 / 2 k_t neither. Where the axes meet (d = 0) n has no
-   derivative: only the P dsep term is kept. */
-/* A spring that slides at the bound (slip truncate) has ft = -gamma_S F_n
-   P sep / |P sep|, F_n the contact's normal force: with its held ft_h and
-   t = ft / |ft|, the consistent tangent d ft = (gamma_S F_n / |ft_h|)
-   (I - t t^T) d ft_h + gamma_S t dF_n, dF_n = (dF_n/dd) grad d over the
-   contact nodes (grad of d at node m: w_m n). */
-struct Slide {
-  double mu, fn, dfn_dd;
-};
-
+   derivative: only the P dsep term is kept. With slide, the Jacobian of the
+   sliding spring instead. */
 inline void spring_jacobian(const double a0[3], const double a1[3], const double b0[3],
                             const double b1[3], double s0, double t0, const double p0[3],
                             const double p1[3], const double q0[3], const double q1[3],

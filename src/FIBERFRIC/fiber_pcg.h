@@ -60,19 +60,16 @@ class BlockMatrix {
 
     // the distinct columns of each row, marked in slot (-1: none yet)
     slot.assign(n, -1);
-    const auto column_of = [&](int k) {
-      return entry[k].first;
-    };
     const auto unmark = [&](int i) {
       slot[i] = -1;
-      for (int k = first[i]; k < first[i + 1]; k++) slot[column_of(k)] = -1;
+      for (int k = first[i]; k < first[i + 1]; k++) slot[entry[k].first] = -1;
     };
     start.assign(n + 1, 0);
     for (int i = 0; i < n; i++) {
       int distinct = 1;
       slot[i] = 0;
       for (int k = first[i]; k < first[i + 1]; k++)
-        if (slot[column_of(k)] < 0) slot[column_of(k)] = distinct++;
+        if (slot[entry[k].first] < 0) slot[entry[k].first] = distinct++;
       start[i + 1] = start[i] + distinct;
       unmark(i);
     }
@@ -85,7 +82,7 @@ class BlockMatrix {
       col[next] = i;
       slot[i] = next++;
       for (int k = first[i]; k < first[i + 1]; k++) {
-        const int j = column_of(k);
+        const int j = entry[k].first;
         if (slot[j] < 0) {
           col[next] = j;
           slot[j] = next++;
