@@ -33,18 +33,23 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fiberdat  # noqa: E402
 
-def read_cycle(path):
-    meta = {}
-    with open(path) as f:
-        for line in f:
-            if line.startswith("# gamma_S"):
-                t = line[1:].split()
-                for k in range(0, len(t) - 1, 2):
-                    meta[t[k]] = t[k + 1]
-                break
-    data = np.loadtxt(path, comments="#", ndmin=2)
-    return meta, data
+# the columns of cycle.dat that analyse_run uses
+CYCLE = ("cycle", "phase", "rho", "z", "P", "E_stretch", "E_bend", "T_xx", "T_yy", "T_zz")
+TEXTURE = ("T_xx", "T_yy", "T_zz")
+
+
+def read_cycle(path, *more):
+    """the settings of a cycle.dat (its '# gamma_S ...' line) and its columns CYCLE + more"""
+    dat = fiberdat.read(path)
+    return fiberdat.settings(dat, "gamma_S"), fiberdat.table(dat, CYCLE + more)
+
+
+def texture(t):
+    """the texture columns of cycle.dat records as an array of rows T_xx T_yy T_zz"""
+    return np.column_stack([t[n] for n in TEXTURE])
 
 
 def interp_cross(x, y, yth):
@@ -79,22 +84,22 @@ def loop_area(x, y):
 
 def analyse_run(path, cyc, pth, converged_only=False):
     """the quantities of the module docstring for one cycle.dat; converged_only:
-    leave out the states flagged converged = 0 (column 14 of in.cycle's output)"""
-    meta, d = read_cycle(path)
+    leave out the states flagged converged = 0"""
+    meta, d = read_cycle(path, *(("converged",) if converged_only else ()))
     if converged_only:
-        d = d[d[:, 13] == 1]
+        d = d[d["converged"] == 1]
     gamma = float(meta.get("gamma_S", "nan"))
     seed = int(meta.get("seed", "0"))
-    c = int(d[:, 0].max()) if cyc is None else cyc
-    dc = d[d[:, 0] == c]
-    comp, rel = dc[dc[:, 1] == 1], dc[dc[:, 1] == -1]
+    c = int(d["cycle"].max()) if cyc is None else cyc
+    dc = d[d["cycle"] == c]
+    comp, rel = dc[dc["phase"] == 1], dc[dc["phase"] == -1]
     # a later cycle starts where the release before it ended (no contact
     # left, P < Pmin): that state opens its compression, so that rho_C is
     # bracketed even when the first compression step already jams
-    before = d[(d[:, 0] == c - 1) & (d[:, 1] == -1)]
+    before = d[(d["cycle"] == c - 1) & (d["phase"] == -1)]
     if len(before):
-        comp = np.vstack([before[-1:], comp])
-    rho, z, P = comp[:, 2], comp[:, 3], comp[:, 4]
+        comp = np.concatenate([before[-1:], comp])
+    rho, z, P = comp["rho"], comp["z"], comp["P"]
     rhoC, i = interp_cross(rho, P, pth)
     # the contacts jump at jamming: N_C is z of the first jammed state
     NC = z[i] if i is not None else float("nan")
@@ -112,10 +117,10 @@ def analyse_run(path, cyc, pth, converged_only=False):
             res = ((np.polyval(cf, lx) - ly) ** 2).sum()
             if res < best:
                 best, rhoCf, alphaf = res, rc, cf[0]
-    lx = np.concatenate([rho, rel[:, 2]])
-    AP = loop_area(lx, np.concatenate([P, rel[:, 4]]))
+    lx = np.concatenate([rho, rel["rho"]])
+    AP = loop_area(lx, np.concatenate([P, rel["P"]]))
     W = float(np.sum(0.5 * (P[1:] + P[:-1]) * np.diff(rho)))  # compression work, integral P drho
-    Az = loop_area(lx, np.concatenate([z, rel[:, 3]]))
+    Az = loop_area(lx, np.concatenate([z, rel["z"]]))
     # monotonicity above jamming: largest relative drop of P between successive states
     Pj = P[m]
     drop = 0.0
@@ -125,26 +130,22 @@ def analyse_run(path, cyc, pth, converged_only=False):
                 rhoCf=rhoCf, alphaf=alphaf, fdiss=AP / W if W > 0 else float("nan"),
                 alpha=alpha, dalpha=dalpha, pref=pref, AP=AP, Az=Az, P0=P[0], z0=z[0],
                 maxdrop=drop, Pmax=P.max(), Nf=int(meta.get("Nf", "0")),
-                Es=comp[-1, 5], Eb=comp[-1, 6], T=comp[:, 7:10])
+                Es=comp["E_stretch"][-1], Eb=comp["E_bend"][-1], T=texture(comp))
 
 
 def read_moduli(path):
-    B = G = rho = None
-    with open(path) as f:
-        for line in f:
-            if line.startswith("# B "):
-                t = line[1:].split()
-                kv = {t[k]: float(t[k + 1]) for k in range(0, len(t) - 1, 2)}
-                B, G, rho = kv["B"], kv["G"], kv["rho"]
+    """the moduli of a finished moduli.dat (its last line, '# B ...') and its strain increments"""
+    dat = fiberdat.read(path)
+    kv = {k: float(v) for k, v in fiberdat.settings(dat, "B").items()}
     name = os.path.basename(os.path.dirname(os.path.abspath(path)))
     try:
         gamma = float(name.split("_")[0])
     except ValueError:
         gamma = float("nan")
-    if B is None:
+    if not kv:
         return None
-    steps = np.loadtxt(path, comments="#", ndmin=2)
-    return dict(path=path, gamma=gamma, seed=name.split("_")[-1], B=B, G=G, rho=rho, steps=steps)
+    return dict(path=path, gamma=gamma, seed=name.split("_")[-1], B=kv["B"], G=kv["G"], rho=kv["rho"],
+                steps=fiberdat.table(dat, ("branch", "strain", "P", "s_xy")))
 
 
 def ms(v):
@@ -274,9 +275,9 @@ def main():
         for r in runs:
             lab = None if r["gamma"] in done else "γS = %g" % r["gamma"]
             done.add(r["gamma"])
-            for k, (j, name) in enumerate(((3, "z"), (4, "P"))):
-                ax[k].plot(r["comp"][:, 2], r["comp"][:, j], "-o", ms=2.5, color=col[r["gamma"]], label=lab)
-                ax[k].plot(r["rel"][:, 2], r["rel"][:, j], "--", color=col[r["gamma"]])
+            for k, name in enumerate(("z", "P")):
+                ax[k].plot(r["comp"]["rho"], r["comp"][name], "-o", ms=2.5, color=col[r["gamma"]], label=lab)
+                ax[k].plot(r["rel"]["rho"], r["rel"][name], "--", color=col[r["gamma"]])
         ax[0].set_ylabel("z (contacts per fiber)")
         ax[1].set_ylabel("P  (K_B l0 / L^4)")
         ax[1].set_yscale("symlog", linthresh=1.0)
@@ -293,8 +294,8 @@ def main():
         for r in runs:
             lab = None if r["gamma"] in done else "γS = %g" % r["gamma"]
             done.add(r["gamma"])
-            dx = r["comp"][:, 2] - r["rhoC"]
-            P = r["comp"][:, 4]
+            dx = r["comp"]["rho"] - r["rhoC"]
+            P = r["comp"]["P"]
             ax[0].plot(dx, P, "-o", ms=2.5, color=col[r["gamma"]], label=lab)
             m = dx > 0
             ax[1].loglog(dx[m], P[m], "o", ms=3, color=col[r["gamma"]], label=lab)
@@ -336,11 +337,11 @@ def main():
                 s = m["steps"]
                 c = col.get(m["gamma"], "k")
                 for br in (1, 2):
-                    t = s[(s[:, 0] == br) | (s[:, 0] == 0)]
-                    ax[0].plot(t[:, 1], t[:, 4], "-o", ms=2, color=c)
+                    t = s[(s["branch"] == br) | (s["branch"] == 0)]
+                    ax[0].plot(t["strain"], t["P"], "-o", ms=2, color=c)
                 for br in (3, 4):
-                    t = s[(s[:, 0] == br) | (s[:, 0] == 0)]
-                    ax[1].plot(t[:, 1], t[:, 5], "-o", ms=2, color=c)
+                    t = s[(s["branch"] == br) | (s["branch"] == 0)]
+                    ax[1].plot(t["strain"], t["s_xy"], "-o", ms=2, color=c)
             ax[0].set_xlabel("ε_v"); ax[0].set_ylabel("P")
             ax[1].set_xlabel("γ_xy"); ax[1].set_ylabel("σ_xy = -p_xy")
             fig.tight_layout()

@@ -50,10 +50,35 @@ fiberfric_paper_box() {
   awk -v n="$1" 'BEGIN{printf "%.6f", 1.6*(n/250)^(1/3)}'
 }
 
-# The LAMMPS release of an lmp binary as YYYYMMDD, from the banner of "lmp -h"
+# The LAMMPS release of an lmp binary as YYYYMMDD, from the banner of "lmp -h":
+# its date goes through the build's parser of version.h, as a version.h line
 fiberfric_lmp_version() {
-  "$1" -h 2>/dev/null | sed -n 's/.*Simulator - \([0-9]*\) \([A-Z][a-z][a-z]\) \([0-9]\{4\}\).*/\3 \2 \1/p' |
-    head -n 1 | awk '{ printf "%04d%02d%02d\n", $1, (index("JanFebMarAprMayJunJulAugSepOctNovDec", $2) + 2) / 3, $3 }'
+  "$1" -h 2>/dev/null |
+    sed -n 's/.*Simulator - \([0-9]* [A-Z][a-z][a-z] [0-9]\{4\}\).*/#define LAMMPS_VERSION "\1"/p' | head -n 1 |
+    sh "$FIBERFRIC_REPO/src/FIBERFRIC/fiber_lammps_version.sh" - | sed -n 's/^#define FIBERFRIC_LAMMPS_VERSION //p'
+}
+
+# The number of the column named $2 in the '# columns:' line of the data file
+# $1 (cycle.dat, moduli.dat, doc/data's files); fails naming the file if it
+# has no such line or no such column: columns are never taken by position
+fiber_col() {
+  awk -v f="$1" -v name="$2" '/^# columns:/ {found = 1; for (i = 3; i <= NF; i++) if ($i == name) n = i - 2; exit}
+    END {if (!found) {print f ": no \"# columns:\" line" > "/dev/stderr"; exit 2}
+         if (!n) {print f ": no column " name > "/dev/stderr"; exit 2}
+         print n}' "$1"
+}
+
+# awk on the data file $1 with the numbers of its columns $2 ("NAME ...") as
+# the awk variables c_NAME; awk's options and program follow, e.g.
+#   fiber_awk cycle.dat "P converged" -v p=1 '!/^#/ && $c_converged == 0 && $c_P > p'
+fiber_awk() {
+  local file=$1 name n args=()
+  for name in $2; do
+    n=$(fiber_col "$file" "$name") || return 2
+    args+=(-v "c_$name=$n")
+  done
+  shift 2
+  awk "${args[@]}" "$@" "$file"
 }
 
 # Print a python3 that can import numpy and matplotlib (the analysis scripts

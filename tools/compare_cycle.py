@@ -3,24 +3,17 @@
 
     compare_cycle.py A.dat B.dat [--rtol 1e-9]
 
-For every column prints the largest difference relative to the column's
+For every column of both (by name) prints the largest difference relative to the column's
 scale (its largest magnitude in A), then the first state whose difference
 exceeds rtol. Exits 0 if both files have the same states and every column
 agrees within rtol, 1 otherwise. Plain Python, no numpy needed.
 """
 import argparse
+import os
 import sys
 
-
-def read(path):
-    header, rows = [], []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                header.append(line.rstrip("\n"))
-            elif line.strip():
-                rows.append([float(v) for v in line.split()])
-    return header, rows
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fiberdat  # noqa: E402
 
 
 def main():
@@ -29,12 +22,13 @@ def main():
     ap.add_argument("b")
     ap.add_argument("--rtol", type=float, default=1e-9)
     args = ap.parse_args()
-    ha, ra = read(args.a)
-    hb, rb = read(args.b)
-    names = ha[-1].lstrip("# ").split() if ha else []
+    da, db = fiberdat.read(args.a), fiberdat.read(args.b)
+    names = [x for x in da.names if x in db.names]
+    # each state as the columns of both, in A's order
+    ra, rb = fiberdat.select(da, names), fiberdat.select(db, names)
     print(f"states: {len(ra)} in {args.a}, {len(rb)} in {args.b}")
     n = min(len(ra), len(rb))
-    ncol = min(len(ra[0]), len(rb[0])) if n else 0
+    ncol = len(names) if n else 0
     worst, first = [], None
     for c in range(ncol):
         scale = max(abs(r[c]) for r in ra[:n]) or 1.0
@@ -44,14 +38,13 @@ def main():
             if d > args.rtol and (first is None or k < first[0]):
                 first = (k, c, d)
     for c in range(ncol):
-        name = names[c] if c < len(names) else f"col{c + 1}"
-        print(f"  {name:>28s}: max |A-B|/max|A| = {worst[c]:.3e}")
+        print(f"  {names[c]:>28s}: max |A-B|/max|A| = {worst[c]:.3e}")
     ok = len(ra) == len(rb) and first is None
     if first is not None:
         k, c, d = first
-        name = names[c] if c < len(names) else f"col{c + 1}"
-        print(f"first difference above rtol {args.rtol:g}: state {k + 1} (cycle {ra[k][0]:g}, "
-              f"rho {ra[k][2]:.6g}), column {name}: {d:.3e}")
+        cycle, rho = (da.rows[k][fiberdat.column(da, x)] for x in ("cycle", "rho"))
+        print(f"first difference above rtol {args.rtol:g}: state {k + 1} (cycle {cycle:g}, "
+              f"rho {rho:.6g}), column {names[c]}: {d:.3e}")
     print("equal within rtol" if ok else "DIFFERENT")
     return 0 if ok else 1
 

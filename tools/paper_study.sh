@@ -70,9 +70,11 @@ one() {
   fi
   # the NMOD compression states of the last cycle with P > 1e-3 (jammed),
   # evenly spaced from the first to the last; restart.<seed>.<k> is state k
-  ks=$(awk -v n="$NMOD" '!/^#/ && $2 == 1 {c = $1; if (c != last) {k = 0; m = 0; last = c}; k++; if ($5 > 1e-3) j[++m] = k}
-        END {if (m < n) n = m; for (i = 0; i < n; i++) printf "%d ", j[1 + int(i * (m - 1) / (n > 1 ? n - 1 : 1) + 0.5)]}' "$d/cycle.dat")
-  echo "# rho B G P z states unconverged (in.moduli -var deps $DEPS from compression state k of the last cycle of cycle.$name.dat, k = $ks)" > "$d/moduli.sum"
+  ks=$(fiber_awk "$d/cycle.dat" "cycle phase P" -v n="$NMOD" '!/^#/ && $c_phase == 1 {
+          c = $c_cycle; if (c != last) {k = 0; m = 0; last = c}; k++; if ($c_P > 1e-3) j[++m] = k}
+        END {if (m < n) n = m; for (i = 0; i < n; i++) printf "%d ", j[1 + int(i * (m - 1) / (n > 1 ? n - 1 : 1) + 0.5)]}')
+  { echo "# rho B G P z states unconverged (in.moduli -var deps $DEPS from compression state k of the last cycle of cycle.$name.dat, k = $ks)"
+    echo "# columns: rho B G P z states unconverged"; } > "$d/moduli.sum"
   ms=0; mu=0
   for k in $ks; do
     (cd "$d" && "$lmp" -in "$repo/examples/moduli/in.moduli" -nocite -screen none -log log.moduli.$k \
@@ -85,17 +87,18 @@ one() {
   t2=$(date +%s)
   cp "$d/cycle.dat" "$DATA/cycle.$name.dat"
   cp "$d/moduli.sum" "$DATA/moduli.$name.dat"
-  { sed -n '2s/^# /# k /p' "$d/moduli.$k.dat"
+  # in.moduli's column description and names, with k first
+  { sed -n '2s/^# /# k /p; s/^# columns: /# columns: k /p' "$d/moduli.$k.dat"
     for k in $ks; do awk -v k="$k" '!/^#/ {print k, $0}' "$d/moduli.$k.dat"; done; } > "$DATA/strain.$name.dat"
   states=$(grep -vc '^#' "$d/cycle.dat")
-  unconv=$(awk '!/^#/ && $14 == 0' "$d/cycle.dat" | wc -l)
+  unconv=$(fiber_awk "$d/cycle.dat" converged '!/^#/ && $c_converged == 0 {n++} END {print n + 0}')
   knv=$(awk '/^# gamma_S/ {print $NF}' "$d/cycle.dat")
   cmd="GAMMAS=$g SEEDS=$s NF=$NF N=$N KN=$KN KT=$KT NMOD=$NMOD DEPS=$DEPS tools/paper_study.sh"
   flock "$DATA/runs.tsv" -c "echo -e 'cycle.$name.dat\t$g\t$s\t$NF\t$N\t$knv\t$KT\t$version\t$((t1 - t0))\t$states\t$unconv\t$((t2 - t1))\t$ms\t$mu\t$(date -u +%FT%TZ)\t$cmd' >> '$DATA/runs.tsv'"
   rm -f "$d"/restart.* "$d"/moduli.*.dat.restart
   echo "$name: cycle $((t1 - t0)) s ($states states, $unconv unconverged), moduli $((t2 - t1)) s ($ms states, $mu unconverged)"
 }
-export -f one
+export -f one fiber_awk fiber_col
 
 for s in $SEEDS; do for g in $GAMMAS; do echo "$g $s"; done; done |
   xargs -P "$JOBS" -L 1 bash -c 'one $0 $1'

@@ -26,7 +26,7 @@ namespace FiberTest {
    through pointers to members formed in a derived class, so that no object
    is cast to a class it is not. */
 struct PairView {
-  double **diam, **kn, **kt, **mu;
+  double **diam, **kn, **kt, **gamma;
   LAMMPS_NS::FixFiberSprings *springs;
   LAMMPS_NS::tagint (*partner_tag)[2];
   int (*partner)[2];
@@ -38,7 +38,7 @@ struct PairPeek : public LAMMPS_NS::PairFiberHertzHistory {
   {
     auto *p = dynamic_cast<LAMMPS_NS::PairFiberHertzHistory *>(base);
     return {p->*&PairPeek::diam,        p->*&PairPeek::kn,      p->*&PairPeek::kt,
-            p->*&PairPeek::mu,          p->*&PairPeek::springs, p->*&PairPeek::partner_tag,
+            p->*&PairPeek::gamma,          p->*&PairPeek::springs, p->*&PairPeek::partner_tag,
             p->*&PairPeek::partner,     p};
   }
 };
@@ -90,9 +90,7 @@ inline void coulomb_callback(void *ptr, LAMMPS_NS::bigint, int nlocal, LAMMPS_NS
     for (int d = 0; d < 3; d++)
       if (!std::isfinite(f[i][d]) || !std::isfinite(x[i][d])) chk->nnonfinite++;
   if (!v.springs) return;
-  for (const auto &e : v.springs->table) {
-    if (e.used != v.springs->evaluation) continue;
-    const FiberContact::Spring &s = e.spring;
+  for (const FiberContact::Spring &s : v.springs->held()) {
     const int a0 = lmp->atom->map(s.a0);
     const int a1 = lmp->domain->closest_image(a0, lmp->atom->map(s.a1));
     const int b0 = lmp->domain->closest_image(a0, lmp->atom->map(s.b0));
@@ -118,7 +116,7 @@ inline void coulomb_callback(void *ptr, LAMMPS_NS::bigint, int nlocal, LAMMPS_NS
           sn += sep[d] * c.n[d];
         }
         for (int d = 0; d < 3; d++) ft2 += std::pow(v.kt[it][jt] * (sep[d] - sn * c.n[d]), 2);
-        ratio = std::min(ratio, std::sqrt(ft2) / (v.mu[it][jt] * fn));
+        ratio = std::min(ratio, std::sqrt(ft2) / (v.gamma[it][jt] * fn));
       }
     if (ratio == HUGE_VAL) {
       chk->nnocontact++;

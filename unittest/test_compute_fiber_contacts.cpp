@@ -13,6 +13,8 @@
 #include "fiber_compat.h"
 #include "modify.h"
 #include "output.h"
+#include "force.h"
+#include "pair_fiber_hertz.h"
 
 #include <fstream>
 #include <sstream>
@@ -46,6 +48,30 @@ std::vector<std::vector<double>> rows(Lammps &L)
 }
 
 }    // namespace
+
+// the pair style keeps records only while a compute asks for them: from
+// the compute's first run until uncompute
+TEST(ComputeFiberContacts, RecordingStopsWithTheCompute)
+{
+  Lammps L(MPI_COMM_SELF);
+  crossed(L, "pair_style fiber/hertz");
+  L.cmd("pair_coeff 1 1 1.0 100.0");
+  L.run0();
+  auto *pair = dynamic_cast<LAMMPS_NS::PairFiberHertz *>(L.lmp->force->pair);
+  ASSERT_NE(pair, nullptr);
+  EXPECT_TRUE(pair->recording());
+  EXPECT_EQ(pair->nrecords(), 1);
+  L.cmd("uncompute net");
+  EXPECT_FALSE(pair->recording());
+  L.run0();
+  EXPECT_EQ(pair->contacts(), 1);
+  EXPECT_EQ(pair->nrecords(), 0);
+  L.cmd("compute stats all fiber/stats fmin 1e-8");
+  L.run0();
+  EXPECT_EQ(pair->nrecords(), 1);
+  L.cmd("uncompute stats");
+  EXPECT_FALSE(pair->recording());
+}
 
 // the row of the single contact against the hand values (exact geometry:
 // 1e-12 relative covers the rounding of the closest-point parameters)

@@ -37,7 +37,7 @@ TEST(FiberContactLaws, CoulombSpringThreshold)
 {
   const CoulombSpring law{10.0, 0.5, false};
   const double n[3] = {0.0, 0.0, 1.0}, fn = 2.0;
-  const double limit = law.mu * fn / law.kt;    // largest tangential stretch that holds
+  const double limit = law.gamma * fn / law.kt;    // largest tangential stretch that holds
   double ft[3];
   const double normal[3] = {0.0, 0.0, 3.0};
   EXPECT_TRUE(law.force(normal, n, fn, ft));
@@ -70,7 +70,7 @@ TEST(FiberContactLaws, CoulombSpringThreshold)
 TEST(FiberContactLaws, CoulombSpringSlidesToTheBound)
 {
   const CoulombSpring law{10.0, 0.5, true};
-  const double n[3] = {0.0, 0.0, 1.0}, fn = 0.1, bound = law.mu * fn;
+  const double n[3] = {0.0, 0.0, 1.0}, fn = 0.1, bound = law.gamma * fn;
   const double sep[3] = {0.03, -0.02, 0.5};    // |F_t| = 0.36 > bound 0.05
   double ft[3];
   ASSERT_FALSE(law.force(sep, n, fn, ft));

@@ -226,9 +226,9 @@ namespace {
 struct SpringCase {
   double kt, s0, t0;
   int node[8], nnode;
-  // mu > 0: the spring slides at the bound mu F_n, F_n = kn (1 - d)^(3/2)
+  // gamma > 0: the spring slides at the bound gamma F_n, F_n = kn (1 - d)^(3/2)
   // (D = 1), as slip truncate leaves it
-  double mu = 0.0, kn = 10.0;
+  double gamma = 0.0, kn = 10.0;
 
   double normal_force(const FiberGeometry::SegmentPair &c) const
   {
@@ -244,8 +244,8 @@ struct SpringCase {
       sep[d] = (x[d] + s0 * (x[3 + d] - x[d])) - (x[6 + d] + t0 * (x[9 + d] - x[6 + d]));
     const FiberContact::CoulombSpring law{kt, 1.0, false};
     EXPECT_TRUE(law.force(sep, c.n, 1e100, ft));
-    if (mu > 0.0) {
-      const double scale = mu * normal_force(c) / std::sqrt(FiberGeometry::dot(ft, ft));
+    if (gamma > 0.0) {
+      const double scale = gamma * normal_force(c) / std::sqrt(FiberGeometry::dot(ft, ft));
       for (double &v : ft) v *= scale;
     }
     const FiberContact::Contact anchors =
@@ -262,9 +262,9 @@ struct SpringCase {
     const bool free_s = c.s > 0.0 && c.s < 1.0, free_t = c.t > 0.0 && c.t < 1.0;
     nfree = (free_s ? 1 : 0) + (free_t ? 1 : 0);
     const double fn = normal_force(c);
-    const FiberHessian::Slide slide{mu, fn, -1.5 * fn / (1.0 - c.dist)};
+    const FiberHessian::Slide slide{gamma, fn, -1.5 * fn / (1.0 - c.dist)};
     FiberHessian::spring_jacobian(&x[0], &x[3], &x[6], &x[9], s0, t0, &x[12], &x[15], &x[18],
-                                  &x[21], c, free_s, free_t, kt, J, mu > 0.0 ? &slide : nullptr);
+                                  &x[21], c, free_s, free_t, kt, J, gamma > 0.0 ? &slide : nullptr);
   }
   // slot coordinates from node coordinates, and a slot block summed into nodes
   std::vector<double> slots(const std::vector<double> &y) const
@@ -431,7 +431,7 @@ TEST(FiberHessian, SlidingSpringJacobianMatchesFiniteDifferences)
     const int kind = n % 3, place = (n / 3) % 3;
     const bool joint[2] = {place >= 1, place == 2};
     SpringCase sc{5.0, 0.0, 0.0, {}, 0};
-    sc.mu = (n / 9) % 2 ? 0.8 : 0.3;
+    sc.gamma = (n / 9) % 2 ? 0.8 : 0.3;
     const double len = (n / 18) % 2 ? 4.75 : 1.0;
     const std::vector<double> y = spring_config(rng, kind, joint, len, 0.0, 0.15 * len, sc);
     const std::vector<double> x = sc.slots(y);
@@ -463,12 +463,12 @@ TEST(FiberHessian, SlidingSpringJacobianMatchesFiniteDifferences)
    identically): J is small there beside the Hertz term. */
 TEST(FiberHessian, SpringJacobianIsNotSymmetric)
 {
-  const double kn = 1.0, diam = 1.0, kt = kn * std::sqrt(0.01 * diam), mu = 0.5;
+  const double kn = 1.0, diam = 1.0, kt = kn * std::sqrt(0.01 * diam), gamma = 0.5;
   const char *what[3] = {"both inside", "end on middle", "end on end"};
   std::mt19937 rng(7);
   for (const double len : {4.75, 1.0})
     for (const double delta : {1e-3, 1e-2, 5e-2}) {
-      const double ext = mu * kn * delta * std::sqrt(delta) / kt;
+      const double ext = gamma * kn * delta * std::sqrt(delta) / kt;
       std::vector<double> spring[3], contact[3], relative[3];
       for (int n = 0; n < 270; n++) {
         const int kind = n % 3, place = (n / 3) % 3;

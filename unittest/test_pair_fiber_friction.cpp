@@ -432,6 +432,46 @@ TEST(PairFiberFriction, CoulombBoundDenseShear)
 }
 
 /* ---------------------------------------------------------------------- */
+// single() tells the whole contact: on the dense assembly after 2 shear
+// cycles (springs loaded, some broken), compute pair/local over all
+// neighbor pairs sums to the pair's energy plus the spring energy
+// (pvector[4]), and its F_n, |F_t| and sticking columns to the records of
+// compute fiber/contacts of the same evaluation. Only the summation order
+// differs: 1e-10 relative. Frictionless: the same with the spring columns 0.
+TEST(PairFiberFriction, SingleTellsTheWholeContact)
+{
+  for (const char *coeff : {"0.5 100.0 0.3", "0.5 100.0 0.0"}) {
+    Lammps L(MPI_COMM_SELF);
+    dense_scene(L, "fiber/hertz/history", coeff);
+    for (int c = 0; c < 2; c++) shear_cycle(L, 300);
+    L.cmds({"compute pl all pair/local eng p1 p2 p3", "compute net all fiber/contacts",
+            "compute pp all pair fiber/hertz/history",
+            reduce_local("spl", "sum", "c_pl[1] c_pl[2] c_pl[3] c_pl[4]"),
+            reduce_local("snet", "sum", "c_net[8] c_net[9] c_net[10]"),
+            "thermo_style custom step c_pp c_pp[5] c_spl[1] c_spl[2] c_spl[3] c_spl[4] "
+            "c_snet[1] c_snet[2] c_snet[3]"});
+    L.run0();
+    const double epair = L.compute_scalar("pp") + L.compute_vector("pp", 4);
+    const double rfn = L.compute_vector("snet", 0);
+    ASSERT_GT(epair, 0.0);
+    ASSERT_GT(rfn, 0.0);
+    EXPECT_NEAR(L.compute_vector("spl", 0), epair, 1e-10 * epair) << coeff;
+    EXPECT_NEAR(L.compute_vector("spl", 1), rfn, 1e-10 * rfn) << coeff;
+    EXPECT_NEAR(L.compute_vector("spl", 2), L.compute_vector("snet", 1), 1e-10 * rfn) << coeff;
+    EXPECT_EQ(L.compute_vector("spl", 3), L.compute_vector("snet", 2)) << coeff;
+    std::printf("[ single ] %s: energy %.15g, F_n %.15g, |F_t| %.15g, sticking %g\n", coeff,
+                epair, rfn, L.compute_vector("snet", 1), L.compute_vector("snet", 2));
+    if (std::string(coeff).back() == '3') {
+      EXPECT_GT(L.compute_vector("spl", 2), 0.0);
+      EXPECT_GT(L.compute_vector("spl", 3), 10.0);
+    } else {
+      EXPECT_EQ(L.compute_vector("spl", 2), 0.0);
+      EXPECT_EQ(L.compute_vector("spl", 3), 0.0);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
 // gamma_S = 0: the history style must do exactly what fiber/hertz does.
 // Same dense assembly, 4 shear cycles with 200 fire iterations: positions,
 // forces, pe and all virial components identical bit for bit (EXPECT_EQ),
@@ -527,12 +567,8 @@ TEST(PairFiberFriction, HistorySurvivesRebuilds)
 namespace {
 std::vector<FiberContact::Spring> alive_springs(Lammps &L)
 {
-  std::vector<FiberContact::Spring> out;
   const PairView v = PairPeek::view(L.lmp->force->pair);
-  if (!v.springs) return out;
-  for (const auto &e : v.springs->table)
-    if (e.used == v.springs->evaluation) out.push_back(e.spring);
-  return out;
+  return v.springs ? v.springs->held() : std::vector<FiberContact::Spring>();
 }
 
 // through a restart file (written, cleared, read, run 0) the one spring
@@ -720,10 +756,10 @@ TEST(PairFiberFriction, SpringTableStaysCompact)
   int formed = 0;
   for (int k = 0; k < 300; k++) {
     it.next_step();
-    const size_t before = springs->table.size();
+    const size_t before = springs->size();
     it.at(0.3 * (k % 2));
-    if (springs->table.size() > before) formed++;
-    EXPECT_LE(springs->table.size(), 2 * springs->alive() + 64);
+    if (springs->size() > before) formed++;
+    EXPECT_LE(springs->size(), 2 * springs->alive() + 64);
   }
   EXPECT_GE(formed, 100);
 }

@@ -11,10 +11,14 @@ Prints the median and range over the jammed states in balance (contacts
 loop time of the states not in balance. The first relaxation in the log is
 the random placement's, which has no line in cycle.dat.
 """
+import os
 import re
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import fiberdat  # noqa: E402
 
 HEADER = "# Relax the current state to mechanical equilibrium"
 
@@ -43,12 +47,11 @@ def states(log):
 def main():
     log, dat = sys.argv[1], sys.argv[2]
     rel = states(log)[1:]    # the first: the random placement
-    rows = [l.split() for l in open(dat) if not l.startswith("#")]
+    rows = fiberdat.select(fiberdat.read(dat), ("contacts", "converged"))
     if len(rel) != len(rows):
         sys.exit("%d relaxations after the placement's, %d lines in %s" % (len(rel), len(rows), dat))
     eq, evals, flagged = [], [], []
-    for (loop, nev, force), r in zip(rel, rows):
-        contacts, converged = float(r[10]), int(r[13])
+    for (loop, nev, force), (contacts, converged) in zip(rel, rows):
         if contacts > 0 and converged == 1 and nev > 0 and force > 0:
             eq.append(loop / (force / nev))
             evals.append(nev)

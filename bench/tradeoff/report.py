@@ -41,8 +41,8 @@ RECOMMEND_ERR = 0.02  # largest |error in rho_C| accepted for the recommended se
 
 def curve_error(a, b):
     """RMS of P_a - P_b on the compression branches' common rho range, / max P_b there"""
-    ra, pa = a["comp"][:, 2], a["comp"][:, 4]
-    rb, pb = b["comp"][:, 2], b["comp"][:, 4]
+    ra, pa = a["comp"]["rho"], a["comp"]["P"]
+    rb, pb = b["comp"]["rho"], b["comp"]["P"]
     lo, hi = max(ra[0], rb[0]), min(ra[-1], rb[-1])
     if hi <= lo:
         return float("nan")
@@ -73,7 +73,7 @@ def main():
         # states flagged unconverged (converged = 0) are left out, as in doc/results.md
         r.update(analyse_run(os.path.join(a.dir, r["dat"]), None, a.pth, converged_only=True))
         # already above pth at the first state: rho_C lies below the range
-        r["below"] = r["comp"][0, 4] > a.pth
+        r["below"] = r["comp"]["P"][0] > a.pth
         if r["below"]:
             r["rhoC"] = r["NC"] = float("nan")
         r["cpu"] = float(r["cpu_s"])
@@ -119,7 +119,7 @@ def main():
              "user+sys of the lmp process (whole run, including the relaxation of the random "
              "placement); force evaluations = those of the cycle. Load average at the start of each "
              "run in `bench/tradeoff/TSV`.\n"
-             % (base["Nf"], base["N"], base.get("gamma"), base["comp"][0, 2],
+             % (base["Nf"], base["N"], base.get("gamma"), base["comp"]["rho"][0],
                 max(r["Pmax"] for r in rows), a.pth))
     P(intro.replace("RELAXATION", relaxation).replace("TSV", a.tsv))
     P("| knob | value | CPU (s) | wall (s) | force evaluations | states | unconverged | rho_C | N_C "
@@ -127,11 +127,11 @@ def main():
     P("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 
     def row(r, e, name, value):
-        rho = ("< %.4f" % r["comp"][0, 2]) if r["below"] else "%.4f" % r["rhoC"]
+        rho = ("< %.4f" % r["comp"]["rho"][0]) if r["below"] else "%.4f" % r["rhoC"]
         P("| %s | %s | %.1f | %.1f | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %.2f |" % (
             name, value, r["cpu"], r["wall"], r["cycle_evals"], int(r["states"]), r["unconverged"], rho,
             ("%.2f" % r["NC"]) if np.isfinite(r["NC"]) else "n/a",
-            ("%.2f" % r["alpha"]) if np.isfinite(r["alpha"]) and (r["comp"][:, 4] > a.pth).sum() >= 4
+            ("%.2f" % r["alpha"]) if np.isfinite(r["alpha"]) and (r["comp"]["P"] > a.pth).sum() >= 4
             else "n/a",
             pct(e["e_rho"]) if e else "reference", pct(e["e_nc"]) if e else "",
             ("%.3f" % e["e_p"]) if e else "", pct(e["e_a"]) if e else "", r["cpu"] / base["cpu"]))
@@ -164,7 +164,7 @@ def main():
     # pair fiber/hertz asks for a box side > 2 segmax = 2.4 l0
     L = 19.0
     vfib = np.pi / 4 * L + np.pi / 6
-    rho_end = max(r["comp"][:, 2].max() for r in rows)
+    rho_end = max(r["comp"]["rho"].max() for r in rows)
     need = ", ".join("N = %d needs %.0f fibers" % (n, (2.4 * L / n) ** 3 * rho_end / vfib) for n in (1, 2))
     P("N = 1 and 2 are not in the table: the box side must exceed 2 segmax = 2.4 l0 (%.1f D and "
       "%.1f D) up to the densest state (rho = %.3f), where %d fibers fill a cube of %.1f D: %s at "
@@ -175,7 +175,7 @@ def main():
     # N: what the relaxation of the random placement leaves (first state)
     P("First state of the compression (after relaxing the random placement) against N: " + "; ".join(
         "N = %s: P = %.3g, E_bend = %.3g K_B, E_stretch = %.3g K_B, z = %.2f" % (
-            r["N"], r["comp"][0, 4], r["comp"][0, 6], r["comp"][0, 5], r["comp"][0, 3])
+            r["N"], r["comp"]["P"][0], r["comp"]["E_bend"][0], r["comp"]["E_stretch"][0], r["comp"]["z"][0])
         for r in [base] + [r for r in rows if r["knob"] == "N"]) + ".\n")
 
     # Pareto front over (CPU, |error in rho_C|) for the numerical knobs (same
@@ -220,8 +220,8 @@ def main():
     for ax, k in zip(axs.flat, knobs):
         for r in [base] + [r for r in rows if r["knob"] == k or (k == "tol" and r["knob"] == "min")]:
             lab = "baseline" if r is base else "%s %s" % (r["knob"], r["value"])
-            line, = ax.plot(r["comp"][:, 2], r["comp"][:, 4], "-", lw=1, label=lab)
-            ax.plot(r["rel"][:, 2], r["rel"][:, 4], "--", lw=1, color=line.get_color())
+            line, = ax.plot(r["comp"]["rho"], r["comp"]["P"], "-", lw=1, label=lab)
+            ax.plot(r["rel"]["rho"], r["rel"]["P"], "--", lw=1, color=line.get_color())
         ax.set_yscale("log"); ax.set_title(KNOB_TEXT[k]); ax.legend(fontsize=7)
     for ax in axs[-1]:
         ax.set_xlabel("rho")

@@ -86,7 +86,7 @@ for c in $CASES; do
   # change_box (before it: the relaxation of the random placement)
   evals=$(awk '/change_box all/ {c = 1} c && /force evaluations =/ {s += $NF} END {print s}' log.$name)
   states=$(grep -vc '^#' $name.dat)
-  unconv=$(awk '!/^#/ && $14 == 0' $name.dat | wc -l)
+  unconv=$(fiber_awk $name.dat converged '!/^#/ && $c_converged == 0 {n++} END {print n + 0}')
   cp $name.dat "$here/dat$tag/"
   # the baseline's log holds LAMMPS's timing breakdown of every minimization
   [ "$k" = base ] && cp log.$name "$here/dat$tag/log.base"

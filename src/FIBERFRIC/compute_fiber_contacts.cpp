@@ -9,6 +9,7 @@
 #include "compute_fiber_contacts.h"
 
 #include "error.h"
+#include "force.h"
 #include "memory.h"
 #include "modify.h"
 #include "pair.h"
@@ -35,7 +36,10 @@ ComputeFiberContacts::ComputeFiberContacts(LAMMPS *lmp, int narg, char **arg) :
 
 ComputeFiberContacts::~ComputeFiberContacts()
 {
-  // the pair style keeps recording (it may be gone already at shutdown)
+  // the pair style may be gone already at shutdown
+  if (force)
+    if (PairFiberHertz *pair = PairFiberHertz::defined(lmp, nullptr, PairFiberHertz::ANY_STEP))
+      pair->release_records(this);
   memory->destroy(array_local);
 }
 
@@ -43,8 +47,7 @@ ComputeFiberContacts::~ComputeFiberContacts()
 
 void ComputeFiberContacts::init()
 {
-  int dim;
-  *(int *) fiber_pair(PairFiberHertz::ANY_STEP)->extract("keep_contacts", dim) = 1;
+  fiber_pair(PairFiberHertz::ANY_STEP)->request_records(this);
 }
 
 /* ----------------------------------------------------------------------
@@ -52,9 +55,9 @@ void ComputeFiberContacts::init()
    removed since init()
 ------------------------------------------------------------------------- */
 
-Pair *ComputeFiberContacts::fiber_pair(int need)
+PairFiberHertz *ComputeFiberContacts::fiber_pair(int need)
 {
-  Pair *pair = PairFiberHertz::defined(lmp, "Compute fiber/contacts", need);
+  PairFiberHertz *pair = PairFiberHertz::defined(lmp, "Compute fiber/contacts", need);
   if (!pair)
     error->all(FLERR, "Compute fiber/contacts needs pair style fiber/hertz or fiber/hertz/history");
   return pair;
@@ -65,16 +68,14 @@ Pair *ComputeFiberContacts::fiber_pair(int need)
 void ComputeFiberContacts::compute_local()
 {
   invoked_local = update->ntimestep;
-  Pair *pair = fiber_pair(PairFiberHertz::RECORDS);
-  int dim;
-  const int n = *(int *) pair->extract("nrecord", dim);
-  const auto *rows = (const double *) pair->extract("records", dim);
+  const PairFiberHertz *pair = fiber_pair(PairFiberHertz::RECORDS);
+  const int n = pair->nrecords();
   if (n > nmax) {
     nmax = n;
     memory->destroy(array_local);
     memory->create(array_local, nmax, PairFiberHertz::C_NVALUES, "fiber/contacts:array_local");
   }
-  if (n) memcpy(&array_local[0][0], rows, sizeof(double) * n * size_local_cols);
+  if (n) memcpy(&array_local[0][0], pair->contact_records(), sizeof(double) * n * size_local_cols);
   size_local_rows = n;
 }
 

@@ -30,7 +30,7 @@ class ComputeFiberContacts : public Compute {
 
  protected:
   int nmax;
-  class Pair *fiber_pair(int);
+  class PairFiberHertz *fiber_pair(int);
 };
 
 }    // namespace LAMMPS_NS

@@ -12,6 +12,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fiber_geometry.h"
+#include "force.h"
 #include "math_const.h"
 #include "pair.h"
 #include "pair_fiber_hertz.h"
@@ -57,6 +58,10 @@ ComputeFiberStats::ComputeFiberStats(LAMMPS *lmp, int narg, char **arg) :
 
 ComputeFiberStats::~ComputeFiberStats()
 {
+  // the pair style may be gone already at shutdown
+  if (force)
+    if (PairFiberHertz *pair = PairFiberHertz::defined(lmp, nullptr, PairFiberHertz::ANY_STEP))
+      pair->release_records(this);
   delete[] vector;
 }
 
@@ -64,10 +69,9 @@ ComputeFiberStats::~ComputeFiberStats()
 
 void ComputeFiberStats::init()
 {
-  Pair *pair = fiber_pair(PairFiberHertz::ANY_STEP);
   // contacts are told apart by their force from the pair's contact records
-  int dim;
-  if (fmin > 0.0) *(int *) pair->extract("keep_contacts", dim) = 1;
+  PairFiberHertz *pair = fiber_pair(PairFiberHertz::ANY_STEP);
+  if (fmin > 0.0) pair->request_records(this);
 }
 
 /* ----------------------------------------------------------------------
@@ -75,9 +79,9 @@ void ComputeFiberStats::init()
    looked up at every use: it may have been replaced or removed since init()
 ------------------------------------------------------------------------- */
 
-Pair *ComputeFiberStats::fiber_pair(int need)
+PairFiberHertz *ComputeFiberStats::fiber_pair(int need)
 {
-  Pair *pair = PairFiberHertz::defined(lmp, "Compute fiber/stats", need);
+  PairFiberHertz *pair = PairFiberHertz::defined(lmp, "Compute fiber/stats", need);
   if (fmin > 0.0 && !pair)
     error->all(FLERR,
                "Compute fiber/stats fmin needs pair style fiber/hertz or fiber/hertz/history");
@@ -93,7 +97,8 @@ Pair *ComputeFiberStats::fiber_pair(int need)
 void ComputeFiberStats::compute_vector()
 {
   invoked_vector = update->ntimestep;
-  Pair *pair = fiber_pair(fmin > 0.0 ? PairFiberHertz::RECORDS : PairFiberHertz::CONTACTS);
+  PairFiberHertz *pair =
+      fiber_pair(fmin > 0.0 ? PairFiberHertz::RECORDS : PairFiberHertz::CONTACTS);
   int dim;
   double **pair_diam = pair ? (double **) pair->extract("d", dim) : nullptr;
 
@@ -161,19 +166,17 @@ void ComputeFiberStats::compute_vector()
    contacts whose normal force exceeds it
 ------------------------------------------------------------------------- */
 
-void ComputeFiberStats::count_contacts(Pair *pair, double counts[3])
+void ComputeFiberStats::count_contacts(const PairFiberHertz *pair, double counts[3])
 {
   counts[0] = counts[1] = counts[2] = 0.0;
   if (!pair) return;
-  int dim;
   if (fmin == 0.0) {
-    counts[0] = *(int *) pair->extract("ncontact", dim);
-    const int *nstick = (int *) pair->extract("nstick", dim);
-    if (nstick) counts[1] = *nstick;
+    counts[0] = pair->contacts();
+    counts[1] = pair->sticking();
     return;
   }
-  const int n = *(int *) pair->extract("nrecord", dim);
-  const auto *rows = (const double(*)[PairFiberHertz::C_NVALUES]) pair->extract("records", dim);
+  const int n = pair->nrecords();
+  const auto *rows = pair->contact_records();
   for (int k = 0; k < n; k++)
     if (rows[k][PairFiberHertz::C_FN] > fmin) {
       counts[0] += 1.0;

@@ -26,8 +26,8 @@ class ComputeFiberStats : public Compute {
  protected:
   double diameter;    // D as given, 0: the pair style's
   double fmin;        // contacts count if their normal force exceeds this
-  class Pair *fiber_pair(int);
-  void count_contacts(class Pair *, double[3]);
+  class PairFiberHertz *fiber_pair(int);
+  void count_contacts(const class PairFiberHertz *, double[3]);
 };
 
 }    // namespace LAMMPS_NS

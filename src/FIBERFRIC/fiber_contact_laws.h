@@ -79,7 +79,7 @@ inline void add_distance_gradient(const FiberGeometry::SegmentPair &c, double sc
 
 // what parallel_blend adds for one pair of segments
 struct Blend {
-  double e;                                // the energy
+  double energy;                           // the energy
   double window;                           // BLEND_OVERLAP chi delta*, the distance it varies over
   double grad[12];                         // its gradient over (p0, p1, q0, q1),
   double slope[12];                        // the part of it from the weights' gradients
@@ -94,7 +94,7 @@ inline bool parallel_blend(const double p0[3], const double p1[3], const double 
   using FiberGeometry::dot;
   double *grad = out.grad, *slope = out.slope;
   for (int k = 0; k < 12; k++) grad[k] = slope[k] = 0.0;
-  out.e = out.window = 0.0;
+  out.energy = out.window = 0.0;
   out.nend = 0;
   double a[3], b[3], r[3], axb[3];
   for (int k = 0; k < 3; k++) {
@@ -143,7 +143,7 @@ inline bool parallel_blend(const double p0[3], const double p1[3], const double 
     const int n = out.nend++;
     out.end[n] = pe;
     out.w[n] = w;
-    out.e += w * (ee - ec);
+    out.energy += w * (ee - ec);
     // grad: w grad(E_e - E*) + (E_e - E*) grad w, grad E = -F grad d,
     // grad w = w' grad x, grad x = (grad d_e - grad d*) / k - x grad k / k
     double *gw = out.dw[n], *ge = out.de[n];
@@ -171,7 +171,7 @@ inline bool parallel_blend(const double p0[3], const double p1[3], const double 
    forms unloaded); with truncate it slides instead (Cundall-Strack): the
    anchors move so that it sits at the bound. */
 struct CoulombSpring {
-  double kt, mu;
+  double kt, gamma;
   bool truncate;
 
   // a slid spring sits at the bound to rounding: within this fraction of
@@ -193,7 +193,7 @@ struct CoulombSpring {
   // the Coulomb bound on |ft|^2 = ft2
   bool within(double ft2, double fn) const
   {
-    const double bound = truncate ? mu * fn * (1.0 + AT_BOUND) : mu * fn;
+    const double bound = truncate ? gamma * fn * (1.0 + AT_BOUND) : gamma * fn;
     return ft2 <= bound * bound;
   }
   // the same under the Coulomb bound; returns false if the spring breaks
@@ -220,7 +220,7 @@ struct CoulombSpring {
   {
     double ft[3];
     const double ftmag = std::sqrt(held(sep, n, ft));
-    const double r = ftmag > 0.0 ? mu * fn / ftmag : 0.0;
+    const double r = ftmag > 0.0 ? gamma * fn / ftmag : 0.0;
     const double un = u[0] * n[0] + u[1] * n[1] + u[2] * n[2];
     const double vn = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
     double a[3], b[3], w[3];
@@ -250,13 +250,13 @@ struct CoulombSpring {
 };
 
 // The contact model of one pair of atom types: fiber diameter D, the normal
-// law and (mu > 0) the spring
+// law and (gamma > 0) the spring
 struct Model {
   double diam;
   Hertz normal;
   CoulombSpring spring;
 
-  bool frictional() const { return spring.mu > 0.0; }
+  bool frictional() const { return spring.gamma > 0.0; }
 };
 
 /* One contact as the loop hands it to the laws: the nodes of the two

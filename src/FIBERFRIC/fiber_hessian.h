@@ -153,14 +153,14 @@ inline ClosestMotion closest_motion(const double p0[3], const double p1[3], cons
   int m = 0;
   if (free_s) {
     for (int i = 0; i < 3; i++) jw[m][i] = p1[i] - p0[i];
-    const double e[4] = {-1.0, 1.0, 0.0, 0.0};
-    for (int k = 0; k < 4; k++) dwk[m][k] = e[k];
+    const double unit[4] = {-1.0, 1.0, 0.0, 0.0};
+    for (int k = 0; k < 4; k++) dwk[m][k] = unit[k];
     m++;
   }
   if (free_t) {
     for (int i = 0; i < 3; i++) jw[m][i] = -(q1[i] - q0[i]);
-    const double e[4] = {0.0, 0.0, 1.0, -1.0};
-    for (int k = 0; k < 4; k++) dwk[m][k] = e[k];
+    const double unit[4] = {0.0, 0.0, 1.0, -1.0};
+    for (int k = 0; k < 4; k++) dwk[m][k] = unit[k];
     m++;
   }
   cm.m = m;
@@ -189,13 +189,13 @@ inline ClosestMotion closest_motion(const double p0[3], const double p1[3], cons
   return cm;
 }
 
-/* the closest-point parameters of contact k that move with its nodes: not
+/* the closest-point parameters of contact ct that move with its nodes: not
    one on a segment end (a joint, a fiber end) or of a point (a joint
    given as node[0] = node[1]) */
-inline void free_parameters(const FiberContact::Contact &k, bool &free_s, bool &free_t)
+inline void free_parameters(const FiberContact::Contact &ct, bool &free_s, bool &free_t)
 {
-  free_s = k.node[0] != k.node[1] && k.c.s > 0.0 && k.c.s < 1.0;
-  free_t = k.c.t > 0.0 && k.c.t < 1.0;
+  free_s = ct.node[0] != ct.node[1] && ct.c.s > 0.0 && ct.c.s < 1.0;
+  free_t = ct.c.t > 0.0 && ct.c.t < 1.0;
 }
 
 /* sign E(delta) of the closest points c of segments (p0,p1) and (q0,q1),
@@ -244,7 +244,7 @@ inline void hertz(const double p0[3], const double p1[3], const double q0[3], co
    (I - t t^T) d ft_h + gamma_S t dF_n, dF_n = (dF_n/dd) grad d over the
    contact nodes (grad of d at node m: w_m n). */
 struct Slide {
-  double mu, fn, dfn_dd;
+  double gamma, fn, dfn_dd;
 };
 
 /* The static-friction spring of CoulombSpring::force, held (no Coulomb
@@ -308,14 +308,14 @@ inline void spring_jacobian(const double a0[3], const double a1[3], const double
     }
     ftmag = std::sqrt(ftmag);
     if (ftmag > 0.0) {
-      const double r = slide->mu * slide->fn / ftmag;
+      const double r = slide->gamma * slide->fn / ftmag;
       double t[3], dfn[24] = {0.0};
       for (int i = 0; i < 3; i++) t[i] = ft[i] / ftmag;
       FiberContact::add_distance_gradient(c, slide->dfn_dd, dfn + 12);
       for (int col = 0; col < 24; col++) {
         const double td = t[0] * dft[0][col] + t[1] * dft[1][col] + t[2] * dft[2][col];
         for (int i = 0; i < 3; i++)
-          dft[i][col] = r * (dft[i][col] - t[i] * td) + slide->mu * t[i] * dfn[col];
+          dft[i][col] = r * (dft[i][col] - t[i] * td) + slide->gamma * t[i] * dfn[col];
       }
     }
   }
@@ -346,11 +346,11 @@ inline void parallel_blend(const double p0[3], const double p1[3], const double 
     for (int i = 0; i < 12; i++)
       for (int j = 0; j < 12; j++) H[i][j] += Ht[i][j];
   };
-  for (int e = 0; e < b.nend; e++) {
-    add_hertz(b.end[e], b.w[e]);
-    add_hertz(b.c, -b.w[e]);
+  for (int side = 0; side < b.nend; side++) {
+    add_hertz(b.end[side], b.w[side]);
+    add_hertz(b.c, -b.w[side]);
     for (int i = 0; i < 12; i++)
-      for (int j = 0; j < 12; j++) H[i][j] += b.de[e][i] * b.dw[e][j];
+      for (int j = 0; j < 12; j++) H[i][j] += b.de[side][i] * b.dw[side][j];
   }
   const double h = 1.0e-3 * b.window;
   double u[4][3];

@@ -15,8 +15,8 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fiber_cell.h"
 #include "fiber_gather.h"
-#include "fiber_geometry.h"
 #include "fix_deform.h"
 #include "group.h"
 #include "memory.h"
@@ -30,7 +30,7 @@
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
-namespace FG = FiberGeometry;
+namespace FC = FiberCell;
 
 static constexpr int NSUM = 7;      // per fiber: sum of nodes (3), end-to-end (3), node count
 static constexpr int NMOVE = 15;    // per fiber: target centre (3), M (9), centre (3)
@@ -113,7 +113,7 @@ void fractional(const double Hi[3][3], const double *x, const double *lo, const 
                 double f[3])
 {
   const double r[3] = {x[0] - lo[0], x[1] - lo[1], x[2] - lo[2]};
-  FG::matvec(Hi, r, f);
+  FC::matvec(Hi, r, f);
   for (int d = 0; d < 3; d++) f[d] += n[d];
 }
 
@@ -329,14 +329,14 @@ void FixFiberAffine::check_chains()
   int bad = nfibers, firstbad;
   Fault fault = {CHAIN, 0, 0, 0};
   for (size_t k = 0; k < in.size();) {
-    size_t e = k + 1;
-    while (e < in.size() && in[e].fiber == in[k].fiber) e++;
-    const Fault f = check_chain(&in[k], (int) (e - k), &ends[2 * in[k].fiber]);
+    size_t stop = k + 1;
+    while (stop < in.size() && in[stop].fiber == in[k].fiber) stop++;
+    const Fault f = check_chain(&in[k], (int) (stop - k), &ends[2 * in[k].fiber]);
     if (f.code != CHAIN && in[k].fiber < bad) {
       bad = (int) in[k].fiber;
       fault = f;
     }
-    k = e;
+    k = stop;
   }
   MPI_Allreduce(&bad, &firstbad, 1, MPI_INT, MPI_MIN, world);
   if (firstbad < nfibers) {
@@ -420,10 +420,10 @@ void FixFiberAffine::check_remap()
       memcmp(losnap, domain->boxlo, sizeof(losnap)) == 0)
     return;
   double H[3][3], Hi[3][3], Hs[3][3], Hsi[3][3];
-  FG::cell_matrix(domain->h, H);
-  FG::cell_inverse(H, Hi);
-  FG::cell_matrix(hsnap, Hs);
-  FG::cell_inverse(Hs, Hsi);
+  FC::cell_matrix(domain->h, H);
+  FC::cell_inverse(H, Hi);
+  FC::cell_matrix(hsnap, Hs);
+  FC::cell_inverse(Hs, Hsi);
 
   bigint kept = 0, allkept;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -466,7 +466,7 @@ void FixFiberAffine::check_box()
 void FixFiberAffine::move_fibers()
 {
   double Ai[3][3];
-  FG::inverse_cell_strain(h0, domain->h, Ai);
+  FC::inverse_cell_strain(h0, domain->h, Ai);
 
   double **x = atom->x;
   const imageint *image = atom->image;
@@ -503,15 +503,15 @@ void FixFiberAffine::move_fibers()
     double(*M)[3] = (double(*)[3]) & t[3];
     if (mode == AFFINE) {
       double eold[3], R[3][3];
-      FG::matvec(Ai, &s[3], eold);
-      FG::rotation_between(eold, &s[3], R);
-      FG::matmul(R, Ai, M);
+      FC::matvec(Ai, &s[3], eold);
+      FC::rotation_between(eold, &s[3], R);
+      FC::matmul(R, Ai, M);
       for (int d = 0; d < 3; d++) t[d] = c[d];
     } else {
       memcpy(M, Ai, sizeof(Ai));
       const double rel[3] = {c[0] - domain->boxlo[0], c[1] - domain->boxlo[1],
                              c[2] - domain->boxlo[2]};
-      FG::matvec(Ai, rel, t);
+      FC::matvec(Ai, rel, t);
       for (int d = 0; d < 3; d++) t[d] += lo0[d];
     }
     // the centre itself, for the nodes' offsets below
@@ -525,7 +525,7 @@ void FixFiberAffine::move_fibers()
     double u[3], r[3], rn[3];
     domain->unmap(x[i], image[i], u);
     for (int d = 0; d < 3; d++) r[d] = u[d] - t[12 + d];
-    FG::matvec(M, r, rn);
+    FC::matvec(M, r, rn);
     // same image flags, new unwrapped position t + M r
     for (int d = 0; d < 3; d++) x[i][d] += t[d] + rn[d] - u[d];
   }

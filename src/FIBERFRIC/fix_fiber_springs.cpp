@@ -21,8 +21,12 @@
 #include "min.h"
 #include "update.h"
 
+#include "fiber_gather.h"
+
 #include <algorithm>
 #include <cstring>
+#include <set>
+#include <tuple>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -123,12 +127,12 @@ bool FixFiberSprings::compact()
   const bigint live = alive();
   if (static_cast<bigint>(table.size()) < 2 * live + 64) return false;
   table.erase(std::remove_if(table.begin(), table.end(),
-                             [this](const Entry &e) {
-                               return e.used != evaluation;
+                             [this](const Entry &en) {
+                               return state(en) != HELD;
                              }),
               table.end());
   by_node.clear();
-  for (int e = 0; e < static_cast<int>(table.size()); e++) index(e);
+  for (int slot = 0; slot < static_cast<int>(table.size()); slot++) index(slot);
   return true;
 }
 
@@ -136,11 +140,11 @@ bool FixFiberSprings::compact()
 // are the last ones in the table and in each node's index
 void FixFiberSprings::rewind()
 {
-  for (size_t e = table.size(); e-- > start.size();) {
-    const Spring &s = table[e].spring;
+  for (size_t slot = table.size(); slot-- > start.size();) {
+    const Spring &s = table[slot].spring;
     for (const tagint node : {(tagint) s.a0, (tagint) s.a1, (tagint) s.b0, (tagint) s.b1}) {
       std::vector<int> &v = by_node[node];
-      if (!v.empty() && v.back() == static_cast<int>(e)) v.pop_back();
+      if (!v.empty() && v.back() == static_cast<int>(slot)) v.pop_back();
     }
   }
   table.assign(start.begin(), start.end());
@@ -158,14 +162,14 @@ void FixFiberSprings::store()
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) home[i].clear();
-  for (const Entry &e : table) {
-    if (e.used != evaluation) continue;
-    const int i = atom->map(e.spring.a0);
+  for (const Entry &en : table) {
+    if (state(en) != HELD) continue;
+    const int i = atom->map(en.spring.a0);
     if (i < 0)
       error->one(FLERR, "Fix FIBER_SPRINGS: home atom {} of a spring is not on this rank",
-                 (tagint) e.spring.a0);
-    if (std::find(home[i].begin(), home[i].end(), e.spring) == home[i].end())
-      home[i].push_back(e.spring);
+                 (tagint) en.spring.a0);
+    if (std::find(home[i].begin(), home[i].end(), en.spring) == home[i].end())
+      home[i].push_back(en.spring);
   }
   FiberLammps::reverse_comm_variable(comm, this);
 
@@ -241,39 +245,155 @@ void FixFiberSprings::load()
     }
   }
   by_node.clear();
-  for (int e = 0; e < static_cast<int>(table.size()); e++) index(e);
+  for (int slot = 0; slot < static_cast<int>(table.size()); slot++) index(slot);
   // the loaded springs are those the iteration started with
   if (start_step == update->ntimestep) start = table;
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixFiberSprings::index(int e)
+void FixFiberSprings::index(int slot)
 {
-  const Spring &s = table[e].spring;
+  const Spring &s = table[slot].spring;
   for (const tagint node : {(tagint) s.a0, (tagint) s.a1, (tagint) s.b0, (tagint) s.b1})
-    by_node[node].push_back(e);
+    by_node[node].push_back(slot);
 }
 
 /* ----------------------------------------------------------------------
-   a new spring, used in this evaluation; its home is the smaller owner
+   the spring in state which that the contact of segments seg held: the
+   hint first, then the springs anchored on the contact's first segment
 ------------------------------------------------------------------------- */
 
+int FixFiberSprings::search(const tagint seg[4], int hint, State which, int &orient) const
+{
+  if (in_state(hint, which) &&
+      (orient = table[hint].spring.held_by(seg[0], seg[1], seg[2], seg[3])))
+    return hint;
+  for (const tagint node : {seg[0], seg[1]}) {
+    const auto it = by_node.find(node);
+    if (it == by_node.end()) continue;
+    for (const int slot : it->second)
+      if (in_state(slot, which) &&
+          (orient = table[slot].spring.held_by(seg[0], seg[1], seg[2], seg[3])))
+        return slot;
+  }
+  orient = 0;
+  return -1;
+}
+
+// kept in its home orientation (a0 < b0): the anchors tell which s is
+void FixFiberSprings::hold(int slot, const Spring &s)
+{
+  table[slot].spring = s.a0 == table[slot].spring.a0 ? s : s.swapped();
+  table[slot].used = evaluation;
+}
+
+void FixFiberSprings::release(int slot)
+{
+  table[slot].used = -1;
+}
+
+// its home is the smaller owner
 int FixFiberSprings::add(const Spring &s)
 {
   table.push_back({s.a0 < s.b0 ? s : s.swapped(), evaluation});
-  const int e = static_cast<int>(table.size()) - 1;
-  index(e);
-  return e;
+  const int slot = static_cast<int>(table.size()) - 1;
+  index(slot);
+  return slot;
 }
 
 /* ---------------------------------------------------------------------- */
 
+std::vector<Spring> FixFiberSprings::held() const
+{
+  std::vector<Spring> out;
+  for (const Entry &en : table)
+    if (state(en) == HELD) out.push_back(en.spring);
+  return out;
+}
+
 bigint FixFiberSprings::alive() const
 {
-  return std::count_if(table.begin(), table.end(), [this](const Entry &e) {
-    return e.used == evaluation;
+  return std::count_if(table.begin(), table.end(), [this](const Entry &en) {
+    return state(en) == HELD;
   });
+}
+
+// each spring once (equal anchors), sorted by its anchors
+void FixFiberSprings::unique(std::vector<Spring> &v)
+{
+  const auto key = [](const Spring &x) {
+    return std::tie(x.a0, x.a1, x.b0, x.b1, x.s0, x.t0);
+  };
+  std::sort(v.begin(), v.end(), [&](const Spring &x, const Spring &y) {
+    return key(x) < key(y);
+  });
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+/* ----------------------------------------------------------------------
+   the springs released on all ranks meet the contacts that found none:
+   gathered only when both exist somewhere, indexed by their anchor nodes
+   (a spring that belongs to a contact has one on the contact's segments)
+------------------------------------------------------------------------- */
+
+const std::vector<Spring> &FixFiberSprings::let_go(const std::vector<Spring> &released,
+                                                   bool waiting)
+{
+  int local[2] = {waiting ? 1 : 0, released.empty() ? 0 : 1}, global[2];
+  MPI_Allreduce(local, global, 2, MPI_INT, MPI_MAX, world);
+  gone.clear();
+  gone_by_node.clear();
+  if (!global[0] || !global[1]) return gone;
+  std::vector<double> send(released.size() * SPRING_SIZE);
+  if (!released.empty()) memcpy(send.data(), released.data(), send.size() * sizeof(double));
+  const std::vector<double> recv = FiberMPI::gather(send, MPI_DOUBLE, world);
+  gone.resize(recv.size() / SPRING_SIZE);
+  if (!gone.empty()) memcpy(gone.data(), recv.data(), recv.size() * sizeof(double));
+  unique(gone);
+  for (size_t r = 0; r < gone.size(); r++)
+    for (const tagint n : {gone[r].a0, gone[r].a1, gone[r].b0, gone[r].b1})
+      gone_by_node.emplace(n, static_cast<int>(r));
+  return gone;
+}
+
+void FixFiberSprings::near_let_go(const tagint seg[4], std::vector<int> &near) const
+{
+  near.clear();
+  for (int n = 0; n < 4; n++) {
+    const auto range = gone_by_node.equal_range(seg[n]);
+    for (auto it = range.first; it != range.second; ++it) near.push_back(it->second);
+  }
+  std::sort(near.begin(), near.end());
+  near.erase(std::unique(near.begin(), near.end()), near.end());
+}
+
+// the claims of all ranks, best first; each spring to its first claim,
+// each contact served once
+std::vector<int> FixFiberSprings::match(const std::vector<Claim> &mine, int nwaiting) const
+{
+  constexpr int CLAIM_SIZE = sizeof(Claim) / sizeof(double);
+  std::vector<double> send(mine.size() * CLAIM_SIZE);
+  if (!mine.empty()) memcpy(send.data(), mine.data(), send.size() * sizeof(double));
+  const std::vector<double> recv = FiberMPI::gather(send, MPI_DOUBLE, world);
+  std::vector<Claim> all(recv.size() / CLAIM_SIZE);
+  if (!all.empty()) memcpy(all.data(), recv.data(), recv.size() * sizeof(double));
+  const auto key = [](const Claim &claim) {
+    return std::tie(claim.separation, claim.spring, claim.seg[0], claim.seg[1], claim.seg[2],
+                    claim.seg[3]);
+  };
+  std::stable_sort(all.begin(), all.end(), [&](const Claim &x, const Claim &y) {
+    return key(x) < key(y);
+  });
+  std::vector<int> given(nwaiting, -1);
+  std::vector<char> taken(gone.size(), 0);
+  std::set<std::pair<std::int64_t, std::int64_t>> served;    // (rank, contact)
+  for (const Claim &claim : all) {
+    if (taken[claim.spring] || !served.insert({claim.rank, claim.contact}).second) continue;
+    taken[claim.spring] = 1;
+    if (claim.rank == comm->me) given[claim.contact] = static_cast<int>(claim.spring);
+  }
+  return given;
 }
 
 /* ---------------------------------------------------------------------- */

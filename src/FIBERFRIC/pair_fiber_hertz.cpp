@@ -48,9 +48,11 @@ static constexpr double SEGMIN_RELATIVE = 1.0e-9;
 PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
     Pair(lmp), diam(nullptr), kn(nullptr), model(nullptr), segmax(0.0), segmax_user(0),
     partner_tag(nullptr), partner(nullptr), bound(nullptr), nmax_partner(0), ncontact(0),
-    keep_contacts(0), contact_step(-1), record_step(-1), nrecord(0), records(nullptr), maxrecord(0)
+    contact_step(-1), record_step(-1), nrecord(0), records(nullptr), maxrecord(0)
 {
   single_enable = 1;
+  single_extra = 3;
+  svector = new double[single_extra];
   restartinfo = 1;
   writedata = 1;
   // contact forces act at points between the atoms: virial tallied per contact
@@ -72,6 +74,7 @@ PairFiberHertz::~PairFiberHertz()
   // computes are deleted after the pair style at shutdown (LAMMPS::destroy)
   if (modify) ComputeFiberContacts::records_gone(modify);
   delete[] pvector;
+  delete[] svector;
   memory->sfree(partner_tag);
   memory->sfree(partner);
   memory->sfree(bound);
@@ -86,36 +89,40 @@ PairFiberHertz::~PairFiberHertz()
 }
 
 /* ----------------------------------------------------------------------
-   the energy terms of the candidate pairs, the one loop behind the forces
-   and the Hessian: term(candidate, model, contact, sign, is_contact) for
-   every joint saddle (sign -1) or maximum (+1) and every contact (+1, true),
-   blend(model, nodes, blend) for every nearly parallel overlapping pair
+   the energy terms of the candidate pairs, the one loop behind the forces,
+   the Hessian and single(): term(candidate, model, contact, sign,
+   is_contact) for every joint saddle (sign -1) or maximum (+1) and every
+   contact (+1, true), blend(model, nodes, blend) for every nearly parallel
+   overlapping pair
 ------------------------------------------------------------------------- */
+
+template <class Term, class Blend>
+void PairFiberHertz::visit_pair(Candidate &cand, const Joints &jt, Term &&term, Blend &&blend)
+{
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
+  const int i = cand.i, ia = cand.ia, j = cand.j, jb = cand.jb;
+  const FiberContact::Model &m = model[atom->type[i]][atom->type[j]];
+  const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
+  const double delta = m.diam - c.dist;
+  if (delta <= 0.0) return;
+  JointOverlap jo[8];
+  const int njo = joint_overlaps(i, ia, j, jb, jt, c, m.diam, jo);
+  for (int n = 0; n < njo; n++)
+    term(cand, m,
+         FiberContact::joint_contact(jo[n].joint, jo[n].q0, jo[n].q1, jo[n].c, jo[n].delta),
+         jo[n].sign, false);
+  if (minimum(i, ia, j, jb, jt, c))
+    term(cand, m, FiberContact::segment_contact(i, ia, j, jb, c, delta), 1.0, true);
+  FiberContact::Blend b;
+  const int node[4] = {i, ia, j, jb};
+  if (FiberContact::parallel_blend(x[i], x[ia], x[j], x[jb], m.normal, m.diam, b))
+    blend(m, node, b);
+}
 
 template <class Term, class Blend> void PairFiberHertz::visit_terms(Term &&term, Blend &&blend)
 {
-  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
-  const int *type = atom->type;
-  for (Candidate &cand : candidates) {
-    const int i = cand.i, ia = cand.ia, j = cand.j, jb = cand.jb;
-    const FiberContact::Model &m = model[type[i]][type[j]];
-    const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
-    const double delta = m.diam - c.dist;
-    if (delta <= 0.0) continue;
-    const Joints &jt = joints[&cand - candidates.data()];
-    JointOverlap jo[8];
-    const int njo = joint_overlaps(i, ia, j, jb, jt, c, m.diam, jo);
-    for (int k = 0; k < njo; k++)
-      term(cand, m,
-           FiberContact::joint_contact(jo[k].joint, jo[k].q0, jo[k].q1, jo[k].c, jo[k].delta),
-           jo[k].sign, false);
-    if (minimum(i, ia, j, jb, jt, c))
-      term(cand, m, FiberContact::segment_contact(i, ia, j, jb, c, delta), 1.0, true);
-    FiberContact::Blend b;
-    const int node[4] = {i, ia, j, jb};
-    if (FiberContact::parallel_blend(x[i], x[ia], x[j], x[jb], m.normal, m.diam, b))
-      blend(m, node, b);
-  }
+  for (Candidate &cand : candidates)
+    visit_pair(cand, joints[&cand - candidates.data()], term, blend);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -145,16 +152,16 @@ void PairFiberHertz::compute(int eflag, int vflag)
   ncontact = 0;
   nrecord = 0;
   contact_step = update->ntimestep;
-  record_step = keep_contacts ? contact_step : -1;
+  record_step = recording() ? contact_step : -1;
   visit_terms(
-      [&](Candidate &cand, const FiberContact::Model &m, const Contact &k, double sign,
+      [&](Candidate &cand, const FiberContact::Model &m, const Contact &ct, double sign,
           bool contact) {
-        const double fn = normal_force(k, m, sign, eflag);
+        const double fn = normal_force(ct, m, sign, eflag);
         if (!contact) return;
         ncontact++;
         double ft = 0.0;
-        const int stick = tangential(cand, k, m, fn, ft);
-        if (keep_contacts) record(k, fn, ft, stick);
+        const int stick = tangential(cand, ct, m, fn, ft);
+        if (record_step >= 0) record(ct, fn, ft, stick);
       },
       [&](const FiberContact::Model &, const int(&node)[4], const FiberContact::Blend &b) {
         blend_force(node, b, eflag);
@@ -378,17 +385,17 @@ int PairFiberHertz::joint_overlaps(int a0, int a1, int b0, int b1, const Joints 
   int n = 0;
   for (int side = 0; side < 2; side++) {
     const int q0 = seg[1 - side][0], q1 = seg[1 - side][1];
-    for (int e = 0; e < 2; e++) {
+    for (int end = 0; end < 2; end++) {
       // the closest point of this segment must be away from the joint
-      if (par[side] == static_cast<double>(e)) continue;
-      const int joint = seg[side][e];
-      if (jt.state[2 * side + e] != OWN_JOINT) continue;
+      if (par[side] == static_cast<double>(end)) continue;
+      const int joint = seg[side][end];
+      if (jt.state[2 * side + end] != OWN_JOINT) continue;
       JointOverlap &jo = out[n];
       jo.c = FiberGeometry::segment_closest(x[joint], x[joint], x[q0], x[q1]);
       jo.delta = d - jo.c.dist;
       if (jo.delta <= 0.0) continue;
       // ... and so must the closest point of the segment on the joint's other side
-      if (closest_at_joint(beyond_atom(jt, 2 * side + e, joint), joint, x[q0], x[q1])) continue;
+      if (closest_at_joint(beyond_atom(jt, 2 * side + end, joint), joint, x[q0], x[q1])) continue;
       // the joint's overlap with the other fiber is taken off once: at the
       // segment of that fiber that holds the joint's nearest point
       if (!polyline_minimum(jt, 2 * (1 - side), q0, q1, jo.c.t, x[joint], x[joint])) continue;
@@ -437,18 +444,18 @@ bool PairFiberHertz::peak(int other, int joint, int far, const double *p) const
    tallied once per contact (the owner list is newton-on). Returns F_n.
 ------------------------------------------------------------------------- */
 
-double PairFiberHertz::normal_force(const Contact &k, const FiberContact::Model &m, double sign,
+double PairFiberHertz::normal_force(const Contact &ct, const FiberContact::Model &m, double sign,
                                     int eflag)
 {
-  const double fn = m.normal.force(k.delta);
-  const double F[3] = {sign * fn * k.c.n[0], sign * fn * k.c.n[1], sign * fn * k.c.n[2]};
+  const double fn = m.normal.force(ct.delta);
+  const double F[3] = {sign * fn * ct.c.n[0], sign * fn * ct.c.n[1], sign * fn * ct.c.n[2]};
   const FiberLammps::Rows f = FiberLammps::rows(atom->f);
   for (int n = 0; n < 4; n++)
-    for (int d = 0; d < 3; d++) f[k.node[n]][d] += k.w[n] * F[d];
+    for (int d = 0; d < 3; d++) f[ct.node[n]][d] += ct.w[n] * F[d];
 
   if (evflag) {
-    const double sep[3] = {k.c.dist * k.c.n[0], k.c.dist * k.c.n[1], k.c.dist * k.c.n[2]};
-    tally(k, eflag ? sign * m.normal.energy(k.delta, fn) : 0.0, F, sep);
+    const double sep[3] = {ct.c.dist * ct.c.n[0], ct.c.dist * ct.c.n[1], ct.c.dist * ct.c.n[2]};
+    tally(ct, eflag ? sign * m.normal.energy(ct.delta, fn) : 0.0, F, sep);
   }
   return fn;
 }
@@ -478,12 +485,12 @@ void PairFiberHertz::blend_force(const int (&node)[4], const FiberContact::Blend
     v[4] -= r[0] * g[2];
     v[5] -= r[1] * g[2];
   }
-  const double e = eflag ? b.e : 0.0;
-  if (eflag_global) eng_vdwl += e;
+  const double energy = eflag ? b.energy : 0.0;
+  if (eflag_global) eng_vdwl += energy;
   if (vflag_global)
     for (int d = 0; d < 6; d++) virial[d] += v[d];
   if (eflag_atom)
-    for (int n = 0; n < 4; n++) eatom[node[n]] += 0.25 * e;
+    for (int n = 0; n < 4; n++) eatom[node[n]] += 0.25 * energy;
   if (vflag_atom)
     for (int n = 0; n < 4; n++)
       for (int d = 0; d < 6; d++) vatom[node[n]][d] += 0.25 * v[d];
@@ -491,7 +498,7 @@ void PairFiberHertz::blend_force(const int (&node)[4], const FiberContact::Blend
 
 /* ---------------------------------------------------------------------- */
 
-void PairFiberHertz::record(const Contact &k, double fn, double ft, int stick)
+void PairFiberHertz::record(const Contact &ct, double fn, double ft, int stick)
 {
   if (nrecord == maxrecord) {
     maxrecord += 1024;
@@ -500,24 +507,24 @@ void PairFiberHertz::record(const Contact &k, double fn, double ft, int stick)
   }
   const tagint *tag = atom->tag;
   double *r = records[nrecord++];
-  r[C_ID0] = tag[k.node[0]];
-  r[C_ID1] = tag[k.node[1]];
-  r[C_ID2] = tag[k.node[2]];
-  r[C_ID3] = tag[k.node[3]];
-  r[C_S] = k.c.s;
-  r[C_T] = k.c.t;
-  r[C_OVERLAP] = k.delta;
+  r[C_ID0] = tag[ct.node[0]];
+  r[C_ID1] = tag[ct.node[1]];
+  r[C_ID2] = tag[ct.node[2]];
+  r[C_ID3] = tag[ct.node[3]];
+  r[C_S] = ct.c.s;
+  r[C_T] = ct.c.t;
+  r[C_OVERLAP] = ct.delta;
   r[C_FN] = fn;
   r[C_FT] = ft;
   r[C_STICK] = stick;
 }
 
 /* ----------------------------------------------------------------------
-   energy e and virial of force +F at the first segment's point and -F at
-   the second's, sep apart, shared between the nodes with the weights k.w
+   energy and virial of force +F at the first segment's point and -F at
+   the second's, sep apart, shared between the nodes with the weights ct.w
 ------------------------------------------------------------------------- */
 
-void PairFiberHertz::tally(const Contact &k, double e, const double F[3], const double sep[3])
+void PairFiberHertz::tally(const Contact &ct, double energy, const double F[3], const double sep[3])
 {
   double v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   if (vflag_either) {
@@ -528,15 +535,15 @@ void PairFiberHertz::tally(const Contact &k, double e, const double F[3], const 
     v[4] = sep[0] * F[2];
     v[5] = sep[1] * F[2];
   }
-  if (eflag_global) eng_vdwl += e;
+  if (eflag_global) eng_vdwl += energy;
   if (vflag_global)
     for (int d = 0; d < 6; d++) virial[d] += v[d];
   // per-atom shares: half to each segment, split by the barycentric weights
   if (eflag_atom)
-    for (int n = 0; n < 4; n++) eatom[k.node[n]] += 0.5 * std::fabs(k.w[n]) * e;
+    for (int n = 0; n < 4; n++) eatom[ct.node[n]] += 0.5 * std::fabs(ct.w[n]) * energy;
   if (vflag_atom)
     for (int n = 0; n < 4; n++)
-      for (int d = 0; d < 6; d++) vatom[k.node[n]][d] += 0.5 * std::fabs(k.w[n]) * v[d];
+      for (int d = 0; d < 6; d++) vatom[ct.node[n]][d] += 0.5 * std::fabs(ct.w[n]) * v[d];
 }
 
 /* ----------------------------------------------------------------------
@@ -863,46 +870,50 @@ void PairFiberHertz::write_data_all(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
-   contact energy between the segments owned by atoms i and j; fforce is 0
-   because contact forces do not act along the line between i and j
+   the contacts between the segments owned by atoms i and j, as the last
+   force evaluation left them: their energy (Hertz terms, parallel blend and,
+   with friction, the springs); svector: the sum of their F_n, of their
+   |F_t| and the number that stick. fforce is 0: contact forces act at the
+   closest points of the segments, not along the line between i and j.
 ------------------------------------------------------------------------- */
 
-double PairFiberHertz::single(int i, int j, int itype, int jtype, double /*rsq*/,
+double PairFiberHertz::single(int i, int j, int /*itype*/, int /*jtype*/, double /*rsq*/,
                               double /*factor_coul*/, double /*factor_lj*/, double &fforce)
 {
   fforce = 0.0;
+  for (int n = 0; n < single_extra; n++) svector[n] = 0.0;
   const tagint *tag = atom->tag;
   double energy = 0.0;
   for (int ki = 0; ki < 2; ki++) {
     if (partner_tag[i][ki] <= tag[i]) continue;
     for (int kj = 0; kj < 2; kj++) {
       if (partner_tag[j][kj] <= tag[j]) continue;
-      const int ia = partner[i][ki], jb = partner[j][kj];
-      const FiberContact::Model &m = model[itype][jtype];
-      if (!within(i, ia, j, jb, m.diam)) continue;
-      const FiberLammps::Rows x = FiberLammps::rows(atom->x);
-      const SegmentPair c = FiberGeometry::segment_closest(x[i], x[ia], x[j], x[jb]);
-      const double delta = m.diam - c.dist;
-      const FiberContact::Hertz &law = m.normal;
+      Candidate cand{i, partner[i][ki], j, partner[j][kj], -1};
       Joints jt;
-      joints_at(i, ia, j, jb, jt);
-      JointOverlap jo[8];
-      const int njo = joint_overlaps(i, ia, j, jb, jt, c, m.diam, jo);
-      for (int k = 0; k < njo; k++)
-        energy += jo[k].sign * law.energy(jo[k].delta, law.force(jo[k].delta));
-      if (minimum(i, ia, j, jb, jt, c)) energy += law.energy(delta, law.force(delta));
-      FiberContact::Blend b;
-      if (FiberContact::parallel_blend(x[i], x[ia], x[j], x[jb], law, m.diam, b)) energy += b.e;
+      joints_at(cand.i, cand.ia, cand.j, cand.jb, jt);
+      visit_pair(
+          cand, jt,
+          [&](Candidate &, const FiberContact::Model &m, const Contact &ct, double sign,
+              bool contact) {
+            const double fn = m.normal.force(ct.delta);
+            energy += sign * m.normal.energy(ct.delta, fn);
+            if (!contact) return;
+            double ft = 0.0;
+            svector[0] += fn;
+            svector[2] += spring_now(ct, m, ft, energy);
+            svector[1] += ft;
+          },
+          [&](const FiberContact::Model &, const int(&)[4], const FiberContact::Blend &b) {
+            energy += b.energy;
+          });
     }
   }
   return energy;
 }
 
 /* ----------------------------------------------------------------------
-   per type pair: "d" (D) and "kn"; this rank's contacts of the last force
-   evaluation: "ncontact" (an int); the contact records for compute
-   fiber/contacts: "keep_contacts" (an int, set to 1 to keep them),
-   "nrecord" (an int) and "records" (nrecord rows of C_NVALUES doubles)
+   per type pair: "d" (D) and "kn"; the package's computes use the typed
+   accessors of the header instead
 ------------------------------------------------------------------------- */
 
 void *PairFiberHertz::extract(const char *str, int &dim)
@@ -910,11 +921,6 @@ void *PairFiberHertz::extract(const char *str, int &dim)
   dim = 2;
   if (strcmp(str, "d") == 0) return (void *) diam;
   if (strcmp(str, "kn") == 0) return (void *) kn;
-  dim = 0;
-  if (strcmp(str, "ncontact") == 0) return (void *) &ncontact;
-  if (strcmp(str, "keep_contacts") == 0) return (void *) &keep_contacts;
-  if (strcmp(str, "nrecord") == 0) return (void *) &nrecord;
-  if (strcmp(str, "records") == 0) return (void *) records;
   return nullptr;
 }
 
@@ -1007,13 +1013,13 @@ void PairFiberHertz::add_hessian(FiberHessianSink &sink)
 {
   const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   visit_terms(
-      [&](Candidate &, const FiberContact::Model &m, const Contact &k, double sign, bool) {
+      [&](Candidate &, const FiberContact::Model &m, const Contact &ct, double sign, bool) {
         bool free_s, free_t;
-        FiberHessian::free_parameters(k, free_s, free_t);
+        FiberHessian::free_parameters(ct, free_s, free_t);
         double H[12][12];
-        FiberHessian::hertz(x[k.node[0]], x[k.node[1]], x[k.node[2]], x[k.node[3]], k.c, free_s,
-                            free_t, m.normal.kn, m.diam, sign, H);
-        sink.add(k.node, H);
+        FiberHessian::hertz(x[ct.node[0]], x[ct.node[1]], x[ct.node[2]], x[ct.node[3]], ct.c,
+                            free_s, free_t, m.normal.kn, m.diam, sign, H);
+        sink.add(ct.node, H);
       },
       [&](const FiberContact::Model &m, const int(&node)[4], const FiberContact::Blend &b) {
         double H[12][12];

@@ -17,6 +17,7 @@ PairStyle(fiber/hertz,PairFiberHertz);
 #include "fiber_hessian_terms.h"
 #include "pair.h"
 
+#include <set>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -83,6 +84,8 @@ class PairFiberHertz : public Pair, public FiberHessianTerms {
   };
   std::vector<Joints> joints;
   void build_candidates();
+  template <class Term, class Blend>
+  void visit_pair(Candidate &, const Joints &, Term &&, Blend &&);
   template <class Term, class Blend> void visit_terms(Term &&, Blend &&);
   virtual void candidates_built() {}
   virtual void contacts_done() {}
@@ -117,6 +120,15 @@ class PairFiberHertz : public Pair, public FiberHessianTerms {
     ft = 0.0;
     return 0;
   }
+  // the same for single(): the spring holding contact ct after the last force
+  // evaluation, its force's magnitude in ft and its energy added to energy;
+  // returns 1 if there is one
+  virtual int spring_now(const FiberContact::Contact &, const FiberContact::Model &, double &ft,
+                         double &)
+  {
+    ft = 0.0;
+    return 0;
+  }
 
  public:
   // columns of the per-contact records for compute fiber/contacts (extract)
@@ -130,8 +142,20 @@ class PairFiberHertz : public Pair, public FiberHessianTerms {
   enum { ANY_STEP, CONTACTS, RECORDS };
   static PairFiberHertz *defined(class LAMMPS *, const char *who, int need);
 
+  // the records are kept while some compute asks for them (from its init()
+  // until it is deleted), as GRANULAR's fixes hold their pair's model
+  void request_records(const class Compute *who) { record_requests.insert(who); }
+  void release_records(const class Compute *who) { record_requests.erase(who); }
+  bool recording() const { return !record_requests.empty(); }
+  // this rank's contacts of the last force evaluation, their records, and
+  // the sticking springs among them (friction styles)
+  int contacts() const { return ncontact; }
+  int nrecords() const { return nrecord; }
+  const double (*contact_records() const)[C_NVALUES] { return records; }
+  virtual int sticking() const { return 0; }
+
  protected:
-  int keep_contacts;      // records are kept only when asked for
+  std::set<const class Compute *> record_requests;
   bigint contact_step;    // timestep of the last force evaluation, -1 before any
   bigint record_step;     // the same if it kept records, else -1
   int nrecord;

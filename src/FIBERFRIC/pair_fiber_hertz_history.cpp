@@ -15,7 +15,6 @@
 #include "error.h"
 #include "fiber_compat.h"
 #include "fiber_contact_laws.h"
-#include "fiber_gather.h"
 #include "fiber_hessian.h"
 #include "fiber_rows.h"
 #include "fix_fiber_springs.h"
@@ -27,10 +26,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <set>
 #include <string>
-#include <tuple>
-#include <unordered_map>
 
 using namespace LAMMPS_NS;
 using FiberContact::Contact;
@@ -46,9 +42,9 @@ static constexpr double KT_OVERLAP = 0.01;
 /* ---------------------------------------------------------------------- */
 
 PairFiberHertzHistory::PairFiberHertzHistory(LAMMPS *lmp) :
-    PairFiberHertz(lmp), mu(nullptr), kt_set(nullptr), kt(nullptr), truncate(0), springs(nullptr),
-    placed(false), nstick(0), nbreak(0), nover(0), nbreak_total(0.0), espring(0.0), hold(false),
-    keep_terms(false)
+    PairFiberHertz(lmp), gamma(nullptr), kt_set(nullptr), kt(nullptr), truncate(0),
+    springs(nullptr), placed(false), nstick(0), nbreak(0), nover(0), nbreak_total(0.0),
+    espring(0.0), hold(false), keep_terms(false)
 {
   delete[] pvector;
   nextra = 5;
@@ -85,7 +81,7 @@ PairFiberHertzHistory::~PairFiberHertzHistory()
   if (copymode) return;
   if (placed) modify->delete_fix(springs ? HISTORY_ID : std::string(HISTORY_ID) + "_DUMMY");
   if (allocated) {
-    memory->destroy(mu);
+    memory->destroy(gamma);
     memory->destroy(kt_set);
     memory->destroy(kt);
   }
@@ -101,7 +97,7 @@ void PairFiberHertzHistory::compute(int eflag, int vflag)
     // do its breaks
     if (ev.trial) nbreak_total -= nbreak;
     if (ev.renumbered)
-      for (Candidate &c : candidates) c.spring = -1;
+      for (Candidate &cand : candidates) cand.spring = -1;
   }
   nstick = nbreak = nover = 0;
   espring = 0.0;
@@ -128,99 +124,123 @@ void PairFiberHertzHistory::candidates_built()
    are known.
 ------------------------------------------------------------------------- */
 
-int PairFiberHertzHistory::tangential(Candidate &cand, const Contact &k,
+int PairFiberHertzHistory::tangential(Candidate &cand, const Contact &ct,
                                       const FiberContact::Model &m, double fn, double &ftmag)
 {
   ftmag = 0.0;
   if (!springs || !m.frictional()) return 0;
   const tagint *tag = atom->tag;
-  const tagint seg[4] = {tag[k.node[0]], tag[k.node[1]], tag[k.node[2]], tag[k.node[3]]};
+  const tagint seg[4] = {tag[ct.node[0]], tag[ct.node[1]], tag[ct.node[2]], tag[ct.node[3]]};
   int orient = 0;
-  const int e = spring_of(cand, seg, orient);
-  if (e < 0) {
+  const int slot = springs->find(seg, cand.spring, orient);
+  if (slot < 0) {
     pending.push_back(
-        {k, fn, &m, static_cast<int>(&cand - candidates.data()), keep_contacts ? nrecord : -1});
+        {ct, fn, &m, static_cast<int>(&cand - candidates.data()), record_step >= 0 ? nrecord : -1});
     return 0;
   }
-  return pull(cand, e, orient, k, m, fn, ftmag);
+  return pull(cand, slot, orient, ct, m, fn, ftmag);
 }
 
 /* ----------------------------------------------------------------------
-   spring e (orientation orient) pulled by the separation of its anchors,
-   material points of the two fibers, across contact k; it holds (returns 1,
+   spring slot (orientation orient) pulled by the separation of its anchors,
+   material points of the two fibers, across contact ct; it holds (returns 1,
    its force applied, and it is cand's spring) until Coulomb breaks it, or
    slides to the bound as a new spring (slip truncate)
 ------------------------------------------------------------------------- */
 
-int PairFiberHertzHistory::pull(Candidate &cand, int e, int orient, const Contact &k,
+int PairFiberHertzHistory::pull(Candidate &cand, int slot, int orient, const Contact &ct,
                                 const FiberContact::Model &m, double fn, double &ftmag)
 {
-  Spring s = orient > 0 ? springs->table[e].spring : springs->table[e].spring.swapped();
+  Spring s = orient > 0 ? springs->spring(slot) : springs->spring(slot).swapped();
   int node[4];
   double sep[3];
-  if (!anchors_at(s, k, node, sep))
+  if (!anchors_at(s, ct, node, sep))
     error->one(FLERR,
                "Pair fiber/hertz/history: an anchor node of the spring at atoms {} {} is not a "
                "ghost atom; segments may be longer than segmax",
                (tagint) s.a0, (tagint) s.b0);
   const tagint *tag = atom->tag;
   double ft[3];
-  cand.spring = e;
+  cand.spring = slot;
   bool slid = false;
   // a truncated spring is never held: its slide is continuous in the
   // positions, and its Jacobian (the consistent tangent) is known
   if (hold && !m.spring.truncate) {
-    if (!m.spring.within(m.spring.held(sep, k.c.n, ft), fn)) nover++;
-  } else if (!m.spring.force(sep, k.c.n, fn, ft)) {
-    springs->table[e].used = -1;
+    if (!m.spring.within(m.spring.held(sep, ct.c.n, ft), fn)) nover++;
+  } else if (!m.spring.force(sep, ct.c.n, fn, ft)) {
+    springs->release(slot);
     nbreak++;
     if (!m.spring.truncate) return 0;
     const FiberLammps::Rows x = FiberLammps::rows(atom->x);
     double u[3], v[3], ds, dt;
     for (int d = 0; d < 3; d++) {
-      u[d] = x[k.node[1]][d] - x[k.node[0]][d];
-      v[d] = x[k.node[3]][d] - x[k.node[2]][d];
+      u[d] = x[ct.node[1]][d] - x[ct.node[0]][d];
+      v[d] = x[ct.node[3]][d] - x[ct.node[2]][d];
     }
-    m.spring.slide(sep, k.c.n, fn, u, v, ds, dt);
-    const tagint seg[4] = {tag[k.node[0]], tag[k.node[1]], tag[k.node[2]], tag[k.node[3]]};
-    s = {seg[0], seg[1], seg[2], seg[3], k.c.s + ds, k.c.t + dt, seg[0], seg[1], seg[2], seg[3]};
-    e = cand.spring = springs->add(s);
-    orient = springs->table[e].spring.a0 == s.a0 ? 1 : -1;
-    anchors_at(s, k, node, sep);
-    m.spring.held(sep, k.c.n, ft);
+    m.spring.slide(sep, ct.c.n, fn, u, v, ds, dt);
+    const tagint seg[4] = {tag[ct.node[0]], tag[ct.node[1]], tag[ct.node[2]], tag[ct.node[3]]};
+    s = {seg[0], seg[1], seg[2], seg[3], ct.c.s + ds, ct.c.t + dt, seg[0], seg[1], seg[2], seg[3]};
+    cand.spring = springs->add(s);
+    anchors_at(s, ct, node, sep);
+    m.spring.held(sep, ct.c.n, ft);
     slid = true;
   }
-  FixFiberSprings::Entry &entry = springs->table[e];
-  entry.used = springs->evaluation;
-  s.h0 = tag[k.node[0]];
-  s.h1 = tag[k.node[1]];
-  s.h2 = tag[k.node[2]];
-  s.h3 = tag[k.node[3]];
-  entry.spring = orient > 0 ? s : s.swapped();
+  s.h0 = tag[ct.node[0]];
+  s.h1 = tag[ct.node[1]];
+  s.h2 = tag[ct.node[2]];
+  s.h3 = tag[ct.node[3]];
+  springs->hold(cand.spring, s);
 
   const Contact anchors = FiberContact::segment_contact(node[0], node[1], node[2], node[3],
-                                                        {s.s0, s.t0, 0.0, {}}, k.delta);
+                                                        {s.s0, s.t0, 0.0, {}}, ct.delta);
   const FiberLammps::Rows f = FiberLammps::rows(atom->f);
   for (int n = 0; n < 4; n++)
     for (int d = 0; d < 3; d++) f[anchors.node[n]][d] += anchors.w[n] * ft[d];
   if (keep_terms) {
-    SpringTerm t{{node[0], node[1], node[2], node[3], k.node[0], k.node[1], k.node[2], k.node[3]},
-                 s.s0,
-                 s.t0,
-                 m.spring.kt,
-                 k.c,
-                 false,
-                 false,
-                 slid ? m.spring.mu : 0.0,
-                 fn,
-                 k.delta > 0.0 ? -1.5 * fn / k.delta : 0.0};    // F_n = k_n delta^(3/2)
-    FiberHessian::free_parameters(k, t.free_s, t.free_t);
+    SpringTerm t{
+        {node[0], node[1], node[2], node[3], ct.node[0], ct.node[1], ct.node[2], ct.node[3]},
+        s.s0,
+        s.t0,
+        m.spring.kt,
+        ct.c,
+        false,
+        false,
+        slid ? m.spring.gamma : 0.0,
+        fn,
+        ct.delta > 0.0 ? -1.5 * fn / ct.delta : 0.0};    // F_n = k_n delta^(3/2)
+    FiberHessian::free_parameters(ct, t.free_s, t.free_t);
     spring_terms.push_back(t);
   }
   nstick++;
   espring += m.spring.energy(ft);
   ftmag = sqrt(FiberGeometry::dot(ft, ft));
   if (evflag) tally(anchors, 0.0, ft, sep);
+  return 1;
+}
+
+/* ----------------------------------------------------------------------
+   the spring that holds contact ct now (single()): its elastic force, which
+   the last evaluation left within the Coulomb bound
+------------------------------------------------------------------------- */
+
+int PairFiberHertzHistory::spring_now(const Contact &ct, const FiberContact::Model &m,
+                                      double &ftmag, double &energy)
+{
+  ftmag = 0.0;
+  if (!springs || !m.frictional()) return 0;
+  const tagint *tag = atom->tag;
+  const tagint seg[4] = {tag[ct.node[0]], tag[ct.node[1]], tag[ct.node[2]], tag[ct.node[3]]};
+  int orient = 0;
+  const int slot = springs->holding(seg, orient);
+  if (slot < 0) return 0;
+  int node[4];
+  double sep[3], ft[3];
+  if (!anchors_at(orient > 0 ? springs->spring(slot) : springs->spring(slot).swapped(), ct, node,
+                  sep))
+    return 0;
+  m.spring.held(sep, ct.c.n, ft);
+  energy += m.spring.energy(ft);
+  ftmag = sqrt(FiberGeometry::dot(ft, ft));
   return 1;
 }
 
@@ -238,92 +258,48 @@ int PairFiberHertzHistory::pull(Candidate &cand, int e, int orient, const Contac
 void PairFiberHertzHistory::contacts_done()
 {
   if (!springs) return;
-  // this evaluation did not use them: alive in the last one (or loaded at
-  // this build), their holder no contact now; each spring once
-  std::vector<Spring> released;
-  for (const FixFiberSprings::Entry &e : springs->table)
-    if (e.used == springs->evaluation - 1 && !holder_touches(e.spring))
-      released.push_back(e.spring);
-  unique_springs(released);
-  int local[2] = {pending.empty() ? 0 : 1, released.empty() ? 0 : 1}, global[2];
-  MPI_Allreduce(local, global, 2, MPI_INT, MPI_MAX, world);
+  const std::vector<Spring> released = springs->released([this](const Spring &s) {
+    return holder_touches(s);
+  });
+  const std::vector<Spring> &let_go = springs->let_go(released, !pending.empty());
 
-  std::vector<int> given(pending.size(), -1);    // index into let_go per pending contact
-  std::vector<Spring> let_go;
+  // this rank's claims, for the let-go springs that belong to a waiting
+  // contact and whose anchors are here
   const tagint *tag = atom->tag;
-  if (global[0] && global[1]) {
-    gather(released, let_go);
-    unique_springs(let_go);    // in the same order on every rank
-
-    // a spring that holds a contact has an anchor node on one of the
-    // contact's segments (the same segment, or its neighbour at the joint)
-    std::unordered_multimap<tagint, int> by_node;
-    for (size_t r = 0; r < let_go.size(); r++)
-      for (const tagint n : {let_go[r].a0, let_go[r].a1, let_go[r].b0, let_go[r].b1})
-        by_node.emplace(n, static_cast<int>(r));
-
-    // claims: (separation, spring, contact's segment IDs, rank, pending index)
-    constexpr int NCLAIM = 8;
-    std::vector<double> mine;
-    std::vector<int> near;
-    for (size_t p = 0; p < pending.size(); p++) {
-      const Contact &k = pending[p].contact;
-      const tagint seg[4] = {tag[k.node[0]], tag[k.node[1]], tag[k.node[2]], tag[k.node[3]]};
-      near.clear();
-      for (const tagint n : seg) {
-        const auto range = by_node.equal_range(n);
-        for (auto it = range.first; it != range.second; ++it) near.push_back(it->second);
-      }
-      std::sort(near.begin(), near.end());
-      near.erase(std::unique(near.begin(), near.end()), near.end());
-      for (const int r : near) {
-        const int orient = let_go[r].holds(seg[0], seg[1], seg[2], seg[3]);
-        if (!orient) continue;
-        const double sep = separation(orient > 0 ? let_go[r] : let_go[r].swapped(), k);
-        if (sep < 0.0) continue;    // its anchors are not here
-        const double claim[NCLAIM] = {sep,
-                                      (double) r,
-                                      (double) seg[0],
-                                      (double) seg[1],
-                                      (double) seg[2],
-                                      (double) seg[3],
-                                      (double) comm->me,
-                                      (double) p};
-        mine.insert(mine.end(), claim, claim + NCLAIM);
-      }
-    }
-    const std::vector<double> claims = FiberMPI::gather(mine, MPI_DOUBLE, world);
-    std::vector<const double *> order;
-    for (size_t c = 0; c < claims.size(); c += NCLAIM) order.push_back(&claims[c]);
-    std::sort(order.begin(), order.end(), [](const double *a, const double *b) {
-      return std::lexicographical_compare(a, a + 6, b, b + 6);
-    });
-    std::vector<char> spring_taken(let_go.size(), 0);
-    std::set<std::pair<int, int>> contact_served;    // (rank, pending index)
-    for (const double *c : order) {
-      const int r = static_cast<int>(c[1]);
-      const std::pair<int, int> who(static_cast<int>(c[6]), static_cast<int>(c[7]));
-      if (spring_taken[r] || !contact_served.insert(who).second) continue;
-      spring_taken[r] = 1;
-      if (who.first == comm->me) given[who.second] = r;
+  std::vector<FixFiberSprings::Claim> claims;
+  std::vector<int> near;
+  for (size_t p = 0; p < pending.size() && !let_go.empty(); p++) {
+    const Contact &ct = pending[p].contact;
+    const tagint seg[4] = {tag[ct.node[0]], tag[ct.node[1]], tag[ct.node[2]], tag[ct.node[3]]};
+    springs->near_let_go(seg, near);
+    for (const int r : near) {
+      const int orient = let_go[r].holds(seg[0], seg[1], seg[2], seg[3]);
+      if (!orient) continue;
+      const double sep = separation(orient > 0 ? let_go[r] : let_go[r].swapped(), ct);
+      if (sep >= 0.0)
+        claims.push_back(
+            {sep, r, {seg[0], seg[1], seg[2], seg[3]}, comm->me, static_cast<std::int64_t>(p)});
     }
   }
+  const std::vector<int> given = let_go.empty()
+      ? std::vector<int>(pending.size(), -1)
+      : springs->match(claims, static_cast<int>(pending.size()));
 
   for (size_t p = 0; p < pending.size(); p++) {
     const Pending &pc = pending[p];
-    const Contact &k = pc.contact;
-    const tagint seg[4] = {tag[k.node[0]], tag[k.node[1]], tag[k.node[2]], tag[k.node[3]]};
+    const Contact &ct = pc.contact;
+    const tagint seg[4] = {tag[ct.node[0]], tag[ct.node[1]], tag[ct.node[2]], tag[ct.node[3]]};
     Candidate &cand = candidates[pc.candidate];
     double ft = 0.0;
     int stick = 1;
     if (given[p] >= 0) {
-      const int e = springs->add(let_go[given[p]]);
-      stick = pull(cand, e, springs->table[e].spring.holds(seg[0], seg[1], seg[2], seg[3]), k,
+      const int slot = springs->adopt(given[p]);
+      stick = pull(cand, slot, springs->spring(slot).holds(seg[0], seg[1], seg[2], seg[3]), ct,
                    *pc.model, pc.fn, ft);
     } else {
       // new spring at the contact points: no tangential force yet
       cand.spring = springs->add(
-          {seg[0], seg[1], seg[2], seg[3], k.c.s, k.c.t, seg[0], seg[1], seg[2], seg[3]});
+          {seg[0], seg[1], seg[2], seg[3], ct.c.s, ct.c.t, seg[0], seg[1], seg[2], seg[3]});
       nstick++;
     }
     if (pc.record >= 0) {
@@ -335,70 +311,19 @@ void PairFiberHertzHistory::contacts_done()
 }
 
 /* ----------------------------------------------------------------------
-   each spring once (equal anchors), sorted by its anchors
+   tangential separation of the anchors of spring s (oriented as contact ct)
+   across ct; -1 if an anchor node is not on this rank
 ------------------------------------------------------------------------- */
 
-void PairFiberHertzHistory::unique_springs(std::vector<Spring> &v)
-{
-  const auto key = [](const Spring &x) {
-    return std::tie(x.a0, x.a1, x.b0, x.b1, x.s0, x.t0);
-  };
-  std::sort(v.begin(), v.end(), [&](const Spring &x, const Spring &y) {
-    return key(x) < key(y);
-  });
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-}
-
-/* ----------------------------------------------------------------------
-   tangential separation of the anchors of spring s (oriented as contact k)
-   across k; -1 if an anchor node is not on this rank
-------------------------------------------------------------------------- */
-
-double PairFiberHertzHistory::separation(const Spring &s, const Contact &k) const
+double PairFiberHertzHistory::separation(const Spring &s, const Contact &ct) const
 {
   int node[4];
   double sep[3];
-  if (!anchors_at(s, k, node, sep)) return -1.0;
-  const double sn = FiberGeometry::dot(sep, k.c.n);
+  if (!anchors_at(s, ct, node, sep)) return -1.0;
+  const double sn = FiberGeometry::dot(sep, ct.c.n);
   double t2 = 0.0;
-  for (int d = 0; d < 3; d++) t2 += (sep[d] - sn * k.c.n[d]) * (sep[d] - sn * k.c.n[d]);
+  for (int d = 0; d < 3; d++) t2 += (sep[d] - sn * ct.c.n[d]) * (sep[d] - sn * ct.c.n[d]);
   return sqrt(t2);
-}
-
-/* ----------------------------------------------------------------------
-   the springs of all ranks in one list, in rank order
-------------------------------------------------------------------------- */
-
-void PairFiberHertzHistory::gather(const std::vector<Spring> &mine, std::vector<Spring> &all) const
-{
-  std::vector<double> send(mine.size() * FiberContact::SPRING_SIZE);
-  if (!mine.empty()) memcpy(send.data(), mine.data(), send.size() * sizeof(double));
-  const std::vector<double> recv = FiberMPI::gather(send, MPI_DOUBLE, world);
-  all.resize(recv.size() / FiberContact::SPRING_SIZE);
-  if (!all.empty()) memcpy(all.data(), recv.data(), recv.size() * sizeof(double));
-}
-
-/* ----------------------------------------------------------------------
-   the spring that the contact of segments seg held in the last force
-   evaluation, usable in this one, and its orientation; -1 for none
-------------------------------------------------------------------------- */
-
-int PairFiberHertzHistory::spring_of(const Candidate &cand, const tagint seg[4], int &orient) const
-{
-  const int cached = cand.spring;
-  if (cached >= 0 && springs->usable(cached) &&
-      (orient = springs->table[cached].spring.held_by(seg[0], seg[1], seg[2], seg[3])))
-    return cached;
-  for (const tagint node : {seg[0], seg[1]}) {
-    const std::vector<int> *list = springs->near(node);
-    if (list)
-      for (const int e : *list)
-        if (springs->usable(e) &&
-            (orient = springs->table[e].spring.held_by(seg[0], seg[1], seg[2], seg[3])))
-          return e;
-  }
-  orient = 0;
-  return -1;
 }
 
 /* ----------------------------------------------------------------------
@@ -457,16 +382,16 @@ int PairFiberHertzHistory::anchor_node(tagint t, int n0, int n1) const
 
 /* ----------------------------------------------------------------------
    local indices of the anchor segments' nodes of spring s (oriented as
-   contact k) and the separation of its anchors; false if a node is not here
+   contact ct) and the separation of its anchors; false if a node is not here
 ------------------------------------------------------------------------- */
 
-bool PairFiberHertzHistory::anchors_at(const Spring &s, const Contact &k, int node[4],
+bool PairFiberHertzHistory::anchors_at(const Spring &s, const Contact &ct, int node[4],
                                        double sep[3]) const
 {
-  node[0] = anchor_node(s.a0, k.node[0], k.node[1]);
-  node[1] = anchor_node(s.a1, k.node[0], k.node[1]);
-  node[2] = anchor_node(s.b0, k.node[2], k.node[3]);
-  node[3] = anchor_node(s.b1, k.node[2], k.node[3]);
+  node[0] = anchor_node(s.a0, ct.node[0], ct.node[1]);
+  node[1] = anchor_node(s.a1, ct.node[0], ct.node[1]);
+  node[2] = anchor_node(s.b0, ct.node[2], ct.node[3]);
+  node[3] = anchor_node(s.b1, ct.node[2], ct.node[3]);
   if (node[0] < 0 || node[1] < 0 || node[2] < 0 || node[3] < 0) return false;
   const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   const double *a0 = x[node[0]], *a1 = x[node[1]], *b0 = x[node[2]], *b1 = x[node[3]];
@@ -481,7 +406,7 @@ void PairFiberHertzHistory::allocate()
 {
   PairFiberHertz::allocate();
   const int n = atom->ntypes;
-  memory->create(mu, n + 1, n + 1, "pair:mu");
+  memory->create(gamma, n + 1, n + 1, "pair:gamma");
   memory->create(kt_set, n + 1, n + 1, "pair:kt_set");
   memory->create(kt, n + 1, n + 1, "pair:kt");
 }
@@ -528,10 +453,10 @@ void PairFiberHertzHistory::coeff(int narg, char **arg)
                "Pair fiber/hertz/history coefficients need 5 or 6 arguments "
                "(I J D k_n gamma_S [k_t]), got {}",
                narg);
-  const double mu_one = utils::numeric(FLERR, arg[4], false, lmp);
+  const double gamma_one = utils::numeric(FLERR, arg[4], false, lmp);
   const double kt_one = narg == 6 ? utils::numeric(FLERR, arg[5], false, lmp) : 0.0;
-  if (mu_one < 0.0)
-    error->all(FLERR, "Pair fiber/hertz/history: gamma_S = {} must be >= 0", mu_one);
+  if (gamma_one < 0.0)
+    error->all(FLERR, "Pair fiber/hertz/history: gamma_S = {} must be >= 0", gamma_one);
   if (narg == 6 && kt_one <= 0.0)
     error->all(FLERR, "Pair fiber/hertz/history: k_t = {} must be > 0", kt_one);
   place_history();    // the box exists now
@@ -542,7 +467,7 @@ void PairFiberHertzHistory::coeff(int narg, char **arg)
   utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
-      mu[i][j] = mu_one;
+      gamma[i][j] = gamma_one;
       kt_set[i][j] = kt_one;
     }
 }
@@ -564,7 +489,7 @@ void PairFiberHertzHistory::init_style()
   bool frictional = false;
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
-      if (setflag[i][j] && mu[i][j] > 0.0) frictional = true;
+      if (setflag[i][j] && gamma[i][j] > 0.0) frictional = true;
   if (!springs && frictional) modify->replace_fix(id + "_DUMMY", id + " all FIBER_SPRINGS", 1);
   if (springs || frictional) {
     springs = dynamic_cast<FixFiberSprings *>(FiberLammps::fix_by_id(modify, id));
@@ -587,14 +512,14 @@ double PairFiberHertzHistory::init_one(int i, int j)
 {
   const double cut = PairFiberHertz::init_one(i, j);
   if (setflag[i][j] == 0) {
-    mu[i][j] = sqrt(mu[i][i] * mu[j][j]);
+    gamma[i][j] = sqrt(gamma[i][i] * gamma[j][j]);
     kt_set[i][j] = sqrt(kt_set[i][i] * kt_set[j][j]);
   }
   kt[i][j] = kt_set[i][j] > 0.0 ? kt_set[i][j] : kn[i][j] * sqrt(KT_OVERLAP * diam[i][j]);
-  mu[j][i] = mu[i][j];
+  gamma[j][i] = gamma[i][j];
   kt_set[j][i] = kt_set[i][j];
   kt[j][i] = kt[i][j];
-  model[i][j].spring = model[j][i].spring = {kt[i][j], mu[i][j], truncate == 1};
+  model[i][j].spring = model[j][i].spring = {kt[i][j], gamma[i][j], truncate == 1};
   return cut;
 }
 
@@ -606,7 +531,7 @@ void PairFiberHertzHistory::write_restart(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j]) {
-        fwrite(&mu[i][j], sizeof(double), 1, fp);
+        fwrite(&gamma[i][j], sizeof(double), 1, fp);
         fwrite(&kt_set[i][j], sizeof(double), 1, fp);
       }
 }
@@ -620,10 +545,10 @@ void PairFiberHertzHistory::read_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++)
       if (setflag[i][j]) {
         if (comm->me == 0) {
-          utils::sfread(FLERR, &mu[i][j], sizeof(double), 1, fp, nullptr, error);
+          utils::sfread(FLERR, &gamma[i][j], sizeof(double), 1, fp, nullptr, error);
           utils::sfread(FLERR, &kt_set[i][j], sizeof(double), 1, fp, nullptr, error);
         }
-        MPI_Bcast(&mu[i][j], 1, MPI_DOUBLE, 0, world);
+        MPI_Bcast(&gamma[i][j], 1, MPI_DOUBLE, 0, world);
         MPI_Bcast(&kt_set[i][j], 1, MPI_DOUBLE, 0, world);
       }
 }
@@ -646,17 +571,14 @@ void PairFiberHertzHistory::read_restart_settings(FILE *fp)
 }
 
 /* ----------------------------------------------------------------------
-   per type pair also "gamma" (gamma_S) and "kt" (in use); this rank's
-   sticking springs of the last force evaluation: "nstick" (an int)
+   per type pair also "gamma" (gamma_S) and "kt" (in use)
 ------------------------------------------------------------------------- */
 
 void *PairFiberHertzHistory::extract(const char *str, int &dim)
 {
   dim = 2;
-  if (strcmp(str, "gamma") == 0) return (void *) mu;
+  if (strcmp(str, "gamma") == 0) return (void *) gamma;
   if (strcmp(str, "kt") == 0) return (void *) kt;
-  dim = 0;
-  if (strcmp(str, "nstick") == 0) return (void *) &nstick;
   return PairFiberHertz::extract(str, dim);
 }
 
@@ -665,7 +587,7 @@ void *PairFiberHertzHistory::extract(const char *str, int &dim)
 void PairFiberHertzHistory::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++) {
-    fprintf(fp, "%d %.15g %.15g %.15g", i, diam[i][i], kn[i][i], mu[i][i]);
+    fprintf(fp, "%d %.15g %.15g %.15g", i, diam[i][i], kn[i][i], gamma[i][i]);
     if (kt_set[i][i] > 0.0) fprintf(fp, " %.15g", kt_set[i][i]);
     fprintf(fp, "\n");
   }
@@ -678,7 +600,7 @@ void PairFiberHertzHistory::write_data_all(FILE *fp)
   // k_t as pair_coeff takes it: only where it was given
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
-      fprintf(fp, "%d %d %.15g %.15g %.15g", i, j, diam[i][j], kn[i][j], mu[i][j]);
+      fprintf(fp, "%d %d %.15g %.15g %.15g", i, j, diam[i][j], kn[i][j], gamma[i][j]);
       if (kt_set[i][j] > 0.0) fprintf(fp, " %.15g", kt_set[i][j]);
       fprintf(fp, "\n");
     }
@@ -705,10 +627,10 @@ void PairFiberHertzHistory::add_hessian(FiberHessianSink &sink)
   const FiberLammps::Rows x = FiberLammps::rows(atom->x);
   for (const SpringTerm &t : spring_terms) {
     double J[24][24];
-    const FiberHessian::Slide slide{t.mu, t.fn, t.dfn_dd};
+    const FiberHessian::Slide slide{t.gamma, t.fn, t.dfn_dd};
     FiberHessian::spring_jacobian(x[t.node[0]], x[t.node[1]], x[t.node[2]], x[t.node[3]], t.s0,
                                   t.t0, x[t.node[4]], x[t.node[5]], x[t.node[6]], x[t.node[7]], t.c,
-                                  t.free_s, t.free_t, t.kt, J, t.mu > 0.0 ? &slide : nullptr);
+                                  t.free_s, t.free_t, t.kt, J, t.gamma > 0.0 ? &slide : nullptr);
     // the system's Hessian is minus the force's Jacobian
     for (auto &row : J)
       for (double &h : row) h = -h;

@@ -38,9 +38,10 @@ class PairFiberHertzHistory : public PairFiberHertz {
   bool has_springs() const override { return springs != nullptr; }
   void hold_springs(bool, bool) override;
   int slips() const override { return hold ? nover : nbreak; }
+  int sticking() const override { return nstick; }
 
  protected:
-  double **mu;                       // static friction coefficient gamma_S
+  double **gamma;                    // static friction coefficient gamma_S
   double **kt_set;                   // tangential stiffness as given; 0 = default from k_n
   double **kt;                       // tangential stiffness in use
   int truncate;                      // slip: 0 remove (the paper), 1 truncate (Cundall-Strack)
@@ -62,7 +63,7 @@ class PairFiberHertzHistory : public PairFiberHertz {
     double s0, t0, kt;
     FiberGeometry::SegmentPair c;
     bool free_s, free_t;
-    double mu, fn, dfn_dd;
+    double gamma, fn, dfn_dd;
   };
   bool hold, keep_terms;    // hold_springs
   std::vector<SpringTerm> spring_terms;
@@ -74,9 +75,9 @@ class PairFiberHertzHistory : public PairFiberHertz {
   void contacts_done() override;
   int pull(Candidate &, int, int, const FiberContact::Contact &, const FiberContact::Model &,
            double, double &);
-  static void unique_springs(std::vector<FiberContact::Spring> &);
+  int spring_now(const FiberContact::Contact &, const FiberContact::Model &, double &,
+                 double &) override;
   double separation(const FiberContact::Spring &, const FiberContact::Contact &) const;
-  void gather(const std::vector<FiberContact::Spring> &, std::vector<FiberContact::Spring> &) const;
 
   // a contact that found no spring on this rank during the loop: its
   // candidate, the record kept for compute fiber/contacts (-1 for none)
@@ -90,7 +91,6 @@ class PairFiberHertzHistory : public PairFiberHertz {
   int anchor_node(tagint, int, int) const;
   bool anchors_at(const FiberContact::Spring &, const FiberContact::Contact &, int[4],
                   double[3]) const;
-  int spring_of(const Candidate &, const tagint[4], int &) const;
   bool holder_touches(const FiberContact::Spring &) const;
   bool next_known(int, int, double) const;
 };

@@ -97,26 +97,28 @@ unconv() { sed -n 's/^RESULT states \([0-9]*\) unconverged \([0-9]*\).*/\2 \1/p'
 read u n < <(unconv "$WORK/g0")
 echo "g0: $u of $n states not in equilibrium"
 [ -n "$u" ] && [ "$u" -le $NEARJAM ] || bad "g0: $u of $n states not in equilibrium (at most $NEARJAM)"
-awk -v pj=$PJAM -v zj=$ZJAM '!/^#/ && $14 != 1 && !($5 < pj && $4 >= zj) {b=1; print "  rho " $3 " P " $5 " z " $4}
-                 END{exit b}' "$WORK/g0/cycle.dat" || bad "g0: a state not in equilibrium away from jamming"
+fiber_awk "$WORK/g0/cycle.dat" "converged P z rho" -v pj=$PJAM -v zj=$ZJAM '!/^#/ && $c_converged != 1 &&
+                 !($c_P < pj && $c_z >= zj) {b=1; print "  rho " $c_rho " P " $c_P " z " $c_z}
+                 END{exit b}' || bad "g0: a state not in equilibrium away from jamming"
 read u n < <(unconv "$WORK/g05")
 echo "g05: $u of $n states flagged (friction, cg and fire rounds)"
 read u n < <(unconv "$WORK/g05n")
 echo "g05n: $u of $n states flagged (friction, fiber/newton and cg rounds)"
 for g in g0 g05 g05n; do
   # the flag is the criterion of the state's own columns
-  awk -v f=$FBAL '!/^#/ {eq = ($11 > 0) ? ($15 <= f) : ($5 < 1e-6 && $5 > -1e-6)
-                   if (eq != $14) {b = 1; print "  state rho " $3 ": converged " $14 ", criterion " eq}}
-                  END {exit b}' "$WORK/$g/cycle.dat" || bad "$g: the converged column is not the force-balance criterion"
+  fiber_awk "$WORK/$g/cycle.dat" "contacts fratio P converged rho" -v f=$FBAL '!/^#/ {
+                   eq = ($c_contacts > 0) ? ($c_fratio <= f) : ($c_P < 1e-6 && $c_P > -1e-6)
+                   if (eq != $c_converged) {b = 1; print "  state rho " $c_rho ": converged " $c_converged ", criterion " eq}}
+                  END {exit b}' || bad "$g: the converged column is not the force-balance criterion"
 done
-read P0 c0 < <(awk '!/^#/ && $2==1 {print $5, $11; exit}' "$WORK/g0/cycle.dat")
+read P0 c0 < <(fiber_awk "$WORK/g0/cycle.dat" "phase P contacts" '!/^#/ && $c_phase==1 {print $c_P, $c_contacts; exit}')
 echo "g0 first state: P $P0, force-bearing contacts $c0"
 [ "$c0" = 0 ] || bad "g0: $c0 force-bearing contacts at start"
 read u n < <(unconv "$WORK/short")
 echo "maxiter 2: $u of $n states flagged unconverged"
 [ "${u:-0}" -gt 0 ] || bad "maxiter 2: no state flagged unconverged"
 grep -q "^WARNING: state .* not in equilibrium" "$WORK/short/log.lammps" || bad "maxiter 2: no warning in the log"
-awk '!/^#/ && $14 == 0 {b=1} END{exit !b}' "$WORK/short/cycle.dat" || bad "maxiter 2: no state with converged = 0"
+fiber_awk "$WORK/short/cycle.dat" converged '!/^#/ && $c_converged == 0 {b=1} END{exit !b}' || bad "maxiter 2: no state with converged = 0"
 
 # the criterion means equilibrium: moduli of two accepted states, at fbal
 # 1e-6 and 1e-8 (k: the restart's compression state number)
@@ -134,8 +136,10 @@ for g in g0 g05n; do
   method=auto
   [ $g = g0 ] || method=newton_cg
   # the first accepted compression state past PJAM, and the deepest accepted
-  kjam=$(awk -v pj=$PJAM '!/^#/ && $2==1 {k++; if ($5 > pj && $14 == 1) {print k; exit}}' "$WORK/$g/cycle.dat")
-  kdeep=$(awk '!/^#/ && $2==1 {k++; if ($14 == 1) d = k} END{print d}' "$WORK/$g/cycle.dat")
+  kjam=$(fiber_awk "$WORK/$g/cycle.dat" "phase P converged" -v pj=$PJAM '!/^#/ && $c_phase==1 {k++
+           if ($c_P > pj && $c_converged == 1) {print k; exit}}')
+  kdeep=$(fiber_awk "$WORK/$g/cycle.dat" "phase converged" '!/^#/ && $c_phase==1 {k++; if ($c_converged == 1) d = k}
+            END{print d}')
   for k in $kjam $kdeep; do
     read Pa Ba Ga ua < <(moduli "$WORK/$g/restart.1.$k" $g.m$k.a 1e-6 $method)
     read Pb Bb Gb ub < <(moduli "$WORK/$g/restart.1.$k" $g.m$k.b 1e-8 $method)
@@ -146,8 +150,8 @@ for g in g0 g05n; do
     # the first increments on, doc/relaxation.md): there the relaxed state
     # itself must not move
     if [ $g = g05n ]; then
-      P0a=$(awk '!/^#/ && $1 == 0 {print $5}' "$WORK/$g.m$k.a/moduli.dat")
-      P0b=$(awk '!/^#/ && $1 == 0 {print $5}' "$WORK/$g.m$k.b/moduli.dat")
+      P0a=$(fiber_awk "$WORK/$g.m$k.a/moduli.dat" "branch P" '!/^#/ && $c_branch == 0 {print $c_P}')
+      P0b=$(fiber_awk "$WORK/$g.m$k.b/moduli.dat" "branch P" '!/^#/ && $c_branch == 0 {print $c_P}')
       near "$P0a" "$P0b" $PTOL ||
         bad "$g state $k: the relaxed state's P moved from $P0a to $P0b relaxing 100 times closer to balance (> $PTOL)"
       continue
@@ -164,22 +168,22 @@ for g in g0 g05n; do
 done
 
 area() {  # "loop-area compression-work fraction" of the P-rho loop of cycle.dat
-  awk '!/^#/{n++; x[n]=$3; y[n]=$5; ph[n]=$2} END{a=0; w=0; for(i=1;i<=n;i++){j=i%n+1; a+=x[i]*y[j]-x[j]*y[i]
+  fiber_awk "$1" "rho P phase" '!/^#/{n++; x[n]=$c_rho; y[n]=$c_P; ph[n]=$c_phase} END{a=0; w=0; for(i=1;i<=n;i++){j=i%n+1; a+=x[i]*y[j]-x[j]*y[i]
        if(ph[i]==1 && ph[j]==1) w+=(x[j]-x[i])*(y[i]+y[j])/2}
-       if(a<0)a=-a; printf "%.6g %.6g %.6g", a/2, w, a/2/w}' "$1"
+       if(a<0)a=-a; printf "%.6g %.6g %.6g", a/2, w, a/2/w}'
 }
 for g in g0 g05; do
   f="$WORK/$g/cycle.dat"
-  read P0 z0 < <(awk '!/^#/ && $2==1 {print $5, $4; exit}' "$f")
-  Pm=$(awk '!/^#/ && $2==1 {if($5>m)m=$5} END{print m+0}' "$f")
-  echo "$g: first state rho $(awk '!/^#/{print $3; exit}' "$f") P $P0 z $z0; largest compression P $Pm"
+  read P0 z0 < <(fiber_awk "$f" "phase P z" '!/^#/ && $c_phase==1 {print $c_P, $c_z; exit}')
+  Pm=$(fiber_awk "$f" "phase P" '!/^#/ && $c_phase==1 {if($c_P>m)m=$c_P} END{print m+0}')
+  echo "$g: first state rho $(fiber_awk "$f" rho '!/^#/{print $c_rho; exit}') P $P0 z $z0; largest compression P $Pm"
   awk -v p="$P0" -v t=$PSTART 'BEGIN{exit !(p < t)}' || bad "$g: P at start $P0 >= $PSTART"
   if [ $g = g05 ]; then
     awk -v z="$z0" -v t=$ZSTART_FRICTION 'BEGIN{exit !(z < t)}' || bad "$g: z at start $z0 >= $ZSTART_FRICTION"
   fi
   awk -v p="$Pm" -v t=$PMAX 'BEGIN{exit !(p > t)}' || bad "$g: no jamming transition: P never exceeds $PMAX"
-  worst=$(awk -v pj=$PJAM '!/^#/ && $2==1 && $5>pj {n++; p[n]=$5}
-               END{for (k = 1; k + 3 <= n; k++) if (p[k] / p[k+3] > w) w = p[k] / p[k+3]; printf "%.4f", w+0}' "$f")
+  worst=$(fiber_awk "$f" "phase P" -v pj=$PJAM '!/^#/ && $c_phase==1 && $c_P>pj {n++; p[n]=$c_P}
+               END{for (k = 1; k + 3 <= n; k++) if (p[k] / p[k+3] > w) w = p[k] / p[k+3]; printf "%.4f", w+0}')
   echo "$g: largest P_k / P_(k+3) of compression states above P = $PJAM: $worst"
   awk -v w="$worst" 'BEGIN{exit !(w < 1)}' || bad "$g: P does not grow over three compression steps (P_k / P_(k+3) = $worst)"
 done
@@ -207,8 +211,8 @@ mkdir -p "$WORK/n8moduli" && cd "$WORK/n8moduli" &&
   -var file "$WORK/n8/restart.1.1" -var N 8 -var fiber_KB 2 -var eps 0.0025 -var maxiter 20 \
   -var tools "$REPO/tools" -var potentials "$REPO/potentials" > output 2>&1 ||
   { report "in.moduli N 8" "$WORK/n8moduli" $?; exit 1; }
-rho0=$(awk '!/^#/ && $2 == 1 {print $3; exit}' "$WORK/n8/cycle.dat")
-rho1=$(awk '!/^#/ && $1 == 0 {print $3; exit}' moduli.dat)
+rho0=$(fiber_awk "$WORK/n8/cycle.dat" "phase rho" '!/^#/ && $c_phase == 1 {print $c_rho; exit}')
+rho1=$(fiber_awk moduli.dat "branch rho" '!/^#/ && $c_branch == 0 {print $c_rho; exit}')
 echo "N 8: rho $rho0 saved by in.cycle, $rho1 relaxed by in.moduli"
 awk -v a="$rho0" -v b="$rho1" -v t=$RHOTOL 'BEGIN{d = b / a - 1; exit !(d < t && -d < t)}' ||
   bad "N 8: in.moduli changed rho from $rho0 to $rho1 (more than $RHOTOL relative)"

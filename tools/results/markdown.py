@@ -1,0 +1,254 @@
+"""The markdown of doc/results.md (tools/make_results.py): tables, sections, the whole page."""
+import os
+
+import numpy as np
+
+from analyze_cycle import fmt, ms
+from .data import (FAST, HALVES, PTH, SEEDS, by_gamma, describe_tag, reference_tag, set_gammas, set_label,
+                   set_of, tagged, variants_of)
+from .figures import gamma_colours, set_figures
+from .rows import cell, num, pm, reference_rows
+
+
+
+def table(head, rows):
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    return out + ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+
+
+def run_time(runs):
+    t = [float(r["tsv"]["cycle_s"]) + float(r["tsv"]["moduli_s"]) for r in runs if r["tsv"]]
+    missing = len(runs) - len(t)
+    if not t:
+        return "not in runs.tsv"
+    return "%.0f" % sum(t) + (" (%d run(s) not in runs.tsv)" % missing if missing else "")
+
+
+def what_was_run(sets):
+    rows = []
+    for label, runs in sets:
+        if not runs:
+            rows.append([label, "not run"] + ["—"] * 11)
+            continue
+        lam = sorted({r["tsv"]["LAMMPS"] for r in runs if r["tsv"]}) or ["not in runs.tsv"]
+        rows.append([label, len(runs), ", ".join("%g" % g for g in sorted({r["gamma"] for r in runs})),
+                     ", ".join(str(s) for s in sorted({r["seed"] for r in runs})),
+                     "/".join(sorted({r["meta"].get("Nf", "?") for r in runs})),
+                     "/".join(sorted({r["meta"].get("N", "?") for r in runs})),
+                     # the k_n the run used (runs.tsv: the cycle headers of older runs gave the material set's)
+                     "/".join(sorted({num(float((r["tsv"] or r["meta"]).get("k_n", "nan")), 4) for r in runs})),
+                     "/".join(sorted({r["tsv"]["k_t_factor"] for r in runs if r["tsv"]})) or "?",
+                     ", ".join(lam), run_time(runs),
+                     "%d (%d)" % (sum(r["states"] for r in runs), sum(r["unconv"] for r in runs)),
+                     "%d (%d)" % (sum(r["mod_n"] for r in runs), sum(r["mod_bad"] for r in runs)),
+                     "%d (%d)" % (sum(r["mod_states"] for r in runs), sum(r["mod_unconv"] for r in runs))])
+    return table(["set", "runs", "gamma_S", "seeds", "Nf", "N", "k_n", "k_t factor", "LAMMPS", "run time (s, 1 rank)",
+                  "cycle states (unconverged)", "moduli states (with an unconverged increment)",
+                  "moduli relaxations (unconverged)"], rows)
+
+
+def seeds_cell(runs, expected):
+    have = [r["seed"] for r in runs]
+    miss = [s for s in expected if s not in have]
+    if not have:
+        return "not run"
+    return ", ".join(map(str, have)) + (" (%s not run)" % ", ".join(map(str, miss)) if miss else "")
+
+
+def gamma_tables(runs):
+    bg = by_gamma(runs)
+    gammas = set_gammas(runs)
+    expected = SEEDS
+    cyc, mod = [], []
+    for g in gammas:
+        rr = bg.get(g, [])
+        cyc.append(["%g" % g, seeds_cell(rr, expected), cell(rr, "rhoC", 4), cell(rr, "NC"), cell(rr, "alpha"),
+                    cell(rr, "fdiss", 2), cell(rr, "EsEb", 2), cell(rr, "Tdev", 2)])
+        mr = [r for r in rr if r["mod"] is not None]
+        mod.append(["%g" % g, seeds_cell(mr, expected), cell(mr, "beta"), cell(mr, "g"), cell(mr, "AG"),
+                    cell(mr, "GBmax", 2)])
+    win = [["%g" % g, seeds_cell(bg.get(g, []), expected)] + [cell(bg.get(g, []), "alpha_" + h) for h in HALVES]
+           for g in gammas]
+    return (table(["gamma_S", "seeds", "rho_C", "N_C", "alpha", "loop area / compression work",
+                   "E_s/E_b at the end of compression", "max \\|T_ii - 1\\|"], cyc) + [""] +
+            table(["gamma_S", "seeds with moduli", "beta (B)", "g (G)", "A_G (G = A_G (rho - rho_C)^2.5)",
+                   "max \\|G\\|/B"], mod) +
+            ["", "alpha near and far from jamming: the log-log fit of each run over the lower and over the upper half "
+             "(by P) of its compression states with P > %g, rho_C as above; mean ± sd over seeds. A single power "
+             "law gives the same alpha in both halves." % PTH, ""] +
+            table(["gamma_S", "seeds"] + ["alpha, %s half" % h for h in HALVES], win))
+
+
+def run_table(runs):
+    rows = [[r["name"], r["cycle"], "%d (%d)" % (r["states"], r["unconv"]), num(r["rhoC"], 4), num(r["NC"]),
+             "%s, %s" % (num(r["rhoC_all"], 4), num(r["NC_all"])),
+             "%s (%d)" % (pm(r["alpha"], r["dalpha"]), r["npts"]),
+             "%s, %s" % (num(r["rhoCf"], 4), num(r["alphaf"])), num(r["fdiss"], 2), num(r["Pend"]),
+             "%d (%d)" % (r["mod_n"], r["mod_bad"]), pm(r["beta"], r["dbeta"]), pm(r["g"], r["dg"])] for r in runs]
+    return table(["run", "cycle measured", "states (unconverged)", "rho_C", "N_C",
+                  "rho_C, N_C with the unconverged states kept", "alpha ± fit error (states)",
+                  "rho_C, alpha of the 3-parameter fit P = A (rho - rho_C)^alpha", "loop / work", "P at the turn", "moduli states (left out)", "beta ± fit error",
+                  "g ± fit error"], rows)
+
+
+def reference_table(rows):
+    return table(["quantity", "paper", "target (issue 14)", "measured (mean ± sd over seeds, n)", "verdict"],
+                 [[r.quantity, r.paper, r.target, r.measured, r.verdict] for r in rows])
+
+
+def differences(rows):
+    missed = [r for r in rows if "misses" in r.verdict]
+    if not missed:
+        return ["No target is missed by the data present (rows without data are \"not run\")."]
+    out = []
+    for r in missed:
+        out.append("- **%s** (%s): measured %s; paper %s, target %s." % (
+            r.quantity, r.verdict, r.measured, r.paper, r.target))
+        out += ["  - %s." % e for e in r.evidence]
+    return out
+
+
+def normal_stress_text(runs):
+    with_strain = [r for r in runs if r["strain"] is not None]
+    if not with_strain:
+        return ["No strain files for this set: the normal stress under shear is not measured here."]
+    bg = by_gamma(with_strain)
+    rows = []
+    for g, rr in bg.items():
+        st = [s for r in rr for s in r["shear"]]
+        rows.append(["%g" % g, ", ".join(str(r["seed"]) for r in rr), len(st), sum(r["shear_bad"] for r in rr)] +
+                    [fmt(*ms([s[side][i] for s in st])[:2], p=2) for side in ("plus", "minus") for i in range(3)])
+    eps = [s["eps"] for r in with_strain for s in r["shear"]]
+    return (["Change of the normal pressures p_ii = -s_ii from zero shear to the largest shear strain (%s), "
+             "over the state's P; mean ± sd over the moduli states of all seeds. y is the gradient direction "
+             "(p_yy acts on the shear plane). States with an unconverged end point are left out." %
+             ("±%s%%" % num(100 * max(eps), 2) if eps else "none")] + [""] +
+            table(["gamma_S", "seeds", "states", "left out", "+shear Δp_xx/P", "+shear Δp_yy/P", "+shear Δp_zz/P",
+                   "-shear Δp_xx/P", "-shear Δp_yy/P", "-shear Δp_zz/P"], rows))
+
+
+def subhead(h, title):
+    """'### Title', or '### <h>title' inside a marked section"""
+    return "### " + (h + title if h else title[0].upper() + title[1:])
+
+
+def set_section(runs, prefix, figdir, links, colour, others, h):
+    """the markdown of one set (the paper set or the fast tier); h heads its subsections"""
+    rows = reference_rows(runs, others)
+    out = [subhead(h, "against the paper"), ""] + reference_table(rows)
+    out += ["", "Verdicts compare the mean over seeds with the target; \"not run\": no data; the checks of the "
+            "rows without a target in issue 14 are stated in their target cell.", "",
+            subhead(h, "per gamma_S"), ""] + gamma_tables(runs)
+    if not runs:
+        return out + ["", "No runs: no figures."]
+    out += ["", subhead(h, "figures"), ""]
+    for f, caption in set_figures(runs, prefix, figdir, colour):
+        out += ["![%s](%s)" % (caption, os.path.join(links, f)), "", "*%s.*" % caption, ""]
+    out += [subhead(h, "normal stress under shear"), ""] + normal_stress_text(runs)
+    out += ["", subhead(h, "where it differs from the paper"), ""] + differences(rows)
+    out += ["", subhead(h, "runs"), ""] + run_table(runs)
+    return out
+
+
+def variant_section(runs):
+    variants = sorted({r["tag"] for r in runs if set_of(r["tag"]) == "variant"})
+    if not variants:
+        return ["No variant runs (tags other than none and %s) in the data yet." % FAST]
+    def keys(g):
+        return (("rhoC", 4), ("rhoC1", 4), ("NC", 3), ("alpha", 3), ("alpha_upper", 3), ("beta", 3),
+                ("GBmax" if g == 0 else "g", 2 if g == 0 else 3))
+    rows, scatter = [], {}
+    for tag in variants:
+        ref = reference_tag(tag)
+        for g, vr in by_gamma(tagged(runs, tag)).items():
+            seeds = {r["seed"] for r in vr}
+            rr = [r for r in runs if r["tag"] == ref and r["gamma"] == g and r["seed"] in seeds]
+            rows.append(["%s (%s)" % (tag, describe_tag(tag)), set_label(ref), "%g" % g,
+                         ", ".join(str(s) for s in sorted(seeds))] +
+                        ["%s / %s" % (cell(vr, k, p), cell(rr, k, p)) for k, p in keys(g)] +
+                        ["%d / %d" % (sum(r["unconv"] for r in vr), sum(r["unconv"] for r in rr))])
+            scatter[(ref, g)] = [r for r in runs if r["tag"] == ref and r["gamma"] == g]
+    # for scale: the reference sets over all their seeds
+    for (ref, g), rr in sorted(scatter.items()):
+        if len(rr) > 1:
+            rows.append(["(seed scatter)", set_label(ref), "%g" % g, ", ".join(str(r["seed"]) for r in rr)] +
+                        [cell(rr, k, p) for k, p in keys(g)] + ["%d" % sum(r["unconv"] for r in rr)])
+    return (["Each cell: variant / its reference set at the same gamma_S and seeds (mean ± sd over seeds, n)."
+             " \"not run\": the reference has none of those seeds at that gamma_S. Column \"max \\|G\\|/B or g\": the "
+             "shear modulus, as max \\|G\\|/B at gamma_S 0 and as its exponent g above. Rows \"(seed scatter)\": "
+             "the reference set over all its seeds, the scale against which a variant's change counts. rho_C of cycle 1: the same measure on the first "
+             "compression, from the random assembly (the measured one starts where the release before it ended).", ""] +
+            table(["variant", "reference", "gamma_S", "seeds", "rho_C", "rho_C of cycle 1", "N_C", "alpha",
+                   "alpha, upper half",
+                   "beta", "max \\|G\\|/B or g", "unconverged cycle states"], rows))
+
+
+def protocol_text(runs):
+    if not runs:
+        return ["No data files in the data folder yet."]
+    dvv = sorted({r["meta"].get("dV/V", "?") for r in runs})
+    cycles = sorted({r["cycle"] for r in runs})
+    pend = [r["Pend"] for r in runs]
+    nmod = sorted({r["mod_n"] for r in runs if r["mod_n"]}) or [0]
+    return ["Each run (tools/paper_study.sh): examples/cycle/in.cycle, compression-release cycles in volume steps "
+            "dV/V = %s, the last cycle measured (cycle %s here; the paper measures the second); then "
+            "examples/moduli/in.moduli at %s compression states of that cycle with P > %g, evenly spaced "
+            "(B from ±volumetric, G from ±simple-shear strain). The measured compressions turn at P = %s "
+            "K_B l0/L^4." % ("/".join(dvv), ", ".join(map(str, cycles)), "/".join(map(str, nmod)), PTH,
+                             " to ".join(sorted({num(min(pend)), num(max(pend))}, key=float))),
+            "",
+            "rho_C: where P first exceeds %g K_B l0/L^4 on the measured compression (linear interpolation, "
+            "tools/analyze_cycle.py); N_C: z at the first state above it; alpha, beta, g: least squares of "
+            "log P, log B, log G against log(rho - rho_C) (states with P > %g, positive moduli). "
+            "States with converged = 0 are counted in the table below and left out of every quantity after it "
+            "(rho_C, N_C, fits, loop areas); a moduli state with an unconverged increment is left out of the "
+            "moduli fits. " % (PTH, PTH) + kept_text(runs) + " " + resolution_text(runs, dvv)]
+
+
+def resolution_text(runs, dvv):
+    """how finely the volume steps resolve rho_C"""
+    rc = [r["rhoC"] for r in runs if np.isfinite(r["rhoC"])]
+    if not rc or len(dvv) != 1:
+        return ""
+    q = float(dvv[0]) / (1 - float(dvv[0]))
+    return ("rho_C is interpolated between two successive compression states, one volume step apart "
+            "(Δrho = rho dV/V / (1 - dV/V), %s%% of rho: %s at rho_C = %s, %s at %s): it is resolved to about "
+            "that step, and runs that jam between the same two states get nearly the same rho_C (the states "
+            "of every run lie on one grid of densities, rho_0 (1 - dV/V)^-k)." % (
+                num(100 * q, 2), num(max(rc) * q, 2), num(max(rc), 3), num(min(rc) * q, 2), num(min(rc), 3)))
+
+
+def kept_text(runs):
+    """how much keeping the unconverged states would change rho_C and N_C"""
+    changed = [r for r in runs if not (np.isclose(r["rhoC"], r["rhoC_all"], rtol=0, atol=1e-9)
+                                       and np.isclose(r["NC"], r["NC_all"], rtol=0, atol=1e-9))]
+    if not changed:
+        return "Keeping them would change no run's rho_C or N_C."
+    return ("Keeping them (tools/analyze_cycle.py's default) changes rho_C and N_C in %d of %d runs, by up to %s "
+            "and %s (per-run tables)." % (len(changed), len(runs),
+                                          num(max(abs(r["rhoC"] - r["rhoC_all"]) for r in changed), 2),
+                                          num(max(abs(r["NC"] - r["NC_all"]) for r in changed), 2)))
+
+
+def results(runs, skipped, figdir, links, command, data, readme_link):
+    paper, fast = tagged(runs, ""), tagged(runs, FAST)
+    sets = [(set_label(""), paper)] + variants_of(runs, "") + variants_of(runs, FAST) + [(set_label(FAST), fast)]
+    colour = gamma_colours(runs)
+    out = ["*Generated by `%s` from the files in `%s` (how each was made: [%s](%s)). Do not edit by hand.*"
+           % (command, data, readme_link, readme_link), "",
+           "# FIBERFRIC against the paper", "",
+           "Phys. Rev. E 80, 016115 (2009), \"Role of friction in the mechanics of nonbonded fibrous materials\", "
+           "reproduced with the protocol of README.md (\"Examples\": examples/cycle/in.cycle, "
+           "examples/moduli/in.moduli, tools/paper_study.sh).", "",
+           "## What was run", ""] + protocol_text(runs) + [""] + what_was_run(sets)
+    if skipped:
+        out += ["", "Not used: " + "; ".join("%s: %s" % s for s in skipped) + "."]
+    out += ["", "## The paper's set (250 fibers, N 4)", ""]
+    out += set_section(paper, "paper", figdir, links, colour, [(set_label(FAST), fast)] + variants_of(runs, ""), "")
+    out += ["", "## Beyond the paper: variants", ""] + variant_section(runs)
+    out += ["", "## Fast tier (%s fibers, for tests and exploration)" % FAST[2:], "",
+            "**Small system, fast runs**: %s fibers instead of the paper's 250. These numbers are for tests and "
+            "exploration, not the reproduction, and are never mixed into the tables above." % FAST[2:], ""]
+    out += set_section(fast, "fast", figdir, links, colour, [(set_label(""), paper)] + variants_of(runs, FAST),
+                       "Fast tier: ")
+    return "\n".join(out) + "\n"
