@@ -9,7 +9,9 @@
 #   runs.tsv                              one line per run: how it was made
 # and doc/results.md is then made from DATA by tools/make_results.py.
 # A run already in runs.tsv is skipped: the study can be continued. A run
-# stopped in its moduli resumes there (same OUT).
+# stopped in its cycle goes on from the cycle's last checkpoint, one stopped
+# in its moduli at the moduli (same OUT). The cycles' lines per state show
+# as they come.
 #
 #   tools/paper_study.sh                                 (the paper's set: 5 gamma_S x 3 seeds, 250 fibers)
 #   GAMMAS="0 0.5" SEEDS=1 NF=100 TAG=nf100 tools/paper_study.sh   (a variant of the model or the numerics)
@@ -35,6 +37,22 @@ if [ -z "$TAG" ]; then
   [ "$KN" = 1 ] || TAG=${TAG:+$TAG.}kn$KN
   [ "$KT" = 1 ] || TAG=${TAG:+$TAG.}kt$KT
 fi
+# impossible settings stop the study before any build or run: need NAME
+# VALUE CONDITION RANGE, CONDITION in awk on the number x (whole: digits
+# only, as make_assembly.py and in.cycle read integers)
+need() {
+  awk -v x="$2" "BEGIN {whole = x ~ /^[0-9]+\$/; if (x !~ /^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?\$/) exit 1
+                       x += 0; exit !($3)}" || die "$1 = '$2': $4"
+}
+for v in $GAMMAS; do need GAMMAS "$v" "x >= 0" "each gamma_S must be >= 0"; done
+for v in $SEEDS; do need SEEDS "$v" whole "each seed must be an integer >= 0"; done
+need NF "$NF" "whole && x >= 1" "the number of fibers must be an integer >= 1"
+need N "$N" "whole && x >= 1" "segments per fiber must be an integer >= 1"
+need KN "$KN" "x > 0" "the factor on k_n must be > 0"
+need KT "$KT" "x > 0" "the factor on k_t must be > 0"
+need NMOD "$NMOD" "whole && x >= 1" "moduli states per run must be an integer >= 1"
+need DEPS "$DEPS" "x > 0" "the moduli strain increment must be > 0"
+need JOBS "$JOBS" "whole && x >= 1" "runs at a time must be an integer >= 1"
 mkdir -p "$OUT" "$DATA"
 OUT=$(cd "$OUT" && pwd); DATA=$(cd "$DATA" && pwd)
 fiberfric_private_lmp "$OUT"
@@ -51,6 +69,7 @@ extra="-var fiber_KB $(awk -v n="$N" 'BEGIN{print n/4}')"
 export repo lmp version extra OUT DATA TAG NF N KN KT NMOD DEPS
 
 one() {
+  set -o pipefail
   g=$1; s=$2
   name=g$g.s$s${TAG:+.$TAG}
   if awk -v f="cycle.$name.dat" '$1 == f {found = 1} END {exit !found}' "$DATA/runs.tsv"; then
@@ -64,8 +83,11 @@ one() {
     echo "$name: cycle done in $OUT/$name, resumed at the moduli"
   else
     t0=$t1
+    # the cycle's line per state live (and in the sweep's log); a cycle killed
+    # before its end goes on from its last checkpoint (sweep.sh)
     GAMMAS=$g SEEDS=$s NF=$NF N=$N SAVE=1 JOBS=1 OUT="$OUT/$name" LMP="$lmp" EXTRA="$extra" \
-      bash "$repo/tools/sweep.sh" > "$OUT/$name.sweep.txt" 2>&1 || { echo "$name: cycle FAILED ($OUT/$name.sweep.txt)"; return 1; }
+      bash "$repo/tools/sweep.sh" 2>&1 | tee "$OUT/$name.sweep.txt" | sed -u -n "s/^\[1\/1\] /$name: /p" ||
+      { echo "$name: cycle FAILED ($OUT/$name.sweep.txt)"; return 1; }
     t1=$(date +%s)
   fi
   # the NMOD compression states of the last cycle with P > 1e-3 (jammed),
@@ -79,7 +101,8 @@ one() {
   for k in $ks; do
     (cd "$d" && "$lmp" -in "$repo/examples/moduli/in.moduli" -nocite -screen none -log log.moduli.$k \
        -var file restart.$s.$k -var deps "$DEPS" -var out moduli.$k.dat -var N "$N" $extra \
-       -var tools "$repo/tools" -var potentials "$repo/potentials") || { echo "$name: moduli at state $k FAILED"; return 1; }
+       -var tools "$repo/tools" -var potentials "$repo/potentials" -var progress stdout) |
+      sed -u "s/^/$name: moduli at state $k: /" || { echo "$name: moduli at state $k FAILED"; return 1; }
     read -r rho B G P z n u < <(awk '/^# B / {print $7, $3, $5, $11, $9, $13, $15}' "$d/moduli.$k.dat")
     echo "$rho $B $G $P $z $n $u" >> "$d/moduli.sum"
     ms=$((ms + n)); mu=$((mu + u))

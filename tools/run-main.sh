@@ -26,21 +26,24 @@ fiberfric_mpi_env
 lmp="$FIBERFRIC_BUILD_DIR/lmp"
 run=${FIBERFRIC_RUN_DIR:-$FIBERFRIC_BUILD_DIR/run/$example}
 mkdir -p "$run"
-# the example's own files (data, molecule templates...) next to the input
-find "$src" -maxdepth 1 -type f ! -name 'log.*' -exec cp {} "$run/" \;
+# the example's inputs only: its shipped logs, data and images stay in
+# examples/ (compare with them: tools/compare_cycle.py, README)
+find "$src" -maxdepth 1 -type f -name 'in.*' -exec cp {} "$run/" \;
 
 np=${FIBERFRIC_NP:-2}
 if [ "$np" -gt 1 ]; then launch="mpirun -np $np"; else launch=""; fi
 say "running examples/$example/$input in $run ($np rank(s))"
 start=$(date +%s)
 rc=0
+# LAMMPS's output goes to the log; the inputs' line per state (progress
+# stdout) and the RESULT lines to the terminal as they come
 (cd "$run" && $launch "$lmp" -in "$input" -var potentials "$repo/potentials" -var tools "$repo/tools" \
-   -log log.lammps ${FIBERFRIC_LMP_ARGS:-} > screen.txt 2>&1) || rc=$?
+   -screen none -log log.lammps -var progress stdout ${FIBERFRIC_LMP_ARGS:-}) || rc=$?
 secs=$(( $(date +%s) - start ))
 grep -h '^RESULT' "$run/log.lammps" 2>/dev/null || true
 if [ $rc -ne 0 ]; then
-  tail -n 20 "$run/screen.txt" >&2 || true
-  die "LAMMPS failed (exit $rc) after $secs s; output in $run (log.lammps, screen.txt)"
+  tail -n 20 "$run/log.lammps" >&2 || true
+  die "LAMMPS failed (exit $rc) after $secs s; output in $run (log.lammps)"
 fi
 say "done in $secs s. Output went to $run:"
 ls -1 "$run" | sed 's/^/    /' >&2

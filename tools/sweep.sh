@@ -52,17 +52,24 @@ one() {
   g=$1; s=$2; i=$3
   d="$OUT/${g}_${s}"
   if [ -f "$d/DONE" ]; then echo "[$i/$total] gamma $g seed $s: done before, skipped"; return 0; fi
-  mkdir -p "$d"; cd "$d"; rm -f cycle.dat restart.*
+  mkdir -p "$d"; cd "$d"
+  # a run killed before its end goes on from its last checkpoint (in.cycle -var resume)
+  resume=no
+  if [ -f cycle.dat.checkpoint ]; then resume=yes; else rm -f cycle.dat restart.*; fi
   t0=$(date +%s)
-  echo "[$i/$total] gamma $g seed $s: started $(date +%T)"
+  echo "[$i/$total] gamma $g seed $s: started $(date +%T)$([ $resume = yes ] && echo ", resumed")"
   pre=()
   [ "$NP" -gt 1 ] && pre=(mpirun --allow-run-as-root --oversubscribe -np "$NP")
+  # in.cycle's line per state, live, under the run's name
+  set -o pipefail
   if "${pre[@]}" "$LMP" -in "$repo/examples/cycle/in.cycle" -nocite -screen none -log log.lammps \
+       -var progress stdout -var resume $resume \
        -var gamma "$g" -var seed "$s" -var Nf "$NF" -var N "$N" -var aspect "$ASPECT" \
        -var box "$BOX" -var ncycle "$NCYCLE" -var dvv "$DVV" -var Pmax "$PMAX" \
        -var Pmin "$PMIN" -var ftol "$FTOL" -var maxiter "$MAXITER" -var save "$SAVE" \
        -var out cycle.dat -var analyze no -var images no $EXTRA \
-       -var tools "$repo/tools" -var potentials "$repo/potentials"; then
+       -var tools "$repo/tools" -var potentials "$repo/potentials" |
+       sed -u "s/^/[$i\/$total] gamma $g seed $s: /"; then
     touch DONE
     n=$(grep -vc '^#' cycle.dat || true)
     echo "[$i/$total] gamma $g seed $s: finished in $(( $(date +%s) - t0 )) s, $n states"

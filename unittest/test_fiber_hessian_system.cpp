@@ -11,7 +11,7 @@
    h = 1e-6: the truncation error h^2 |E''''| and the rounding error
    eps |f| / h stay below 1e-8 of the largest entry, so the tolerance is
    1e-6 of it (the issue's criterion; the largest deviation is printed).
-   Under mpirun the Hessian of 2 or 4 ranks is also compared with the one
+   Under mpirun the Hessian of 2, 3 or 4 ranks is also compared with the one
    of a serial instance on each rank: the same to 1e-10 of its largest entry.
 ------------------------------------------------------------------------- */
 
@@ -169,7 +169,7 @@ double fd_deviation(Lammps &L, const std::vector<double> &H, int ncol)
   return worst / scale;
 }
 
-// the Hessian of a scene against central differences, and on 2 or 4 ranks
+// the Hessian of a scene against central differences, and on 2, 3 or 4 ranks
 // against 1; returns the instance for further checks
 std::vector<double> check_scene(const char *name, const std::function<void(Lammps &)> &make,
                                 int min_contacts, const char *pair = "fiber/hertz")

@@ -9,7 +9,7 @@
    skin, each in its own direction, so contacts form, slide and break. With
    neigh_modify check yes this motion triggers no rebuild; the forces of
    every step must equal those of a run that rebuilds at every step (and of
-   one that rebuilds every 7 steps unchecked). Run serially and on 2 and 4
+   one that rebuilds every 7 steps unchecked). Run serially and on 2, 3 and 4
    MPI ranks.
 ------------------------------------------------------------------------- */
 

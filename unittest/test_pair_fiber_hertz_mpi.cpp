@@ -4,11 +4,12 @@
 
    pair_style fiber/hertz gives the same forces, energy, contact count and
    virial (global and per-atom sums) on any number of MPI ranks and with
-   newton_pair on or off. Run by CTest serially and under mpirun with 2 and
-   4 ranks; every rank builds a serial newton-on reference on MPI_COMM_SELF
-   and compares the instances on MPI_COMM_WORLD (several processor grids,
-   newton on and off) with it. Fibers straddle the periodic boundaries and
-   the processor boundaries.
+   newton_pair on or off. Run by CTest serially and under mpirun with 2, 3
+   and 4 ranks (3, an uneven count: slabs of a third of the box in x, y or
+   z, and ghost regions deeper than a slab of 5/3); every rank builds
+   a serial newton-on reference on MPI_COMM_SELF and compares the instances
+   on MPI_COMM_WORLD (several processor grids, newton on and off) with it.
+   Fibers straddle the periodic boundaries and the processor boundaries.
 ------------------------------------------------------------------------- */
 
 #include "lammps_fixture.h"
@@ -139,21 +140,25 @@ TEST(PairFiberHertzMPI, SameOnAnyRanksAndNewton)
   ASSERT_GE(r.ncontact, 200.0);
 
   // the geometry really straddles the boundaries: bonds across the periodic
-  // boundary in x (|dx| > L/2 between bonded nodes) and across x = L/2,
-  // the processor boundary of the 2-rank grids
+  // boundary in x (|dx| > L/2 between bonded nodes) and across the
+  // processor boundaries of the x-split grids, x = L/2 (2 and 4 ranks) and
+  // x = L/3 and 2 L/3 (3 ranks)
   const std::vector<double> x = ref.gather3("x");
-  int nper = 0, nmid = 0;
+  int nper = 0;
+  std::array<int, 3> nmid{};
+  const std::array<double, 3> planes = {BOX[0] / 2, BOX[0] / 3, 2 * BOX[0] / 3};
   for (int m = 0; m < 60; m++)
     for (int k = 0; k < 4; k++) {
       const int i = 5 * m + k, j = i + 1;
       const double xi = x[3 * i], xj = x[3 * j];
       if (std::fabs(xi - xj) > BOX[0] / 2)
         nper++;
-      else if ((xi - BOX[0] / 2) * (xj - BOX[0] / 2) < 0)
-        nmid++;
+      else
+        for (int p = 0; p < 3; p++)
+          if ((xi - planes[p]) * (xj - planes[p]) < 0) nmid[p]++;
     }
   EXPECT_GE(nper, 5);
-  EXPECT_GE(nmid, 5);
+  for (int p = 0; p < 3; p++) EXPECT_GE(nmid[p], 5) << "bonds across x = " << planes[p];
 
   // the serial newton-off instance against the reference
   {
@@ -164,6 +169,7 @@ TEST(PairFiberHertzMPI, SameOnAnyRanksAndNewton)
   const int np = nprocs();
   std::vector<std::string> grids = {""};
   if (np == 2) grids = {"2 1 1", "1 1 2"};
+  if (np == 3) grids = {"3 1 1", "1 3 1", "1 1 3"};
   if (np == 4) grids = {"2 2 1", "1 2 2", "4 1 1"};
   for (const auto &g : grids)
     for (const char *newton : {"on", "off"}) {
@@ -201,14 +207,16 @@ TEST(PairFiberHertzMPI, CommReverseOffCoversGhostData)
       << "pack_reverse_comm writes up to 10 doubles per ghost with newton off";
 }
 
-// the same comparison as above with per-atom tallies and newton off
+// the same comparison as above with per-atom tallies and newton off, on the
+// automatic grid and on 2 or 3 slabs in x
 TEST(PairFiberHertzMPI, PerAtomNewtonOff)
 {
   Lammps ref(MPI_COMM_SELF);
   build(ref, "on", "", true);
   const Result r = evaluate(ref);
-  for (const char *g : {"", "2 1 1"}) {
+  for (const char *g : {"", "2 1 1", "3 1 1"}) {
     if (std::string(g) == "2 1 1" && nprocs() != 2) continue;
+    if (std::string(g) == "3 1 1" && nprocs() != 3) continue;
     Lammps L(MPI_COMM_WORLD);
     build(L, "off", g, true);
     expect_same(evaluate(L), r, fmt::format("per-atom newton off grid '{}'", g));

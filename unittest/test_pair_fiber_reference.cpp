@@ -7,7 +7,7 @@
    fiber/hertz/history computed on them when the reference was recorded:
    energy, pressure tensor, contact count, the force on every atom and the
    contact list (compute fiber/contacts). Every later contact core must
-   reproduce them, serially and on 2 and 4 MPI ranks.
+   reproduce them, serially and on 2, 3 and 4 MPI ranks.
 
    Scenes: straight and bent random fibers in a periodic box, the bent ones
    in a tilted (triclinic) box, and hand-placed crossings on and next to

@@ -48,7 +48,7 @@ static constexpr double SEGMIN_RELATIVE = 1.0e-9;
 PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
     Pair(lmp), diam(nullptr), kn(nullptr), model(nullptr), segmax(0.0), segmax_user(0),
     partner_tag(nullptr), partner(nullptr), bound(nullptr), nmax_partner(0), ncontact(0),
-    contact_step(-1), record_step(-1), nrecord(0), records(nullptr), maxrecord(0)
+    nevaluation(0), contact_step(-1), record_step(-1), nrecord(0), records(nullptr), maxrecord(0)
 {
   single_enable = 1;
   single_extra = 3;
@@ -61,9 +61,9 @@ PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
   comm_reverse = 10;
   // the style sums its own ghost forces when newton is off
   comm_reverse_off = comm_reverse;
-  nextra = 1;
+  nextra = 2;
   pvector = new double[nextra];
-  pvector[0] = 0.0;
+  pvector[0] = pvector[1] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -168,6 +168,8 @@ void PairFiberHertz::compute(int eflag, int vflag)
       });
   contacts_done();
   pvector[0] = ncontact;
+  // counted once when compute pair sums over the ranks
+  pvector[nextra - 1] = comm->me == 0 ? static_cast<double>(++nevaluation) : 0.0;
 
   if (!force->newton) comm_ghost_forces();
 }

@@ -59,7 +59,8 @@ class PairFiberHertz : public Pair, public FiberHessianTerms {
   double (*bound)[4];    // sphere holding an atom's owned segments
   int nmax_partner;
 
-  int ncontact;    // contacts found in the last force evaluation (this rank)
+  int ncontact;          // contacts found in the last force evaluation (this rank)
+  bigint nevaluation;    // force evaluations since the style was defined
 
   virtual void allocate();
   void build_partners();

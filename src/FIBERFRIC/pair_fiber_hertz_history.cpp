@@ -47,7 +47,7 @@ PairFiberHertzHistory::PairFiberHertzHistory(LAMMPS *lmp) :
     espring(0.0), hold(false), keep_terms(false)
 {
   delete[] pvector;
-  nextra = 5;
+  nextra = 6;
   pvector = new double[nextra];
   for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
 

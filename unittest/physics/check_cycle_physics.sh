@@ -57,30 +57,11 @@
 #       their length and double it)
 set -u
 LMP=$1; REPO=$2; WORK=$3
-. "$REPO/tools/common.sh"
-NF=${NF:-40}; MAXITER=${MAXITER:-1000}
-PSTART=1e-3; PJAM=5; ZJAM=4; PMAX=140; NEARJAM=2; FBAL=1e-6; RHOTOL=1e-3; PTOL=1e-4; MTOL=1e-3
+# NF, MAXITER, PMAX, PSTART, FBAL, box, bad, report, run_cycle, unconv, flag_is_criterion
+. "$(dirname "${BASH_SOURCE[0]}")/cycle_common.sh"
+PJAM=5; ZJAM=4; NEARJAM=2; RHOTOL=1e-3; PTOL=1e-4; MTOL=1e-3
 ZSTART_FRICTION=0.5
-fail=0
-bad() { echo "FAIL: $*"; fail=1; }
 rm -rf "$WORK"; mkdir -p "$WORK"
-box=$(fiberfric_paper_box "$NF")
-# a failed run shows its exit code, the end of its log and what it printed
-# (LAMMPS errors from error->one reach only the screen)
-report() {  # what dir
-  echo "FAIL: $1 exited with code $3 (see $2/log.lammps)"
-  echo "--- last lines of $2/log.lammps:"; tail -n 15 "$2/log.lammps" 2>/dev/null
-  echo "--- output of the run:"; tail -n 30 "$2/output" 2>/dev/null
-  fail=1
-}
-run_cycle() {  # gamma dir save [maxiter Pmax [lmp arguments]]
-  mkdir -p "$WORK/$2" && cd "$WORK/$2" &&
-  "$LMP" -in "$REPO/examples/cycle/in.cycle" -nocite -screen none -log log.lammps \
-    -var gamma "$1" -var Nf "$NF" -var box "$box" -var ncycle 1 -var maxiter "${4:-$MAXITER}" \
-    -var Pmax "${5:-$PMAX}" -var save "$3" -var out cycle.dat \
-    -var analyze no -var images no \
-    -var tools "$REPO/tools" -var potentials "$REPO/potentials" "${@:6}" > output 2>&1
-}
 # one after the other: two MPI singletons started at once are not what a user
 # runs, and each run takes a few seconds
 run_cycle 0 g0 1 || report "in.cycle gamma_S 0" "$WORK/g0" $?
@@ -93,7 +74,6 @@ run_cycle 0 short 0 2 1 || report "in.cycle maxiter 2" "$WORK/short" $?
 run_cycle 0 n8 1 20 1 -var N 8 -var fiber_KB 2 || report "in.cycle N 8" "$WORK/n8" $?
 [ $fail = 0 ] || exit 1
 
-unconv() { sed -n 's/^RESULT states \([0-9]*\) unconverged \([0-9]*\).*/\2 \1/p' "$1/log.lammps"; }
 read u n < <(unconv "$WORK/g0")
 echo "g0: $u of $n states not in equilibrium"
 [ -n "$u" ] && [ "$u" -le $NEARJAM ] || bad "g0: $u of $n states not in equilibrium (at most $NEARJAM)"
@@ -104,13 +84,8 @@ read u n < <(unconv "$WORK/g05")
 echo "g05: $u of $n states flagged (friction, cg and fire rounds)"
 read u n < <(unconv "$WORK/g05n")
 echo "g05n: $u of $n states flagged (friction, fiber/newton and cg rounds)"
-for g in g0 g05 g05n; do
-  # the flag is the criterion of the state's own columns
-  fiber_awk "$WORK/$g/cycle.dat" "contacts fratio P converged rho" -v f=$FBAL '!/^#/ {
-                   eq = ($c_contacts > 0) ? ($c_fratio <= f) : ($c_P < 1e-6 && $c_P > -1e-6)
-                   if (eq != $c_converged) {b = 1; print "  state rho " $c_rho ": converged " $c_converged ", criterion " eq}}
-                  END {exit b}' || bad "$g: the converged column is not the force-balance criterion"
-done
+# the flag is the criterion of the state's own columns
+for g in g0 g05 g05n; do flag_is_criterion $g "$WORK/$g/cycle.dat"; done
 read P0 c0 < <(fiber_awk "$WORK/g0/cycle.dat" "phase P contacts" '!/^#/ && $c_phase==1 {print $c_P, $c_contacts; exit}')
 echo "g0 first state: P $P0, force-bearing contacts $c0"
 [ "$c0" = 0 ] || bad "g0: $c0 force-bearing contacts at start"
