@@ -213,8 +213,8 @@ def main():
               "gamma_S = 0.5, 1 rank) and the main job as shipped in examples/cycle (250 fibers, "
               "frictionless, 2 ranks). Modify is fix fiber/affine (and the minimizer's own fixes).\n")
     md.append(shares_table([("trade-off baseline (bench/tradeoff/dat/log.base)", log),
-                            ("main job (examples/cycle/log.23Dec26.cycle.g++.2)",
-                             os.path.join(root, "examples", "cycle", "log.23Dec26.cycle.g++.2"))]))
+                            ("main job (bench/relax/log.main.23Dec26.cycle.g++.2)",
+                             os.path.join(root, "bench", "relax", "log.main.23Dec26.cycle.g++.2"))]))
     md.append("")
     md += parts[1:3]
     friction = os.path.join(here, "friction", "RESULTS.md")

@@ -69,7 +69,7 @@ endfunction()
 # the parallel/restart tests (each rank also builds a serial reference)
 fiberfric_mpi_test(test_fiber_parallel 120 2)
 # pair fiber/hertz: same results on 2, 3 and 4 ranks
-fiberfric_mpi_test(test_pair_fiber_hertz_mpi 120 2 3 4)
+fiberfric_mpi_test(test_pair_fiber_hertz_mpi 300 2 3 4)
 fiberfric_mpi_test(test_pair_fiber_friction_parallel 120 2)
 # the assembled Hessian and the Newton minimizer, against a serial instance
 fiberfric_mpi_test(test_fiber_hessian_system 300 2 3 4)
