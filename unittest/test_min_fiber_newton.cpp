@@ -9,13 +9,16 @@
    1e-8 relative: at that force balance the remaining energy change is of
    order fmax^2 / k). On 2 ranks the result is the same as on 1. The same
    state with static friction is brought to balance under the Coulomb rule.
-   Styles without a Hessian are refused by name.
+   Styles without a Hessian are refused by name; min_modify fiber/progress
+   writes its lines to the log.
 ------------------------------------------------------------------------- */
 
 #include "lammps_fixture.h"
 
 #include "min.h"
 #include "update.h"
+
+#include <fstream>
 
 using namespace FiberTest;
 using ::testing::HasSubstr;
@@ -188,4 +191,37 @@ TEST(MinFiberNewton, MaxcgIsChecked)
               HasSubstr("fiber/maxcg 0: must be at least 1"));
   EXPECT_THAT(L.error_of("min_modify fiber/maxcg"),
               HasSubstr("fiber/maxcg command: needs a value"));
+}
+
+/* min_modify fiber/progress: with a period below any iteration's time a
+   line per iteration, numbered 1 to the last, in the log (rank 0 writes
+   them); with 0 none */
+TEST(MinFiberNewton, ProgressLines)
+{
+  Lammps L(MPI_COMM_SELF);
+  jammed_state(L);
+  const std::string dir = temp_dir(MPI_COMM_SELF), logfile = dir + "/log.progress";
+  L.cmd("log " + logfile);
+  L.cmds({"min_style fiber/newton", "min_modify norm max fiber/progress 1e-9",
+          "minimize 0 1.0e-12 300 1000"});
+  const int niter = L.lmp->update->minimize->niter;
+  L.cmds({"min_modify fiber/progress 0", "minimize 0 1.0e-14 5 10", "log none"});
+  std::ifstream in(logfile);
+  std::string line;
+  int nline = 0, last = 0;
+  while (std::getline(in, line))
+    if (line.find("fiber/newton: iteration ") != std::string::npos) {
+      nline++;
+      last = std::stoi(line.substr(line.find("iteration ") + 10));
+      EXPECT_THAT(line, HasSubstr("(tolerance 1e-12)"));
+    }
+  EXPECT_GT(niter, 1);
+  EXPECT_EQ(nline, niter);
+  EXPECT_EQ(last, niter);
+  remove_dir(dir, MPI_COMM_SELF);
+  L.cmd("min_style fiber/newton");
+  EXPECT_THAT(L.error_of("min_modify fiber/progress -1"),
+              HasSubstr("fiber/progress -1: must be 0 (no lines) or more seconds"));
+  EXPECT_THAT(L.error_of("min_modify fiber/progress"),
+              HasSubstr("fiber/progress command: needs a value"));
 }

@@ -52,8 +52,10 @@
 #include "update.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
+#include <string>
 
 using namespace LAMMPS_NS;
 using FiberPCG::Vector;
@@ -81,7 +83,8 @@ static constexpr int GMRES_RESTART = 30;
 MinFiberNewton::MinFiberNewton(LAMMPS *lmp) :
     Min(lmp), maxcg(MAXCG_DEFAULT), lambda(LAMBDA_START), nu(2.0), gprevious(0.0),
     eta_previous(ETA_MAX), x0(nullptr), dx(nullptr), nproduct(0), tassemble(0.0), tsolve(0.0),
-    frictional(false), symmetric(true), nslip(0), npass(0), ngroup(0)
+    frictional(false), symmetric(true), nslip(0), npass(0), every(0.0), tstart(0.0), tprogress(0.0),
+    to_stdout(false), ngroup(0)
 {
   // evaluations repeated within an iteration (trial steps) start from the
   // springs the iteration started with (fix FIBER_SPRINGS)
@@ -121,15 +124,46 @@ void MinFiberNewton::init()
 
 /* ----------------------------------------------------------------------
    min_modify fiber/maxcg N: products with H per Newton iteration at most
+   min_modify fiber/progress T [stdout]: a line every T seconds of a
+   minimization (0: none), also on standard output with stdout
 ------------------------------------------------------------------------- */
 
 int MinFiberNewton::modify_param(int narg, char **arg)
 {
-  if (strcmp(arg[0], "fiber/maxcg") != 0) return 0;
-  if (narg < 2) error->all(FLERR, "Illegal min_modify fiber/maxcg command: needs a value");
-  maxcg = utils::inumeric(FLERR, arg[1], false, lmp);
-  if (maxcg < 1) error->all(FLERR, "Min_modify fiber/maxcg {}: must be at least 1", maxcg);
-  return 2;
+  if (strcmp(arg[0], "fiber/maxcg") == 0) {
+    if (narg < 2) error->all(FLERR, "Illegal min_modify fiber/maxcg command: needs a value");
+    maxcg = utils::inumeric(FLERR, arg[1], false, lmp);
+    if (maxcg < 1) error->all(FLERR, "Min_modify fiber/maxcg {}: must be at least 1", maxcg);
+    return 2;
+  }
+  if (strcmp(arg[0], "fiber/progress") != 0) return 0;
+  if (narg < 2) error->all(FLERR, "Illegal min_modify fiber/progress command: needs a value");
+  every = utils::numeric(FLERR, arg[1], false, lmp);
+  if (every < 0.0)
+    error->all(FLERR, "Min_modify fiber/progress {}: must be 0 (no lines) or more seconds", every);
+  to_stdout = narg > 2 && strcmp(arg[2], "stdout") == 0;
+  return to_stdout ? 3 : 2;
+}
+
+/* ----------------------------------------------------------------------
+   where a long minimization is, every ${every} seconds (rank 0 only: it
+   needs no communication)
+------------------------------------------------------------------------- */
+
+void MinFiberNewton::progress(double fcurrent)
+{
+  if (every <= 0.0 || comm->me != 0) return;
+  const double now = MPI_Wtime();
+  if (now - tprogress < every) return;
+  tprogress = now;
+  const std::string line =
+      fmt::format("  fiber/newton: iteration {}, force norm {:.3g} (tolerance {:.3g}), {:.0f} s\n",
+                  niter, std::sqrt(fcurrent), update->ftol, now - tstart);
+  utils::logmesg(lmp, line);
+  if (to_stdout && screen != stdout) {
+    fputs(line.c_str(), stdout);
+    fflush(stdout);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -167,6 +201,7 @@ int MinFiberNewton::iterate(int maxiter)
   eta_previous = ETA_MAX;
   nproduct = nslip = npass = 0;
   tassemble = tsolve = 0.0;
+  tstart = tprogress = MPI_Wtime();
   group.clear();
   const int stop = newton_iterations(maxiter);
   // Min::run evaluates the state it leaves again (except after MAXITER):
@@ -249,6 +284,7 @@ int MinFiberNewton::newton_iterations(int maxiter)
       fcurrent = force_norm(f2current);
       gprevious = 0.0;    // the slips changed the system: a loose first solve
     }
+    progress(fcurrent);
     if (output->next == ntimestep) {
       timer->stamp();
       output->write(ntimestep);

@@ -56,6 +56,9 @@ class MinFiberNewton : public Min {
   bool frictional;                           // a style holds springs (return mapping)
   bool symmetric;                            // H of this iteration is symmetric
   bigint nslip, npass;                       // slips, and iterations that had them
+  double every;                              // seconds between progress lines (0: none)
+  double tstart, tprogress;                  // wall time of the start and of the last line
+  bool to_stdout;                            // progress lines also on standard output
   // kept from iteration to iteration: this rank's Hessian blocks and
   // nodes, all of them, the step, each node's fiber (from the molecule IDs
   // at the first iteration), and each rank's rows of a product with H
@@ -76,6 +79,7 @@ class MinFiberNewton : public Min {
   void hold(bool);
   bigint slips();
   bool release();
+  void progress(double);
 };
 
 }    // namespace LAMMPS_NS
