@@ -31,9 +31,11 @@ fiberfric_mpi_env() {
 # it first on LD_LIBRARY_PATH: long benchmark runs then neither hold the lock
 # nor see a library that a concurrent build is relinking.
 fiberfric_private_lmp() {
+  local lmp=${LMP:-$FIBERFRIC_BUILD_DIR/lmp}
   mkdir -p "$1/bin"
+  # the library beside the binary: LMP may be another release's build
   flock "${FIBERFRIC_BUILD_LOCK:-/tmp/fiberfric-build.lock}" \
-    cp "${LMP:-$FIBERFRIC_BUILD_DIR/lmp}" "$FIBERFRIC_BUILD_DIR/liblammps.so.0" "$1/bin/"
+    cp "$lmp" "$(dirname "$lmp")/liblammps.so.0" "$1/bin/"
   export LD_LIBRARY_PATH="$1/bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 }
 

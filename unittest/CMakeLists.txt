@@ -203,3 +203,9 @@ add_test(NAME resume.moduli.np1.g0.5
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume/check_resume.sh $<TARGET_FILE:lmp>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/resume/moduli.np1.g0.5 1 0.5 8 moduli)
 set_tests_properties(resume.moduli.np1.g0.5 PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS resume)
+# tools/paper_study.sh killed in its cycle and run again (sweep.sh resumes
+# the cycle): the same data files (unittest/resume/check_paper_study.sh)
+add_test(NAME resume.paper_study
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume/check_paper_study.sh $<TARGET_FILE:lmp>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/resume/paper_study 10)
+set_tests_properties(resume.paper_study PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS resume)
