@@ -13,6 +13,7 @@
    writes its lines to the log.
 ------------------------------------------------------------------------- */
 
+#include "jammed40.h"
 #include "lammps_fixture.h"
 
 #include "min.h"
@@ -25,38 +26,12 @@ using ::testing::HasSubstr;
 
 namespace {
 
-/* a jammed state of the paper's model (potentials/paper_reduced, N = 4,
-   aspect 20): 40 fibers of in.cycle's assembly relaxed, compressed by
-   0.72^3 with fix fiber/affine and relaxed by 3000 cg iterations, where
-   fmax / <F_n> is still 0.44 (reference/jammed40.data) */
-constexpr double l0 = 4.75, KB = 1.0, D = 1.0;
-
-// the Hertz stiffness of the paper's material (potentials/paper_reduced)
-double paper_kn()
-{
-  const double Estar = KB * l0 / (M_PI * std::pow(D, 4) / 64.0) / (2.0 * (1.0 - 0.3 * 0.3));
-  return 4.0 / 3.0 * Estar * std::sqrt(D / 2.0);
-}
-
-void jammed_state(Lammps &L)
-{
-  const double kn = paper_kn();
-  L.cmds({"units lj", "atom_style angle", "atom_modify map array", "special_bonds lj 1 1 1",
-          "read_data " FIBERFRIC_TEST_REFERENCE "/jammed40.data", "bond_style fiber/stretch",
-          fmt::format("bond_coeff 1 {} {}", 16.0 * l0 * l0 * KB, l0), "angle_style fiber/bend",
-          fmt::format("angle_coeff 1 {}", KB), "pair_style fiber/hertz",
-          fmt::format("pair_coeff 1 1 {} {:.17g}", D, kn), "neighbor 0.5 bin",
-          "neigh_modify every 1 delay 0 check yes", "compute st all fiber/stats 1.0 fmin 1e-12",
-          "compute pv all pressure NULL virial", "thermo_style custom step pe c_pv fmax c_st[12]",
-          "thermo_modify norm no"});
-}
-
 // the same with gamma_S 0.5 (k_t: the pair's default)
 void frictional_state(Lammps &L)
 {
   jammed_state(L);
   L.cmds({"pair_style fiber/hertz/history",
-          fmt::format("pair_coeff 1 1 {} {:.17g} 0.5", D, paper_kn()),
+          fmt::format("pair_coeff 1 1 {} {:.17g} 0.5", jammed40_D, paper_kn()),
           "compute p all pair fiber/hertz/history",
           "thermo_style custom step pe c_pv fmax c_st[12] c_p[2] c_p[3] c_p[4]"});
 }

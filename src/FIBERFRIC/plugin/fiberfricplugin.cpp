@@ -11,6 +11,7 @@
 #include "angle_fiber_bend.h"
 #include "bond_fiber_stretch.h"
 #include "compute_fiber_contacts.h"
+#include "compute_fiber_moduli.h"
 #include "compute_fiber_stats.h"
 #include "fix_fiber_affine.h"
 #include "fix_fiber_springs.h"
@@ -68,4 +69,6 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (void *) &create_with_args<ComputeFiberStats, Compute>, lmp, handle, reg, true);
   add("compute", "fiber/contacts", "FIBERFRIC per-contact output",
       (void *) &create_with_args<ComputeFiberContacts, Compute>, lmp, handle, reg, true);
+  add("compute", "fiber/moduli", "FIBERFRIC static moduli as linear response",
+      (void *) &create_with_args<ComputeFiberModuli, Compute>, lmp, handle, reg, true);
 }
