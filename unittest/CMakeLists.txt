@@ -161,6 +161,7 @@ fiberfric_input_test(moduli.eps "ERROR: eps = 0:" eps=0 file=${input_restart})
 fiberfric_input_test(moduli.deps "ERROR: deps = 0.02:" deps=0.02 file=${input_restart})
 fiberfric_input_test(moduli.deps_steps "ERROR: deps = 0.003:" deps=0.003 file=${input_restart})
 fiberfric_input_test(moduli.file "ERROR: file = ${input_work}/none:" file=${input_work}/none)
+fiberfric_input_test(moduli.linear "ERROR: linear = maybe:" linear=maybe file=${input_restart})
 fiberfric_input_test(moduli.file_N "ERROR: N = 8:" N=8 file=${input_restart})
 set_tests_properties(input.moduli.valid input.moduli.N input.moduli.ftol input.moduli.eps
                      input.moduli.deps input.moduli.deps_steps input.moduli.file_N
@@ -205,6 +206,12 @@ add_test(NAME resume.moduli.np1.g0.5
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume/check_resume.sh $<TARGET_FILE:lmp>
                  ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/resume/moduli.np1.g0.5 1 0.5 8 moduli)
 set_tests_properties(resume.moduli.np1.g0.5 PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS resume)
+# without friction in.moduli also writes the linear-response moduli, which the
+# checkpoint carries past branch 0
+add_test(NAME resume.moduli.np1.g0
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume/check_resume.sh $<TARGET_FILE:lmp>
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/resume/moduli.np1.g0 1 0 8 moduli)
+set_tests_properties(resume.moduli.np1.g0 PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS resume)
 # tools/paper_study.sh killed in its cycle and run again (sweep.sh resumes
 # the cycle): the same data files (unittest/resume/check_paper_study.sh)
 add_test(NAME resume.paper_study
