@@ -4,7 +4,7 @@
 # and the moduli B, G at NMOD compression states of the second cycle above
 # jamming (examples/moduli/in.moduli). Each finished run goes to DATA:
 #   cycle.g<gamma>.s<seed>[.<tag>].dat    in.cycle's output
-#   moduli.g<gamma>.s<seed>[.<tag>].dat   rho B G P z states unconverged
+#   moduli.g<gamma>.s<seed>[.<tag>].dat   rho B G P z states unconverged B_linear G_linear
 #   strain.g<gamma>.s<seed>[.<tag>].dat   in.moduli's relaxed increments, after the state k
 #   runs.tsv                              one line per run: how it was made
 # and doc/results.md is then made from DATA by tools/make_results.py.
@@ -95,16 +95,18 @@ one() {
   ks=$(fiber_awk "$d/cycle.dat" "cycle phase P" -v n="$NMOD" '!/^#/ && $c_phase == 1 {
           c = $c_cycle; if (c != last) {k = 0; m = 0; last = c}; k++; if ($c_P > 1e-3) j[++m] = k}
         END {if (m < n) n = m; for (i = 0; i < n; i++) printf "%d ", j[1 + int(i * (m - 1) / (n > 1 ? n - 1 : 1) + 0.5)]}')
-  { echo "# rho B G P z states unconverged (in.moduli -var deps $DEPS from compression state k of the last cycle of cycle.$name.dat, k = $ks)"
-    echo "# columns: rho B G P z states unconverged"; } > "$d/moduli.sum"
+  { echo "# rho B G P z states unconverged B_linear G_linear (in.moduli -var deps $DEPS from compression state k of the last cycle of cycle.$name.dat, k = $ks; B_linear, G_linear: linear response, nan with friction)"
+    echo "# columns: rho B G P z states unconverged B_linear G_linear"; } > "$d/moduli.sum"
   ms=0; mu=0
   for k in $ks; do
     (cd "$d" && "$lmp" -in "$repo/examples/moduli/in.moduli" -nocite -screen none -log log.moduli.$k \
        -var file restart.$s.$k -var deps "$DEPS" -var out moduli.$k.dat -var N "$N" $extra \
        -var tools "$repo/tools" -var potentials "$repo/potentials" -var progress stdout) |
       sed -u "s/^/$name: moduli at state $k: /" || { echo "$name: moduli at state $k FAILED"; return 1; }
-    read -r rho B G P z n u < <(awk '/^# B / {print $7, $3, $5, $11, $9, $13, $15}' "$d/moduli.$k.dat")
-    echo "$rho $B $G $P $z $n $u" >> "$d/moduli.sum"
+    read -r rho B G P z n u bl gl < <(awk '/^# B / {bl = "nan"; gl = "nan"
+        for (i = 2; i < NF; i++) {if ($i == "B_linear") bl = $(i + 1); if ($i == "G_linear") gl = $(i + 1)}
+        print $7, $3, $5, $11, $9, $13, $15, bl, gl}' "$d/moduli.$k.dat")
+    echo "$rho $B $G $P $z $n $u $bl $gl" >> "$d/moduli.sum"
     ms=$((ms + n)); mu=$((mu + u))
   done
   t2=$(date +%s)
