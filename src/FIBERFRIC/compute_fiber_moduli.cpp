@@ -78,32 +78,14 @@ ComputeFiberModuli::~ComputeFiberModuli()
 
 void ComputeFiberModuli::init()
 {
-  terms.clear();
-  const auto need = [&](FiberHessianTerms *t, const void *style, const char *kind,
-                        const char *name) {
-    if (!style) return;
-    if (!t)
-      error->all(FLERR,
-                 "Compute fiber/moduli needs the Hessian of every force style: {} style {} has "
-                 "none (allowed: bond fiber/stretch, angle fiber/bend, pair fiber/hertz)",
-                 kind, name);
-    terms.push_back(t);
-  };
-  need(dynamic_cast<FiberHessianTerms *>(force->bond), force->bond, "bond", force->bond_style);
-  need(dynamic_cast<FiberHessianTerms *>(force->angle), force->angle, "angle", force->angle_style);
-  need(dynamic_cast<FiberHessianTerms *>(force->pair), force->pair, "pair", force->pair_style);
-  if (force->dihedral || force->improper || force->kspace)
-    error->all(FLERR, "Compute fiber/moduli supports no dihedral, improper or kspace style");
+  terms = FiberHessianTerms::of(lmp, "Compute fiber/moduli");
   for (FiberHessianTerms *t : terms)
     if (t->has_springs())
       error->all(FLERR,
                  "Compute fiber/moduli: tangential springs (pair fiber/hertz/history with "
                  "gamma_S > 0) have no energy, and so no moduli as its second derivative; "
                  "strain the cell instead (examples/moduli)");
-  if (atom->natoms != atom->map_tag_max)
-    error->all(FLERR, "Compute fiber/moduli needs atom IDs 1 to N (reset_atoms id)");
-  if (!domain->triclinic && domain->nonperiodic)
-    error->all(FLERR, "Compute fiber/moduli needs a periodic cell");
+  if (domain->nonperiodic) error->all(FLERR, "Compute fiber/moduli needs a periodic cell");
 }
 
 /* ----------------------------------------------------------------------

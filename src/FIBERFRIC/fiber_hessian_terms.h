@@ -89,6 +89,11 @@ class FiberHessianSink {
 // a style whose energy has a Hessian
 class FiberHessianTerms {
  public:
+  // the force styles of lmp, each with its Hessian, for the command who
+  // (errors name it: a style without one, dihedral, improper or kspace
+  // styles, atom IDs other than 1 to N)
+  static std::vector<FiberHessianTerms *> of(class LAMMPS *lmp, const char *who);
+
   // add this rank's terms (each term of the system on one rank) at the
   // configuration of the last force evaluation
   virtual void add_hessian(FiberHessianSink &) = 0;

@@ -35,18 +35,14 @@
 
 #include "min_fiber_newton.h"
 
-#include "angle.h"
 #include "atom.h"
-#include "bond.h"
 #include "comm.h"
 #include "error.h"
 #include "fiber_gather.h"
 #include "fiber_hessian_terms.h"
 #include "fiber_pcg.h"
 #include "fix_minimize.h"
-#include "force.h"
 #include "output.h"
-#include "pair.h"
 #include "thermo.h"
 #include "timer.h"
 #include "update.h"
@@ -99,27 +95,11 @@ MinFiberNewton::~MinFiberNewton() = default;
 void MinFiberNewton::init()
 {
   Min::init();
-  terms.clear();
   // every style that contributes to the energy must provide its Hessian
-  auto need = [&](FiberHessianTerms *t, const void *style, const char *kind, const char *name) {
-    if (!style) return;
-    if (!t)
-      error->all(FLERR,
-                 "Min style fiber/newton needs the Hessian of every force style: {} style {} has "
-                 "none (allowed: bond fiber/stretch, angle fiber/bend, pair fiber/hertz)",
-                 kind, name);
-    terms.push_back(t);
-  };
-  need(dynamic_cast<FiberHessianTerms *>(force->bond), force->bond, "bond", force->bond_style);
-  need(dynamic_cast<FiberHessianTerms *>(force->angle), force->angle, "angle", force->angle_style);
-  need(dynamic_cast<FiberHessianTerms *>(force->pair), force->pair, "pair", force->pair_style);
-  if (force->dihedral || force->improper || force->kspace)
-    error->all(FLERR, "Min style fiber/newton supports no dihedral, improper or kspace style");
+  terms = FiberHessianTerms::of(lmp, "Min style fiber/newton");
   if (nextra_global || nextra_atom)
     error->all(FLERR,
                "Min style fiber/newton supports no extra degrees of freedom (fix box/relax)");
-  if (atom->natoms != atom->map_tag_max)
-    error->all(FLERR, "Min style fiber/newton needs atom IDs 1 to N (reset_atoms id)");
 }
 
 /* ----------------------------------------------------------------------
