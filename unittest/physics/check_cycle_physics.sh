@@ -28,7 +28,9 @@
 #       once at fbal 1e-6 and once at 1e-8, each state then relaxed about
 #       100 times closer to balance: P moves by less than 1e-4 relative,
 #       B and G by less than 1e-3 (from the 4 strain increments of 0.0025:
-#       1e-3 of a modulus is 1e-4 of its stress difference)
+#       1e-3 of a modulus is 1e-4 of its stress difference); without
+#       friction also the linear-response B and G (compute fiber/moduli),
+#       with 0 < B < B_affine and G < G_affine
 #   start below jamming: P(first state) < PSTART = 1e-3 (the criterion
 #       below jamming) and, frictionless, no force-bearing contact (column
 #       contacts = 0: no contact carries more than ftol); with friction a
@@ -107,6 +109,12 @@ moduli() {  # restart dir fbal [method] -> "P B G unconverged"
     -var potentials "$REPO/potentials" > output 2>&1 || { report "in.moduli $2" "$WORK/$2" $?; return 1; }
   sed -n 's/^# B \(\S*\) G \(\S*\) rho \S* z \S* P \(\S*\) states [0-9]* unconverged \([0-9]*\).*/\3 \1 \2 \4/p' moduli.dat
 }
+# "B_linear G_linear B_affine G_affine" of a moduli.dat (nan without them)
+linear() {
+  awk '/^# B / {v["B_linear"] = v["G_linear"] = v["B_affine"] = v["G_affine"] = "nan"
+         for (i = 2; i < NF; i++) if ($i in v) v[$i] = $(i + 1)
+         print v["B_linear"], v["G_linear"], v["B_affine"], v["G_affine"]}' "$1"
+}
 for g in g0 g05n; do
   method=auto
   [ $g = g0 ] || method=newton_cg
@@ -139,6 +147,18 @@ for g in g0 g05n; do
       near "$2" "$3" $MTOL ||
         bad "$g state $k: $1 moved from $2 to $3 relaxing 100 times closer to balance (> $MTOL)"
     done
+    # the linear response (compute fiber/moduli) of the same states: it does
+    # not move either, and the relaxation lowers the affine moduli
+    read BLa GLa BAa GAa < <(linear "$WORK/$g.m$k.a/moduli.dat")
+    read BLb GLb BAb GAb < <(linear "$WORK/$g.m$k.b/moduli.dat")
+    echo "$g state $k: linear response B $BLa G $GLa (fbal 1e-6), B $BLb G $GLb (1e-8); affine B $BAb G $GAb"
+    for m in "B_linear $BLa $BLb" "G_linear $GLa $GLb"; do
+      set -- $m
+      near "$2" "$3" $MTOL ||
+        bad "$g state $k: $1 moved from $2 to $3 relaxing 100 times closer to balance (> $MTOL)"
+    done
+    awk -v b="$BLb" -v ba="$BAb" -v gl="$GLb" -v ga="$GAb" 'BEGIN{exit !(b > 0 && ba > b && ga > gl)}' ||
+      bad "$g state $k: linear response B $BLb (affine $BAb), G $GLb (affine $GAb): not 0 < B < B_affine, G < G_affine"
   done
 done
 
