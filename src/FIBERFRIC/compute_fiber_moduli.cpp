@@ -30,7 +30,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <map>
 
 using namespace LAMMPS_NS;
 using FiberPCG::Vector;
@@ -133,16 +132,14 @@ void ComputeFiberModuli::compute_vector()
     mynodes.push_back(atom->molecule_flag ? (double) atom->molecule[i] : (double) atom->tag[i]);
   }
   const std::vector<double> nodes = FiberMPI::gather(mynodes, MPI_DOUBLE, world);
-  std::vector<int> group(n);
-  std::map<double, int> fiber;    // molecule ID -> group
-  for (size_t k = 0; k < nodes.size(); k += 2)
-    group[(int) nodes[k] - 1] = fiber.emplace(nodes[k + 1], (int) fiber.size()).first->second;
+  std::vector<int> group;
+  const int ngroup = FiberPCG::fiber_groups(nodes, 2, 1, n, group);
 
   // every rank solves the same system: the same numbers everywhere
   const FiberPCG::BlockMatrix H(n, blocks, 1);
   const double mean = H.mean_diagonal();
   const double sigma = shift * (mean > 0.0 ? mean : 1.0);
-  const FiberPCG::BlockJacobi M(H, sigma, group, (int) fiber.size());
+  const FiberPCG::BlockJacobi M(H, sigma, group, ngroup);
   double relaxed[NSTRAIN], residual = 0.0;
   int products = 0;
   for (int s = 0; s < NSTRAIN; s++) {

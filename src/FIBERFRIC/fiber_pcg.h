@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <utility>
 #include <vector>
 
@@ -178,6 +179,21 @@ class BlockMatrix {
 // positive definite
 static constexpr double BLOCK_SHIFT = 1.0e-8;
 static constexpr double BLOCK_SHIFT_UP = 10.0;
+
+/* the groups of nodes 0 .. n-1 for BlockJacobi from records of `stride`
+   values each, the node's number (from 1) first and its fiber's ID at
+   `offset`: one group per distinct ID, numbered in order of appearance;
+   returns the number of groups */
+inline int fiber_groups(const std::vector<double> &records, int stride, int offset, int n,
+                        std::vector<int> &group)
+{
+  group.assign(n, 0);
+  std::map<double, int> fiber;
+  for (size_t k = 0; k + stride <= records.size(); k += stride)
+    group[(int) records[k] - 1] =
+        fiber.emplace(records[k + offset], (int) fiber.size()).first->second;
+  return (int) fiber.size();
+}
 
 /* M = the diagonal blocks of H + sigma I over groups of nodes (group[i] in
    0 .. ngroup-1), each shifted by a multiple of its mean diagonal until it

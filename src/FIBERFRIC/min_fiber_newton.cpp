@@ -50,7 +50,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <map>
 #include <string>
 
 using namespace LAMMPS_NS;
@@ -491,13 +490,7 @@ int MinFiberNewton::solve(Model &model)
     const int i = (int) nodes[k] - 1;
     for (int d = 0; d < 3; d++) g[3 * i + d] = -nodes[k + 1 + d];
   }
-  if ((int) group.size() != n) {
-    group.resize(n);
-    std::map<double, int> fiber;    // molecule ID -> group
-    for (size_t k = 0; k < nodes.size(); k += NODE)
-      group[(int) nodes[k] - 1] = fiber.emplace(nodes[k + 4], (int) fiber.size()).first->second;
-    ngroup = (int) fiber.size();
-  }
+  if ((int) group.size() != n) ngroup = FiberPCG::fiber_groups(nodes, NODE, 4, n, group);
   const double gnorm = g.norm();
   double eta = ETA_MAX;
   if (gprevious > 0.0) {
