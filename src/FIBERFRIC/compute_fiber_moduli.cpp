@@ -144,10 +144,12 @@ void ComputeFiberModuli::compute_vector()
   int products = 0;
   for (int s = 0; s < NSTRAIN; s++) {
     // (H + sigma) p = H u: g.p = -(H u).H^-1 (H u)
+    // (no strain response at all, e.g. no terms: nothing relaxes)
     const Vector g = -mixed[s];
-    const FiberPCG::Step step = FiberPCG::solve(H, sigma, M, g, tolerance * g.norm(), 10 * 3 * n);
+    const double gnorm = g.norm();
+    const FiberPCG::Step step = FiberPCG::solve(H, sigma, M, g, tolerance * gnorm, 10 * 3 * n);
     products += step.iterations;
-    residual = std::fmax(residual, (H.times(step.p, sigma) + g).norm() / g.norm());
+    if (gnorm > 0.0) residual = std::fmax(residual, (H.times(step.p, sigma) + g).norm() / gnorm);
     relaxed[s] = step.negative ? NAN : affine[s] + step.gp;
     if (step.negative && comm->me == 0)
       error->warning(FLERR,
