@@ -83,6 +83,17 @@ fiber_awk() {
   awk "${args[@]}" "$@" "$file"
 }
 
+# The values of keys of in.moduli's result line in moduli.dat $1
+# ("# B b G g rho r z z P p states n unconverged u [B_linear ...]"), in the
+# order asked, "nan" for a key the line lacks, e.g.
+#   fiber_moduli moduli.dat B G B_linear
+fiber_moduli() {
+  local file=$1; shift
+  awk -v keys="$*" '/^# B / {n = split(keys, k, " "); for (i = 1; i <= n; i++) v[k[i]] = "nan"
+      for (i = 2; i < NF; i++) if ($i in v) v[$i] = $(i + 1)
+      for (i = 1; i <= n; i++) printf "%s%s", v[k[i]], (i < n ? " " : "\n")}' "$file"
+}
+
 # Print a python3 that can import numpy and matplotlib (the analysis scripts
 # need both). Tries $FIBERFRIC_PYTHON, then every python3 on PATH, then
 # Debian's /usr/bin/python3 (python3-numpy, python3-matplotlib).

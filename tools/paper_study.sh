@@ -103,9 +103,8 @@ one() {
        -var file restart.$s.$k -var deps "$DEPS" -var out moduli.$k.dat -var N "$N" $extra \
        -var tools "$repo/tools" -var potentials "$repo/potentials" -var progress stdout) |
       sed -u "s/^/$name: moduli at state $k: /" || { echo "$name: moduli at state $k FAILED"; return 1; }
-    read -r rho B G P z n u bl gl < <(awk '/^# B / {bl = "nan"; gl = "nan"
-        for (i = 2; i < NF; i++) {if ($i == "B_linear") bl = $(i + 1); if ($i == "G_linear") gl = $(i + 1)}
-        print $7, $3, $5, $11, $9, $13, $15, bl, gl}' "$d/moduli.$k.dat")
+    read -r rho B G P z n u bl gl < <(fiber_moduli "$d/moduli.$k.dat" rho B G P z states unconverged \
+                                        B_linear G_linear)
     echo "$rho $B $G $P $z $n $u $bl $gl" >> "$d/moduli.sum"
     ms=$((ms + n)); mu=$((mu + u))
   done
@@ -123,7 +122,7 @@ one() {
   rm -f "$d"/restart.* "$d"/moduli.*.dat.restart
   echo "$name: cycle $((t1 - t0)) s ($states states, $unconv unconverged), moduli $((t2 - t1)) s ($ms states, $mu unconverged)"
 }
-export -f one fiber_awk fiber_col
+export -f one fiber_awk fiber_col fiber_moduli
 
 for s in $SEEDS; do for g in $GAMMAS; do echo "$g $s"; done; done |
   xargs -P "$JOBS" -L 1 bash -c 'one $0 $1'

@@ -60,22 +60,25 @@ TEST(ComputeFiberModuli, LinearResponseMatchesStrainIncrements)
   const std::array<double, 4> m = linear_response(L);
   const double e = 1.0e-5;
   const double V0 = L.thermo("vol"), Ly = L.lmp->domain->yprd;
-  L.cmd(fmt::format("change_box all x scale {0:.17g} y scale {0:.17g} z scale {0:.17g} remap",
-                    std::cbrt(1.0 + e)));
-  newton(L);
-  const double Pp = L.compute_scalar("pv");
-  L.cmd(fmt::format("change_box all x scale {0:.17g} y scale {0:.17g} z scale {0:.17g} remap",
-                    std::cbrt((1.0 - e) * V0 / L.thermo("vol"))));
-  newton(L);
-  const double Pm = L.compute_scalar("pv");
-  L.cmd(fmt::format("change_box all x scale {0:.17g} y scale {0:.17g} z scale {0:.17g} remap",
-                    std::cbrt(V0 / L.thermo("vol"))));
-  L.cmd(fmt::format("change_box all xy final {:.17g} remap", e * Ly));
-  newton(L);
-  const double Sp = -L.compute_vector("pv", 3);
-  L.cmd(fmt::format("change_box all xy final {:.17g} remap", -e * Ly));
-  newton(L);
-  const double Sm = -L.compute_vector("pv", 3);
+  // the cell scaled to volume V (isotropically) or tilted to xy, relaxed:
+  // its P, and its s_xy
+  const auto scale_to = [&](double V) {
+    L.cmd(fmt::format("change_box all x scale {0:.17g} y scale {0:.17g} z scale {0:.17g} remap",
+                      std::cbrt(V / L.thermo("vol"))));
+  };
+  const auto strained_P = [&](double V) {
+    scale_to(V);
+    newton(L);
+    return L.compute_scalar("pv");
+  };
+  const auto strained_sxy = [&](double xy) {
+    L.cmd(fmt::format("change_box all xy final {:.17g} remap", xy));
+    newton(L);
+    return -L.compute_vector("pv", 3);
+  };
+  const double Pp = strained_P((1.0 + e) * V0), Pm = strained_P((1.0 - e) * V0);
+  scale_to(V0);
+  const double Sp = strained_sxy(e * Ly), Sm = strained_sxy(-e * Ly);
   const double B = -(Pp - Pm) / (2.0 * e), G = (Sp - Sm) / (2.0 * e);
   EXPECT_GT(m[0], 0.0);
   EXPECT_GT(m[1], 0.0);

@@ -42,12 +42,10 @@ for state in "$@"; do
       -var out "$f" -var tools "$repo/tools" -var potentials "$repo/potentials" > /dev/null ||
       die "in.moduli failed on $st at amplitude $a: $out/runs/log.$st.$a"
     secs=$(awk -v t0="$t0" -v t1="$(date +%s.%N)" 'BEGIN {printf "%.1f", t1 - t0}')
-    # rho z P of the relaxed state (branch 0's row), and the last line:
-    # # B b G g rho r z z P p states n unconverged u [B_linear bl G_linear gl ...]
-    awk -v st="$k" -v a="$a" -v s="$secs" '!/^#/ && $1 == 0 {rho = $3; z = $4; P = $5}
-         /^# B / {bl = "nan"; gl = "nan"
-           for (i = 2; i < NF; i++) {if ($i == "B_linear") bl = $(i + 1); if ($i == "G_linear") gl = $(i + 1)}
-           print st, rho, z, P, a, $3, $5, bl, gl, $13, $15, s}' "$f" >> "$tsv"
+    # rho z P of the relaxed state (branch 0's row), the moduli from the last line
+    read -r rho z P < <(fiber_awk "$f" "branch rho z P" '!/^#/ && $c_branch == 0 {print $c_rho, $c_z, $c_P; exit}')
+    read -r B G n u bl gl < <(fiber_moduli "$f" B G states unconverged B_linear G_linear)
+    echo "$k $rho $z $P $a $B $G $bl $gl $n $u $secs" >> "$tsv"
     tail -n 1 "$tsv"
   done
 done

@@ -88,10 +88,11 @@ void ComputeFiberModuli::init()
 }
 
 /* ----------------------------------------------------------------------
-   P of the last force evaluation: the virial of the force styles
+   the trace of the virial of the force styles at the last force
+   evaluation, summed over all ranks (3 P V / nktv2p)
 ------------------------------------------------------------------------- */
 
-double ComputeFiberModuli::pressure()
+double ComputeFiberModuli::virial_trace()
 {
   double mine = 0.0, all;
   for (const double *v :
@@ -99,7 +100,7 @@ double ComputeFiberModuli::pressure()
         force->angle ? force->angle->virial : nullptr})
     if (v) mine += v[0] + v[1] + v[2];
   MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
-  return all / (3.0 * domain->xprd * domain->yprd * domain->zprd) * force->nktv2p;
+  return all;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -158,7 +159,7 @@ void ComputeFiberModuli::compute_vector()
                      s == BULK ? "B" : "G");
   }
   const double V = domain->xprd * domain->yprd * domain->zprd;
-  const double P = pressure(), to_p = force->nktv2p / V;
+  const double to_p = force->nktv2p / V, P = virial_trace() / 3.0 * to_p;
   vector[B] = relaxed[BULK] / 9.0 * to_p + 2.0 * P / 3.0;
   vector[G] = relaxed[SHEAR] * to_p;
   vector[B_AFFINE] = affine[BULK] / 9.0 * to_p + 2.0 * P / 3.0;

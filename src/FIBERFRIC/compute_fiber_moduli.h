@@ -31,7 +31,7 @@ class ComputeFiberModuli : public Compute {
   double shift;                              // sigma of (H + sigma <diag H> I), relative
   double tolerance;                          // CG residual, relative to |H u|
   std::vector<FiberHessianTerms *> terms;    // the force styles, each with its Hessian
-  double pressure();
+  double virial_trace();
 };
 
 }    // namespace LAMMPS_NS

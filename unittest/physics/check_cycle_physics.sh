@@ -107,13 +107,7 @@ moduli() {  # restart dir fbal [method] -> "P B G unconverged"
   "$LMP" -in "$REPO/examples/moduli/in.moduli" -nocite -screen none -log log.lammps \
     -var file "$1" -var fbal "$3" -var min "${4:-auto}" -var tools "$REPO/tools" \
     -var potentials "$REPO/potentials" > output 2>&1 || { report "in.moduli $2" "$WORK/$2" $?; return 1; }
-  sed -n 's/^# B \(\S*\) G \(\S*\) rho \S* z \S* P \(\S*\) states [0-9]* unconverged \([0-9]*\).*/\3 \1 \2 \4/p' moduli.dat
-}
-# "B_linear G_linear B_affine G_affine" of a moduli.dat (nan without them)
-linear() {
-  awk '/^# B / {v["B_linear"] = v["G_linear"] = v["B_affine"] = v["G_affine"] = "nan"
-         for (i = 2; i < NF; i++) if ($i in v) v[$i] = $(i + 1)
-         print v["B_linear"], v["G_linear"], v["B_affine"], v["G_affine"]}' "$1"
+  fiber_moduli moduli.dat P B G unconverged
 }
 for g in g0 g05n; do
   method=auto
@@ -149,8 +143,8 @@ for g in g0 g05n; do
     done
     # the linear response (compute fiber/moduli) of the same states: it does
     # not move either, and the relaxation lowers the affine moduli
-    read BLa GLa BAa GAa < <(linear "$WORK/$g.m$k.a/moduli.dat")
-    read BLb GLb BAb GAb < <(linear "$WORK/$g.m$k.b/moduli.dat")
+    read BLa GLa BAa GAa < <(fiber_moduli "$WORK/$g.m$k.a/moduli.dat" B_linear G_linear B_affine G_affine)
+    read BLb GLb BAb GAb < <(fiber_moduli "$WORK/$g.m$k.b/moduli.dat" B_linear G_linear B_affine G_affine)
     echo "$g state $k: linear response B $BLa G $GLa (fbal 1e-6), B $BLb G $GLb (1e-8); affine B $BAb G $GAb"
     for m in "B_linear $BLa $BLb" "G_linear $GLa $GLb"; do
       set -- $m
