@@ -13,7 +13,9 @@ Arguments are cycle.dat files or folders searched recursively for cycle.dat
 
 Per run, on the measured cycle (the last one unless --cycle):
   rho_C  jamming density: where P first exceeds --pth on compression
-         (linear interpolation between the two bracketing states)
+         (linear interpolation between the two bracketing states; with
+         in.cycle's refinement, rows of phase 2, between its two states
+         that bracket pth: rho_C (coarse) is the one of the coarse states)
   N_C    z of the first state with P > pth (z jumps there in converged runs)
   alpha  slope of log P against log(rho - rho_C) over the compression
          states with P > pth (least squares, with its standard error)
@@ -82,6 +84,20 @@ def loop_area(x, y):
     return 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
 
+def refined(comp, i, fine, pth, rhoC, NC):
+    """rho_C, N_C and the number of steps of in.cycle's refinement (rows of
+    phase 2): it compresses from the state before the first one above pth,
+    comp[i - 1], in small steps until P exceeds pth; the coarse rhoC and NC
+    when the cycle has no refinement or it did not cross"""
+    if i is None or i == 0 or len(fine) == 0:
+        return rhoC, NC, len(fine)
+    series = np.concatenate([comp[i - 1:i], fine])
+    rhoF, j = interp_cross(series["rho"], series["P"], pth)
+    if j is None:
+        return rhoC, NC, len(fine)
+    return rhoF, series["z"][j], len(fine)
+
+
 def analyse_run(path, cyc, pth, converged_only=False):
     """the quantities of the module docstring for one cycle.dat; converged_only:
     leave out the states flagged converged = 0"""
@@ -103,6 +119,8 @@ def analyse_run(path, cyc, pth, converged_only=False):
     rhoC, i = interp_cross(rho, P, pth)
     # the contacts jump at jamming: N_C is z of the first jammed state
     NC = z[i] if i is not None else float("nan")
+    rhoC_coarse, NC_coarse = rhoC, NC
+    rhoC, NC, nfine = refined(comp, i, dc[dc["phase"] == 2], pth, rhoC, NC)
     m = P > pth
     alpha, dalpha, pref = loglog_fit(rho[m] - rhoC, P[m])
     # 3-parameter fit P = A (rho - rho_C)^alpha over P > pth: scan rho_C below
@@ -127,6 +145,7 @@ def analyse_run(path, cyc, pth, converged_only=False):
     for k in range(1, len(Pj)):
         drop = max(drop, (Pj[k - 1] - Pj[k]) / Pj[k - 1])
     return dict(path=path, gamma=gamma, seed=seed, cycle=c, comp=comp, rel=rel, rhoC=rhoC, NC=NC,
+                rhoC_coarse=rhoC_coarse, NC_coarse=NC_coarse, nfine=nfine,
                 rhoCf=rhoCf, alphaf=alphaf, fdiss=AP / W if W > 0 else float("nan"),
                 alpha=alpha, dalpha=dalpha, pref=pref, AP=AP, Az=Az, P0=P[0], z0=z[0],
                 maxdrop=drop, Pmax=P.max(), Nf=int(meta.get("Nf", "0")),
@@ -174,7 +193,7 @@ def main():
     ap.add_argument("--md", default=None, help="write the table as markdown here")
     ap.add_argument("--lammps", default=None,
                     help="write the first run's rho_C, N_C and alpha as LAMMPS variables "
-                         "(rhoC, NC, alpha, rhoCfit, alphafit) to this file, for in.cycle to "
+                         "(rhoC, NC, rhoCcoarse, NCcoarse, alpha, rhoCfit, alphafit) to this file, for in.cycle to "
                          "include; its own run is still going, so its log is not checked")
     a = ap.parse_args()
 
@@ -206,7 +225,7 @@ def main():
         rr = [r for r in runs if r["gamma"] == g]
         row = dict(gamma=g, n=len(rr), seeds=",".join(str(r["seed"]) for r in rr),
                    Nf=rr[0]["Nf"], cycle=",".join(sorted(set(str(r["cycle"]) for r in rr))))
-        for k in ("rhoC", "NC", "alpha", "rhoCf", "alphaf", "fdiss", "AP", "Az", "P0", "z0", "maxdrop", "Es", "Eb"):
+        for k in ("rhoC", "NC", "rhoC_coarse", "NC_coarse", "alpha", "rhoCf", "alphaf", "fdiss", "AP", "Az", "P0", "z0", "maxdrop", "Es", "Eb"):
             row[k] = ms([r[k] for r in rr])
         row["dalpha_fit"] = max([r["dalpha"] for r in rr if np.isfinite(r["dalpha"])] or [float("nan")])
         row["Tdev"] = ms([np.abs(r["T"] - 1).max() for r in rr])
@@ -214,18 +233,20 @@ def main():
         row["mod"] = mm
         rows.append(row)
 
-    hdr = ("| gamma_S | runs (seeds) | cycle | rho_C | N_C | alpha | P-rho loop area | loop area / compression work | z-rho loop area "
+    hdr = ("| gamma_S | runs (seeds) | cycle | rho_C | N_C | rho_C (coarse) | N_C (coarse) | alpha | P-rho loop area | loop area / compression work | z-rho loop area "
            "| P at start | z at start | E_s/E_b at Pmax | max \\|T-1\\| | rho_C (3-par fit) | alpha (3-par fit) |")
-    lines = [hdr, "|" + "---|" * 15]
+    lines = [hdr, "|" + "---|" * 17]
     for r in rows:
         es = r["Es"][0] / r["Eb"][0] if r["Eb"][0] > 0 else float("nan")
-        lines.append("| %g | %d (%s) | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.2g | %s | %s | %s |" % (
+        lines.append("| %g | %d (%s) | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %.2g | %s | %s | %s |" % (
             r["gamma"], r["n"], r["seeds"], r["cycle"], fmt(*r["rhoC"][:2]), fmt(*r["NC"][:2]),
+            fmt(*r["rhoC_coarse"][:2]), fmt(*r["NC_coarse"][:2]),
             fmt(*r["alpha"][:2]), fmt(*r["AP"][:2]), fmt(*r["fdiss"][:2]), fmt(*r["Az"][:2]), fmt(*r["P0"][:2]),
             fmt(*r["z0"][:2]), es, fmt(*r["Tdev"][:2], p=2), fmt(*r["rhoCf"][:2]), fmt(*r["alphaf"][:2])))
     lines.append("")
     lines.append("Nf = %d; mean ± standard deviation over seeds; rho_C where P first exceeds "
-                 "%g K_B l0/L^4 on compression; alpha from log P vs log(rho - rho_C) over P > %g "
+                 "%g K_B l0/L^4 on compression (refined where in.cycle refined it; coarse: from the "
+                 "compression states alone); alpha from log P vs log(rho - rho_C) over P > %g "
                  "(largest fit standard error of one run: %s); loop areas in rho x (K_B l0/L^4) and "
                  "rho x contacts per fiber." % (rows[0]["Nf"], a.pth, a.pth,
                  ", ".join("%g: %.2g" % (r["gamma"], r["dalpha_fit"]) for r in rows)))
@@ -252,9 +273,9 @@ def main():
     text = "\n".join(lines)
     print(text)
     for r in runs:
-        print("# %s: gamma %g seed %d cycle %d rho_C %.4f N_C %.2f alpha %.2f ± %.2f A_P %.3g A_z %.3g "
+        print("# %s: gamma %g seed %d cycle %d rho_C %.4f N_C %.2f (coarse %.4f %.2f, %d refinement states) alpha %.2f ± %.2f A_P %.3g A_z %.3g "
               "largest P drop above jamming %.1f%%; 3-par fit rho_C %.4f alpha %.2f" % (r["path"], r["gamma"],
-              r["seed"], r["cycle"], r["rhoC"], r["NC"], r["alpha"], r["dalpha"], r["AP"], r["Az"],
+              r["seed"], r["cycle"], r["rhoC"], r["NC"], r["rhoC_coarse"], r["NC_coarse"], r["nfine"], r["alpha"], r["dalpha"], r["AP"], r["Az"],
               100 * r["maxdrop"], r["rhoCf"], r["alphaf"]))
     if a.md:
         with open(a.md, "w") as f:
@@ -262,7 +283,8 @@ def main():
     if a.lammps:
         r = runs[0]
         with open(a.lammps, "w") as f:
-            for name, v in (("rhoC", r["rhoC"]), ("NC", r["NC"]), ("alpha", r["alpha"]),
+            for name, v in (("rhoC", r["rhoC"]), ("NC", r["NC"]), ("rhoCcoarse", r["rhoC_coarse"]),
+                            ("NCcoarse", r["NC_coarse"]), ("alpha", r["alpha"]),
                             ("rhoCfit", r["rhoCf"]), ("alphafit", r["alphaf"])):
                 f.write("variable %s string %.4g\n" % (name, v))
 

@@ -153,6 +153,8 @@ fiberfric_input_test(cycle.box "ERROR: box = 0.57:" box=0.57)
 fiberfric_input_test(cycle.dvv_low "ERROR: dvv = 0:" dvv=0)
 fiberfric_input_test(cycle.dvv_high "ERROR: dvv = 0.5:" dvv=0.5)
 fiberfric_input_test(cycle.Pmax "ERROR: Pmax = 1e-5:" Pmax=1e-5)
+fiberfric_input_test(cycle.refine_low "ERROR: refine = -0.001:" refine=-0.001)
+fiberfric_input_test(cycle.refine_high "ERROR: refine = 0.03:" refine=0.03)
 fiberfric_input_test(cycle.ftol "ERROR: ftol = 0:" ftol=0)
 fiberfric_input_test(moduli.valid ok file=${input_restart})
 fiberfric_input_test(moduli.N "ERROR: N = 0:" N=0 file=${input_restart})
@@ -184,15 +186,17 @@ fiberfric_input_test(cycle.resume_none "ERROR: resume yes: no checkpoint" resume
 # checkpoint and resume (unittest/resume/check_resume.sh): a run killed by a
 # signal from the test after K rows, then resumed, writes the file of an
 # uninterrupted run to the byte: in.cycle at gamma_S 0 and 0.5 (the springs
-# through the restart file) on 1 and 2 ranks, in.moduli at gamma_S 0.5
-# (killed in the jammed compression: after 20 of 25 rows at gamma_S 0, 10
-# of 18 at 0.5, where contacts stick)
+# through the restart file) on 1 and 2 ranks, killed in the refinement of
+# rho_C (rows 12-18 of 37 at gamma_S 0, 4-27 of 49 at 0.5, measured on 1
+# rank: the resume goes back to the coarse state from the checkpoint's
+# refinement), and in.moduli at gamma_S 0.5 (killed in the jammed
+# compression, where contacts stick)
 foreach(np 1 2)
   foreach(gamma 0 0.5)
     if(gamma STREQUAL "0")
-      set(rows 20)
+      set(rows 15)
     else()
-      set(rows 10)
+      set(rows 12)
     endif()
     add_test(NAME resume.cycle.np${np}.g${gamma}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume/check_resume.sh $<TARGET_FILE:lmp>
