@@ -25,8 +25,25 @@ moduli file: beta (B ~ (rho - rho_C)^beta), g (G ~ (rho - rho_C)^g), the
 prefactor A_G of G = A_G (rho - rho_C)^2.5 (the paper's exponent), |G|/B.
 Per gamma_S: mean ± standard deviation over seeds (n seeds).
 
-The work is split by role in tools/results/: data (reading), rows (verdicts),
-figures, markdown (this page) and readme (DATA/README.md).
+Exponents with their windows (issue 25, item 3), for the paper set and the fast
+tier: alpha, beta and g fitted over all states, over rho - rho_C > 0.03 and over
+the upper half in rho - rho_C, each with its standard error and its number of
+states; the local slope d ln y / d ln(rho - rho_C) of P, B and G by centred
+differences over successive states (a panel of the P, B and G figures); van
+Wyk's P = A (rho^3 - rho_0^3) fitted beside the power law, with the rms of ln P of
+both (table, and the residuals in the figure results_<set>_fits.png).
+
+The deviations from the paper (issue 25, item 7): a section each for alpha, G at
+gamma_S = 0 and g, with the paper's claim, the measurement over seeds, the
+figures, the literature, the evidence of doc/moduli.md, doc/jamming.md and
+doc/relaxation.md (fixed text) and a verdict generated from the data. The force
+balance of the states, counted from the fratio column of the cycle files (jammed
+states accepted with fmax/<F_n> > 1e-6), is stated at the top of the page.
+
+The work is split by role in tools/results/: data (reading, per-run
+quantities), exponents (local slopes, window fits, van Wyk's fit), rows
+(verdicts), deviations (the deviation sections), figures, markdown (this page)
+and readme (DATA/README.md).
 """
 import argparse
 import os

@@ -7,10 +7,13 @@ import numpy as np
 
 import fiberdat
 from analyze_cycle import analyse_run, loglog_fit, read_cycle, texture
+from .exponents import halves_of, local_slope, pressure_exponents, window_fits
 
 
 
 PTH = 1e-3                          # rho_C: P first above this (in.cycle's pth), K_B l0/L^4
+FBAL = 1e-6                         # force balance: fmax/<F_n> at most this (tools/relax.lmp's fbal, issue 24)
+FAR_OFF = 1e-2                      # fmax/<F_n> above this: far from balance, counted apart
 GAMMAS = (0.0, 0.1, 0.2, 0.5, 0.8)  # tools/paper_study.sh's gamma_S
 SEEDS = (1, 2, 3)                   # and its seeds
 FAST = "nf40"
@@ -19,6 +22,7 @@ HALVES = ("lower", "upper")          # alpha of each half of a run's jammed comp
 NAME = re.compile(r"^(cycle|moduli|strain)\.g([0-9.]+?)\.s(\d+)(?:\.(.+))?\.dat$")
 # the columns used of the moduli and the strain files (k, then in.moduli's per-increment line)
 MODULI = ("rho", "B", "G", "states", "unconverged")
+LINEAR = ("B_linear", "G_linear")   # linear response (compute fiber/moduli), in the moduli files of newer runs
 STRAIN = ("k", "branch", "strain", "P", "s_xy", "s_xx", "s_yy", "s_zz", "converged")
 NORMAL = ("s_xx", "s_yy", "s_zz")
 
@@ -48,6 +52,11 @@ def read_tsv(path):
     return {r[0]: dict(zip(rows[0], r)) for r in rows[1:]}
 
 
+def present(path, names):
+    """those of names that the data file has as columns (for columns newer runs add)"""
+    return tuple(n for n in names if n in fiberdat.read(path).names)
+
+
 def read_columns(path, names):
     """the columns names of a data file, None if absent or without data lines"""
     if not path:
@@ -69,14 +78,17 @@ def positive_prefactor(dx, y, expo):
 
 def cycle_quantities(path):
     """analyse_run on the converged states of the last cycle, plus the counts of
-    all states and of the unconverged ones (every cycle), and rho_C, N_C with the
-    unconverged states kept (rhoC_all, NC_all)"""
-    meta, raw = read_cycle(path, "converged")
+    all states and of the unconverged ones (every cycle), rho_C and N_C with the
+    unconverged states kept (rhoC_all, NC_all), the force balance of the jammed
+    states and the exponents of P with their windows (exponents.py)"""
+    meta, raw = read_cycle(path, "converged", "fratio")
     a = analyse_run(path, None, PTH, converged_only=True)
     kept = analyse_run(path, None, PTH)
     first = analyse_run(path, 1, PTH, converged_only=True)
     T = texture(np.concatenate([a["comp"], a["rel"]]))
     halves = {"alpha_" + h: loglog_fit(*half)[0] for h, half in zip(HALVES, jammed_halves(a["comp"], a["rhoC"]))}
+    measured = raw[(raw["cycle"] == a["cycle"]) & (raw["phase"] == 1)]
+    jam = a["comp"][a["comp"]["P"] > PTH]
     return dict(halves, a=a, meta=meta, states=len(raw), unconv=int((raw["converged"] == 0).sum()),
                 unconv_cycle=int(((raw["cycle"] == a["cycle"]) & (raw["converged"] == 0)).sum()),
                 rhoC=a["rhoC"], NC=a["NC"], rhoC_all=kept["rhoC"], NC_all=kept["NC"],
@@ -84,7 +96,12 @@ def cycle_quantities(path):
                 fdiss=a["fdiss"], EsEb=a["Es"] / a["Eb"], Tdev=float(np.abs(T - 1).max()),
                 Tspan=float((T.max(0) - T.min(0)).max()), Tend=texture(a["comp"])[-1],
                 Pend=a["comp"]["P"][-1], cycle=a["cycle"], Nf=a["Nf"], rhoCf=a["rhoCf"],
-                alphaf=a["alphaf"], rhoC1=first["rhoC"])
+                alphaf=a["alphaf"], rhoC1=first["rhoC"], measured=measured,
+                # the jammed states accepted as converged, and those flagged converged = 0
+                jam_fratio=raw["fratio"][(raw["P"] > PTH) & (raw["converged"] == 1)],
+                jam_flagged=int(((raw["P"] > PTH) & (raw["converged"] == 0)).sum()),
+                fit_fratio=measured["fratio"][(measured["P"] > PTH) & (measured["converged"] == 1)],
+                **pressure_exponents(jam["rho"], jam["P"], a["rhoC"]))
 
 
 def jammed_halves(comp, rhoC):
@@ -92,27 +109,57 @@ def jammed_halves(comp, rhoC):
     states with P > PTH; the middle state of an odd count is in both"""
     m = comp["P"] > PTH
     dx, P = comp["rho"][m] - rhoC, comp["P"][m]
-    o = np.argsort(P)
-    n = len(o)
-    lo, hi = o[:(n + 1) // 2], o[n // 2:]
+    lo, hi = halves_of(P)
     return (dx[lo], P[lo]), (dx[hi], P[hi])
 
 
-def moduli_quantities(path, rhoC):
-    """fits of the moduli lines (rho B G P z states unconverged) whose strain
-    paths all converged"""
-    d = read_columns(path, MODULI)
+def p_points(r):
+    """(rho - rho_C, P) of a run's jammed states of the measured compression"""
+    c = r["a"]["comp"]
+    m = c["P"] > PTH
+    return c["rho"][m] - r["rhoC"], c["P"][m]
+
+
+def modulus_points(r, name):
+    """(rho - rho_C, modulus name) of a run's moduli states, empty without a moduli file"""
+    m = r["mod"]
+    return (m["rho"] - r["rhoC"], m[name]) if m is not None else (np.array([]), np.array([]))
+
+
+def moduli_quantities(path, rhoC, measured=None):
+    """fits of the moduli lines (rho B G P z states unconverged [B_linear G_linear])
+    whose strain paths all converged: over all of them (beta, g) and over the windows
+    of exponents.py, the local slopes, |G|/B (and linear-response |G|/B where the
+    file has it), and fratio of the cycle state each was measured from (measured:
+    the states of the measured compression)"""
+    d = read_columns(path, MODULI + present(path, LINEAR)) if path else None
     if d is None:
+        none = (np.array([]), np.array([]))
         return dict(mod=None, mod_n=0, mod_bad=0, mod_states=0, mod_unconv=0, beta=np.nan, dbeta=np.nan,
-                    g=np.nan, dg=np.nan, AG=np.nan, GB=np.array([]), GBdx=np.array([]), GBmax=np.nan)
+                    g=np.nan, dg=np.nan, AG=np.nan, GB=np.array([]), GBdx=np.array([]), GBmax=np.nan,
+                    B_fits=window_fits(*none), G_fits=window_fits(*none), B_slope=none, G_slope=none,
+                    GB_linear=np.array([]), mod_fratio=np.array([]), G_neg=0)
     ok = d[d["unconverged"] == 0]
     dx = ok["rho"] - rhoC
     beta, dbeta, _ = loglog_fit(dx, ok["B"])
     g, dg, _ = loglog_fit(dx, ok["G"])
     GB = np.abs(ok["G"]) / ok["B"]
+    lin = np.abs(ok["G_linear"]) / ok["B_linear"] if "G_linear" in ok.dtype.names else np.array([])
     return dict(mod=ok, GBdx=dx, mod_n=len(d), mod_bad=len(d) - len(ok), mod_states=int(d["states"].sum()),
                 mod_unconv=int(d["unconverged"].sum()), beta=beta, dbeta=dbeta, g=g, dg=dg,
-                AG=positive_prefactor(dx, ok["G"], G_EXP), GB=GB, GBmax=GB.max() if len(GB) else np.nan)
+                AG=positive_prefactor(dx, ok["G"], G_EXP), GB=GB, GBmax=GB.max() if len(GB) else np.nan,
+                B_fits=window_fits(dx, ok["B"]), G_fits=window_fits(dx, ok["G"]),
+                B_slope=local_slope(dx, ok["B"]), G_slope=local_slope(dx, ok["G"]), G_neg=int((ok["G"] <= 0).sum()),
+                GB_linear=lin[np.isfinite(lin)], mod_fratio=source_fratio(ok["rho"], measured))
+
+
+def source_fratio(rho, measured):
+    """fmax/<F_n> of the cycle state each moduli state was measured from: the state
+    of the measured compression nearest in rho (in.moduli relaxes it again, and its
+    files record no fratio, so this is the balance its starting state had)"""
+    if measured is None or not len(measured):
+        return np.full(len(rho), np.nan)
+    return np.array([measured["fratio"][np.argmin(np.abs(measured["rho"] - x))] for x in rho])
 
 
 def normal_stress(path):
@@ -182,7 +229,7 @@ def load_runs(data):
         r.update(tag=tag, gamma=gamma, seed=seed, name=base[len("cycle."):-len(".dat")], files=files,
                  tsv=tsv.get(base))
         moduli, strain = files.get("moduli"), files.get("strain")
-        r.update((moduli and guarded(skipped, moduli_quantities, moduli, r["rhoC"])) or
+        r.update((moduli and guarded(skipped, moduli_quantities, moduli, r["rhoC"], r["measured"])) or
                  moduli_quantities(None, r["rhoC"]))
         r.update((strain and guarded(skipped, normal_stress, strain)) or normal_stress(None))
         r.update((strain and guarded(skipped, shear_linearity, strain)) or shear_linearity(None))

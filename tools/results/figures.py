@@ -11,8 +11,9 @@ from .data import G_EXP, NORMAL, PTH, set_gammas
 
 
 
-Panel = namedtuple("Panel", "xlabel ylabel series xscale yscale slope",
-                   defaults=("linear", "linear", None))
+# levels: horizontal guides [(y, label)], for the panels of local slopes and residuals
+Panel = namedtuple("Panel", "xlabel ylabel series xscale yscale slope levels",
+                   defaults=("linear", "linear", None, ()))
 
 
 def gamma_colours(runs):
@@ -44,6 +45,8 @@ def curves_figure(path, runs, panels, colour):
             xm, ym = np.exp(np.median(np.log(x))), np.exp(np.median(np.log(y)))
             xs = np.array([x.min(), x.max()])
             ax.plot(xs, ym * (xs / xm) ** p.slope, "k:", label="slope %g (paper)" % p.slope)
+        for (y, label), ls in zip(p.levels, (":", "--", "-.")):
+            ax.axhline(y, color="k", ls=ls, lw=0.8, label=label)
         ax.set_xlabel(p.xlabel)
         ax.set_ylabel(p.ylabel)
         if labelled:
@@ -80,6 +83,27 @@ def modulus_series(name):
     return series
 
 
+def slope_series(key):
+    """a run's local slope d ln y / d ln(rho - rho_C) (data.py: r[key] = (x, slope))"""
+    def series(r):
+        x, s = r[key]
+        return [(x, s, "-o")] if len(x) else []
+    return series
+
+
+def residual_series(key):
+    """ln P - ln(fit) on a run's jammed compression states (r[key]: exponents.py)"""
+    def series(r):
+        return [(r["P_dx"], r[key], "-o")]
+    return series
+
+
+def slope_panel(name, paper, more=()):
+    """the local slope of name against rho - rho_C, with the paper's exponent as a guide"""
+    return Panel("ρ - ρ_C", "local slope d ln %s / d ln(ρ - ρ_C)" % name, slope_series(name + "_slope"), "log",
+                 levels=((paper, "%g (paper)" % paper),) + tuple(more))
+
+
 def shear_series(i):
     """p_ii/P against the shear strain, one curve per compression state (branches 4, 0, 3)"""
     def series(r):
@@ -97,21 +121,35 @@ def shear_series(i):
     return series
 
 
+def figure_name(prefix, name):
+    """the file of a set's figure (prefix: paper or fast)"""
+    return "results_%s_%s.png" % (prefix, name)
+
+
 def set_figures(runs, prefix, figdir, colour):
     """draw the set's figures; [(file name, caption)]"""
     P = "P (K_B l0/L^4)"
     dx = "ρ - ρ_C"
+    slope = ("; right: the local slope d ln y / d ln(rho - rho_C) by centred differences over successive "
+             "states (converged, positive values)")
     figs = [("cycle", "z and P against rho over the measured cycle (paper Fig. 2): compression solid, release dashed",
              [Panel("ρ", "z (contacts per fiber)", cycle_series("z")), Panel("ρ", P, cycle_series("P"))]),
-            ("P", "P against rho - rho_C on the measured compression (paper Fig. 3), linear and log-log",
-             [Panel(dx, P, pressure_series), Panel(dx, P, pressure_series, "log", "log", 3)])]
+            ("P", "P against rho - rho_C on the measured compression (paper Fig. 3), linear and log-log" + slope +
+             " of the jammed states (P > %g)" % PTH,
+             [Panel(dx, P, pressure_series), Panel(dx, P, pressure_series, "log", "log", 3),
+              slope_panel("P", 3, [(1.5, "1.5 (Hertz contacts, soft spheres)")])]),
+            ("fits", "residual ln P - ln(fit) of each run's jammed compression states: left, the power law "
+             "P = A (rho - rho_C)^alpha (rho_C from the threshold); right, van Wyk's P = A (rho^3 - rho_0^3) "
+             "(rho_0 fitted); both fits least squares in ln P with two free parameters",
+             [Panel(dx, "ln P - ln(A (ρ - ρ_C)^α)", residual_series("P_res_power"), "log", levels=((0, None),)),
+              Panel(dx, "ln P - ln(A (ρ³ - ρ_0³))", residual_series("P_res_vw"), "log", levels=((0, None),))])]
     if any(r["mod"] is not None for r in runs):
-        figs += [("B", "bulk modulus B against rho - rho_C (paper Fig. 4), log-log and linear",
+        figs += [("B", "bulk modulus B against rho - rho_C (paper Fig. 4), log-log and linear" + slope,
                   [Panel(dx, "B (K_B l0/L^4)", modulus_series("B"), "log", "log", 2),
-                   Panel(dx, "B (K_B l0/L^4)", modulus_series("B"))]),
-                 ("G", "shear modulus G against rho - rho_C (paper Fig. 5), log-log and linear",
+                   Panel(dx, "B (K_B l0/L^4)", modulus_series("B")), slope_panel("B", 2)]),
+                 ("G", "shear modulus G against rho - rho_C (paper Fig. 5), log-log and linear" + slope,
                   [Panel(dx, "G (K_B l0/L^4)", modulus_series("G"), "log", "log", G_EXP),
-                   Panel(dx, "G (K_B l0/L^4)", modulus_series("G"))])]
+                   Panel(dx, "G (K_B l0/L^4)", modulus_series("G")), slope_panel("G", G_EXP)])]
     figs.append(("energy", "stretching and bending energy against rho over the measured cycle, jammed states "
                  "(P > %g): compression solid, release dashed" % PTH,
                  [Panel("ρ", "E_stretch (K_B)", cycle_series("E_stretch", jammed=True), yscale="log"),
@@ -122,7 +160,7 @@ def set_figures(runs, prefix, figdir, colour):
                      [Panel("γ_xy (%)", "p_%s / P" % a, shear_series(i)) for i, a in enumerate(("xx", "yy", "zz"))]))
     out = []
     for name, caption, panels in figs:
-        f = "results_%s_%s.png" % (prefix, name)
+        f = figure_name(prefix, name)
         curves_figure(os.path.join(figdir, f), runs, panels, colour)
         out.append((f, caption))
     return out

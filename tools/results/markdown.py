@@ -6,14 +6,11 @@ import numpy as np
 from analyze_cycle import fmt, ms
 from .data import (FAST, HALVES, PTH, SEEDS, by_gamma, describe_tag, reference_tag, set_gammas, set_label,
                    set_of, tagged, variants_of)
-from .figures import gamma_colours, set_figures
-from .rows import cell, num, pm, reference_rows
+from .deviations import balance_statement, deviations
+from .exponents import NEAR, WINDOWS, ends
+from .figures import figure_name, gamma_colours, set_figures
+from .rows import cell, num, pm, reference_rows, span, table
 
-
-
-def table(head, rows):
-    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    return out + ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
 
 
 def run_time(runs):
@@ -79,6 +76,74 @@ def gamma_tables(runs):
             table(["gamma_S", "seeds"] + ["alpha, %s half" % h for h in HALVES], win))
 
 
+# (exponent, its quantity, the states it is fitted on)
+EXPONENTS = (("alpha", "P", "the jammed compression states (P > %g)" % PTH),
+             ("beta", "B", "the moduli states with B > 0"), ("g", "G", "the moduli states with G > 0"))
+
+
+def window_cells(rr, q, w):
+    """the exponent of quantity q over window w (mean ± sd over seeds), and the range over
+    seeds of its fit standard error and of the states in the window"""
+    def fit(i):
+        return [r[q + "_fits"][w][i] for r in rr]
+    return [cell(rr, lambda r: r[q + "_fits"][w][0]),
+            "%s; %s" % (span(fit(1), 2), span(fit(2), 6)) if rr else "—"]
+
+
+def window_tables(runs):
+    """one table per exponent: per gamma_S, its fit over each window"""
+    bg = by_gamma(runs)
+    out = ["Each run's exponent is the least-squares fit of ln y against ln(rho - rho_C) "
+           "(tools/analyze_cycle.py's loglog_fit; rho_C as above) over one window of its states: %s. The "
+           "upper half holds the middle state of an odd count. Cells: mean ± sd over seeds (n); beside each, the "
+           "range over seeds of the fit's standard error and of the number of states it used. A single power law "
+           "gives one exponent in every window; the local slopes are drawn in the figures below." %
+           "; ".join(words for _, words in WINDOWS)]
+    for name, q, states in EXPONENTS:
+        head = ["gamma_S", "seeds"]
+        for _, words in WINDOWS:
+            head += ["%s, %s" % (name, words), "fit s.e.; states"]
+        rows = [["%g" % g, seeds_cell(bg.get(g, []), SEEDS)] +
+                [c for w, _ in WINDOWS for c in window_cells(bg.get(g, []), q, w)] for g in set_gammas(runs)]
+        out += ["", "**%s** of %s ~ (rho - rho_C)^%s, on %s:" % (name, q, name, states), ""] + table(head, rows)
+    return out
+
+
+def slope_cell(rr, key, end):
+    """the local slope at a run's first (end 0) or last (end 1) inner state, and where it sits"""
+    def at(r):
+        return ends(r[key])[end]
+    return "%s at %s" % (cell(rr, lambda r: at(r)[1], 2), span([at(r)[0] for r in rr], 2)) if rr else "not run"
+
+
+def slope_table(runs):
+    bg = by_gamma(runs)
+    rows = [["%g" % g, seeds_cell(bg.get(g, []), SEEDS)] +
+            [slope_cell(bg.get(g, []), q + "_slope", end) for q in ("P", "B", "G") for end in (0, 1)]
+            for g in set_gammas(runs)]
+    return (["The local slope d ln y / d ln(rho - rho_C) nearest to jamming (at the first inner state: centred "
+             "differences need a state on each side) and farthest from it (the last), mean ± sd over seeds, at "
+             "the range of rho - rho_C where it sits. A single power law gives the same slope at both ends.", ""] +
+            table(["gamma_S", "seeds", "P, first", "P, last", "B, first", "B, last", "G, first", "G, last"], rows))
+
+
+def vanwyk_table(runs, fits_figure):
+    bg = by_gamma(runs)
+    rows = []
+    for g in set_gammas(runs):
+        rr = bg.get(g, [])
+        rows.append(["%g" % g, seeds_cell(rr, SEEDS), span([r["npts"] for r in rr], 6),
+                     span([r["near"] for r in rr], 6), cell(rr, "rhoC", 4), cell(rr, "rho0", 4),
+                     cell(rr, "alpha"), cell(rr, "rms_power", 2), cell(rr, "rms_vw", 2)])
+    return (["van Wyk's form beside the power law, on the same jammed compression states of each run: "
+             "P = A (rho - rho_C)^alpha with rho_C from the threshold (A and alpha free), and "
+             "P = A (rho^3 - rho_0^3) (A and rho_0 free). Both are least squares in ln P, as P spans decades "
+             "and each state should count by its relative error, and both have two free parameters, so that "
+             "their rms residuals of ln P compare directly (the residual of each state: %s)." % fits_figure, ""] +
+            table(["gamma_S", "seeds", "jammed states per run", "of them within %g of rho_C" % NEAR, "rho_C",
+                   "rho_0 (van Wyk)", "alpha", "rms of ln P, power law", "rms of ln P, van Wyk"], rows))
+
+
 def run_table(runs):
     rows = [[r["name"], r["cycle"], "%d (%d)" % (r["states"], r["unconv"]), num(r["rhoC"], 4), num(r["NC"]),
              "%s, %s" % (num(r["rhoC_all"], 4), num(r["NC_all"])),
@@ -141,8 +206,12 @@ def set_section(runs, prefix, figdir, links, colour, others, h):
             subhead(h, "per gamma_S"), ""] + gamma_tables(runs)
     if not runs:
         return out + ["", "No runs: no figures."]
+    figs = set_figures(runs, prefix, figdir, colour)
+    fits = "[%s](%s)" % (figure_name(prefix, "fits"), os.path.join(links, figure_name(prefix, "fits")))
+    out += ["", subhead(h, "exponents with their windows"), ""] + window_tables(runs)
+    out += [""] + slope_table(runs) + [""] + vanwyk_table(runs, fits)
     out += ["", subhead(h, "figures"), ""]
-    for f, caption in set_figures(runs, prefix, figdir, colour):
+    for f, caption in figs:
         out += ["![%s](%s)" % (caption, os.path.join(links, f)), "", "*%s.*" % caption, ""]
     out += [subhead(h, "normal stress under shear"), ""] + normal_stress_text(runs)
     out += ["", subhead(h, "where it differs from the paper"), ""] + differences(rows)
@@ -234,17 +303,21 @@ def results(runs, skipped, figdir, links, command, data, readme_link):
     paper, fast = tagged(runs, ""), tagged(runs, FAST)
     sets = [(set_label(""), paper)] + variants_of(runs, "") + variants_of(runs, FAST) + [(set_label(FAST), fast)]
     colour = gamma_colours(runs)
+    # the balance statement counts the variants together; its table (deviations) splits them
+    grouped = [(set_label(""), paper), ("the variants", [r for r in runs if set_of(r["tag"]) == "variant"]),
+               (set_label(FAST), fast)]
     out = ["*Generated by `%s` from the files in `%s` (how each was made: [%s](%s)). Do not edit by hand.*"
            % (command, data, readme_link, readme_link), "",
            "# FIBERFRIC against the paper", "",
            "Phys. Rev. E 80, 016115 (2009), \"Role of friction in the mechanics of nonbonded fibrous materials\", "
            "reproduced with the protocol of README.md (\"Examples\": examples/cycle/in.cycle, "
-           "examples/moduli/in.moduli, tools/paper_study.sh).", "",
+           "examples/moduli/in.moduli, tools/paper_study.sh).", "", balance_statement(grouped), "",
            "## What was run", ""] + protocol_text(runs) + [""] + what_was_run(sets)
     if skipped:
         out += ["", "Not used: " + "; ".join("%s: %s" % s for s in skipped) + "."]
     out += ["", "## The paper's set (250 fibers, N 4)", ""]
     out += set_section(paper, "paper", figdir, links, colour, [(set_label(FAST), fast)] + variants_of(runs, ""), "")
+    out += ["", "## The deviations from the paper, with their evidence", ""] + deviations(paper, sets, links)
     out += ["", "## Beyond the paper: variants", ""] + variant_section(runs)
     out += ["", "## Fast tier (%s fibers, for tests and exploration)" % FAST[2:], "",
             "**Small system, fast runs**: %s fibers instead of the paper's 250. These numbers are for tests and "

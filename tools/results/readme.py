@@ -2,7 +2,7 @@
 import os
 
 from .data import FAST, parse_name, set_of
-from .markdown import table
+from .rows import table
 
 
 

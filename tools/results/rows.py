@@ -6,7 +6,7 @@ from collections import namedtuple
 import numpy as np
 
 from analyze_cycle import fmt, loglog_fit, ms
-from .data import HALVES, PTH, by_gamma, jammed_halves, positive_prefactor, set_gammas
+from .data import HALVES, by_gamma, jammed_halves, modulus_points, p_points, positive_prefactor, set_gammas
 
 
 
@@ -27,12 +27,32 @@ def pm(x, dx, p=3):
     return "%s ± %s" % (num(x, p), num(dx, 2)) if np.isfinite(x) else "n/a"
 
 
+def span(values, p=3):
+    """the range of values over runs, 'a to b' (or 'a' when they print alike), n/a without finite ones"""
+    v = [x for x in values if np.isfinite(x)]
+    if not v:
+        return "n/a"
+    lo, hi = num(min(v), p), num(max(v), p)
+    return lo if lo == hi else "%s to %s" % (lo, hi)
+
+
+def value(r, key):
+    """r[key], or key(r) for a quantity a run holds deeper (a function of the run)"""
+    return key(r) if callable(key) else r[key]
+
+
 def cell(runs, key, p=3):
     """mean ± standard deviation over the runs (n), 'not run' without runs"""
     if not runs:
         return "not run"
-    m, s, n = ms([r[key] for r in runs])
+    m, s, n = ms([value(r, key) for r in runs])
     return "n/a" if n == 0 else "%s (n %d)" % (fmt(m, s, p), n)
+
+
+def table(head, rows):
+    """a markdown table"""
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    return out + ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
 
 
 def mean_sd(runs, key):
@@ -91,19 +111,8 @@ def pooled_fit(runs, points):
     return e, de, int(((dx > 0) & (y > 0)).sum())
 
 
-def p_points(r):
-    c = r["a"]["comp"]
-    m = c["P"] > PTH
-    return c["rho"][m] - r["rhoC"], c["P"][m]
-
-
 def halves_cells(runs):
     return "; ".join("%s %s" % (h, cell(runs, "alpha_" + h)) for h in HALVES)
-
-
-def b_points(r):
-    m = r["mod"]
-    return (m["rho"] - r["rhoC"], m["B"]) if m is not None else (np.array([]), np.array([]))
 
 
 def texture_bound(nf):
@@ -125,9 +134,8 @@ def evidence_at(key, g, runs, others, p=3):
                      if s > 0 else "seed standard deviation 0 (n %d)" % n))
     err = {"alpha": "dalpha", "beta": "dbeta", "g": "dg"}.get(key)
     if err:
-        e = sorted({num(r[err], 2) for r in runs if np.isfinite(r[err])}, key=float)
-        if e:
-            facts.append("fit standard error of one run %s" % " to ".join(e[::max(len(e) - 1, 1)]))
+        if any(np.isfinite(r[err]) for r in runs):
+            facts.append("fit standard error of one run %s" % span([r[err] for r in runs], 2))
     if key in ("rhoC", "NC"):
         facts.append("with the unconverged states kept: %s" % cell(runs, key + "_all", p))
     if key == "alpha":
@@ -206,7 +214,7 @@ def prefactor_spread(bg, gammas, a):
 
 
 def row_beta_pooled(runs):
-    b, db, n = pooled_fit(runs, b_points)
+    b, db, n = pooled_fit(runs, lambda r: modulus_points(r, "B"))
     v = "not run" if not any(r["mod"] is not None for r in runs) else "n/a" if not np.isfinite(b) else \
         "meets" if abs(b - TARGET["beta"][0]) <= TARGET["beta"][1] else "misses"
     return Row("beta, all gamma_S in one fit", "beta = 2", "%g ± %g" % TARGET["beta"],
