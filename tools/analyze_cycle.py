@@ -14,8 +14,9 @@ Arguments are cycle.dat files or folders searched recursively for cycle.dat
 Per run, on the measured cycle (the last one unless --cycle):
   rho_C  jamming density: where P first exceeds --pth on compression
          (linear interpolation between the two bracketing states; with
-         in.cycle's refinement, rows of phase 2, between its two states
-         that bracket pth: rho_C (coarse) is the one of the coarse states)
+         in.cycle's refinement, rows of phase 2, between the two states of
+         its bisection that bracket pth: rho_C (coarse) is the one of the
+         coarse states)
   N_C    z of the first state with P > pth (z jumps there in converged runs)
   alpha  slope of log P against log(rho - rho_C) over the compression
          states with P > pth (least squares, with its standard error)
@@ -85,17 +86,22 @@ def loop_area(x, y):
 
 
 def refined(comp, i, fine, pth, rhoC, NC):
-    """rho_C, N_C and the number of steps of in.cycle's refinement (rows of
-    phase 2): it compresses from the state before the first one above pth,
-    comp[i - 1], in small steps until P exceeds pth; the coarse rhoC and NC
-    when the cycle has no refinement or it did not cross"""
+    """rho_C, N_C and the number of states of in.cycle's refinement (rows of
+    phase 2), which bisects the step across pth from comp[i - 1] to comp[i]:
+    the densest state at or below pth and the least dense one above it
+    (beyond that) bracket rho_C, interpolated between them; N_C is z of the
+    upper one. The coarse rhoC and NC without a refinement."""
     if i is None or i == 0 or len(fine) == 0:
         return rhoC, NC, len(fine)
-    series = np.concatenate([comp[i - 1:i], fine])
-    rhoF, j = interp_cross(series["rho"], series["P"], pth)
-    if j is None:
+    states = np.concatenate([comp[i - 1:i + 1], fine])
+    below = states[states["P"] <= pth]
+    lo = below[np.argmax(below["rho"])]
+    above = states[(states["P"] > pth) & (states["rho"] > lo["rho"])]
+    if len(above) == 0:
         return rhoC, NC, len(fine)
-    return rhoF, series["z"][j], len(fine)
+    hi = above[np.argmin(above["rho"])]
+    f = (pth - lo["P"]) / (hi["P"] - lo["P"])
+    return lo["rho"] + f * (hi["rho"] - lo["rho"]), hi["z"], len(fine)
 
 
 def analyse_run(path, cyc, pth, converged_only=False):

@@ -19,6 +19,7 @@
 # Environment (defaults in brackets):
 #   GAMMAS ["0 0.1 0.2 0.5 0.8"]  SEEDS ["1 2 3"]  NF [250]  N [4]
 #   KN [1: factor on the material set's k_n]  KT [1: factor on k_t's default]
+#   SLIP [remove: the paper's slip rule; truncate: Cundall-Strack, pair fiber/hertz/history slip]
 #   TAG [: set by the non-default settings]  NMOD [6]  DEPS [0.005: moduli strain increment]
 #   JOBS [2: runs at a time]  OUT [build/study]  DATA [doc/data]  LMP [build/lmp]
 set -eu
@@ -26,7 +27,7 @@ set -eu
 repo=$FIBERFRIC_REPO
 GAMMAS=${GAMMAS:-"0 0.1 0.2 0.5 0.8"}
 SEEDS=${SEEDS:-"1 2 3"}
-NF=${NF:-250}; N=${N:-4}; KN=${KN:-1}; KT=${KT:-1}
+NF=${NF:-250}; N=${N:-4}; KN=${KN:-1}; KT=${KT:-1}; SLIP=${SLIP:-remove}
 NMOD=${NMOD:-6}; DEPS=${DEPS:-0.005}; JOBS=${JOBS:-2}
 OUT=${OUT:-$FIBERFRIC_BUILD_DIR/study}
 DATA=${DATA:-$repo/doc/data}
@@ -36,6 +37,7 @@ if [ -z "$TAG" ]; then
   [ "$N" = 4 ] || TAG=${TAG:+$TAG.}N$N
   [ "$KN" = 1 ] || TAG=${TAG:+$TAG.}kn$KN
   [ "$KT" = 1 ] || TAG=${TAG:+$TAG.}kt$KT
+  [ "$SLIP" = remove ] || TAG=${TAG:+$TAG.}$SLIP
 fi
 # impossible settings stop the study before any build or run: need NAME
 # VALUE CONDITION RANGE, CONDITION in awk on the number x (whole: digits
@@ -53,6 +55,7 @@ need KT "$KT" "x > 0" "the factor on k_t must be > 0"
 need NMOD "$NMOD" "whole && x >= 1" "moduli states per run must be an integer >= 1"
 need DEPS "$DEPS" "x > 0" "the moduli strain increment must be > 0"
 need JOBS "$JOBS" "whole && x >= 1" "runs at a time must be an integer >= 1"
+[ "$SLIP" = remove ] || [ "$SLIP" = truncate ] || die "SLIP = '$SLIP': must be remove or truncate"
 mkdir -p "$OUT" "$DATA"
 OUT=$(cd "$OUT" && pwd); DATA=$(cd "$DATA" && pwd)
 fiberfric_private_lmp "$OUT"
@@ -64,9 +67,10 @@ kn0=$(fiberfric_material_kn "$lmp")
 # sweep.sh passes N itself; K_B = N/4 keeps the material of N = 4
 extra="-var fiber_KB $(awk -v n="$N" 'BEGIN{print n/4}')"
 [ "$KN" = 1 ] || extra="$extra -var kn $(awk -v k="$kn0" -v f="$KN" 'BEGIN{printf "%.10g", k*f}')"
+[ "$SLIP" = remove ] || extra="$extra -var slip $SLIP"
 [ "$KT" = 1 ] || extra="$extra -var kt $(awk -v k="$kn0" -v f="$KN" -v t="$KT" 'BEGIN{printf "%.10g", 0.1*k*f*t}')"
 [ -f "$DATA/runs.tsv" ] || echo -e "file\tgamma_S\tseed\tNf\tN\tk_n\tk_t_factor\tLAMMPS\tcycle_s\tstates\tunconverged\tmoduli_s\tmoduli_states\tmoduli_unconverged\tfinished\tcommand" > "$DATA/runs.tsv"
-export repo lmp version extra OUT DATA TAG NF N KN KT NMOD DEPS
+export repo lmp version extra OUT DATA TAG NF N KN KT SLIP NMOD DEPS
 
 one() {
   set -o pipefail
@@ -117,7 +121,7 @@ one() {
   states=$(grep -vc '^#' "$d/cycle.dat")
   unconv=$(fiber_awk "$d/cycle.dat" converged '!/^#/ && $c_converged == 0 {n++} END {print n + 0}')
   knv=$(awk '/^# gamma_S/ {print $NF}' "$d/cycle.dat")
-  cmd="GAMMAS=$g SEEDS=$s NF=$NF N=$N KN=$KN KT=$KT NMOD=$NMOD DEPS=$DEPS tools/paper_study.sh"
+  cmd="GAMMAS=$g SEEDS=$s NF=$NF N=$N KN=$KN KT=$KT SLIP=$SLIP NMOD=$NMOD DEPS=$DEPS tools/paper_study.sh"
   flock "$DATA/runs.tsv" -c "echo -e 'cycle.$name.dat\t$g\t$s\t$NF\t$N\t$knv\t$KT\t$version\t$((t1 - t0))\t$states\t$unconv\t$((t2 - t1))\t$ms\t$mu\t$(date -u +%FT%TZ)\t$cmd' >> '$DATA/runs.tsv'"
   rm -f "$d"/restart.* "$d"/moduli.*.dat.restart
   echo "$name: cycle $((t1 - t0)) s ($states states, $unconv unconverged), moduli $((t2 - t1)) s ($ms states, $mu unconverged)"

@@ -187,16 +187,16 @@ fiberfric_input_test(cycle.resume_none "ERROR: resume yes: no checkpoint" resume
 # signal from the test after K rows, then resumed, writes the file of an
 # uninterrupted run to the byte: in.cycle at gamma_S 0 and 0.5 (the springs
 # through the restart file) on 1 and 2 ranks, killed in the refinement of
-# rho_C (rows 12-18 of 37 at gamma_S 0, 4-27 of 49 at 0.5, measured on 1
-# rank: the resume goes back to the coarse state from the checkpoint's
-# refinement), and in.moduli at gamma_S 0.5 (killed in the jammed
-# compression, where contacts stick)
+# rho_C (its bisection is rows 12-16 of 31 at gamma_S 0, 4-8 of 24 at 0.5,
+# on 1 rank: the resume goes on with the checkpoint's bisection step and
+# then back to the coarse state), and in.moduli at gamma_S 0.5 (killed in
+# the jammed compression, where contacts stick)
 foreach(np 1 2)
   foreach(gamma 0 0.5)
     if(gamma STREQUAL "0")
-      set(rows 15)
+      set(rows 14)
     else()
-      set(rows 12)
+      set(rows 6)
     endif()
     add_test(NAME resume.cycle.np${np}.g${gamma}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/resume/check_resume.sh $<TARGET_FILE:lmp>

@@ -253,9 +253,9 @@ def reference_tag(tag):
 def describe_tag(tag):
     """a variant tag in words, e.g. nf100.kn4 -> '100 fibers, k_n x 4'"""
     words = []
-    for key, v in re.findall(r"(nf|N|kn|kt)([0-9.]+?)(?=\.(?:nf|N|kn|kt)|$)", tag):
-        words.append({"nf": "%s fibers", "N": "N = %s segments", "kn": "k_n x %s",
-                      "kt": "k_t x %s"}[key] % v)
+    for key, v in re.findall(r"(nf|N|kn|kt|truncate)([0-9.]*?)(?=\.(?:nf|N|kn|kt|truncate)|$)", tag):
+        words.append({"nf": "%s fibers", "N": "N = %s segments", "kn": "k_n x %s", "kt": "k_t x %s",
+                      "truncate": "slip truncate%s"}[key] % v)
     return ", ".join(words) or tag
 
 

@@ -19,7 +19,7 @@ those names (tools/fiberdat.py, `fiber_awk` in tools/common.sh). One line per re
 | column | meaning |
 |---|---|
 | cycle | 1, 2, ... (the last is measured) |
-| phase | 1 compression, -1 release |
+| phase | 1 compression, -1 release, 2 the refinement of rho_C (in.cycle -var refine: states from the last one below pth in small volume steps, not part of the coarse protocol) |
 | rho | volume fraction |
 | z | contacts per fiber, 2 contacts / Nf (contacts carrying F_n > ftol = 1e-8) |
 | P | pressure, K_B l0/L^4 |
