@@ -12,17 +12,22 @@ the folder figures/ beside the markdown, which is DATA/../figures for stdout)
 and DATA/README.md (how each file was made, what its columns are).
 
 Sets, by tag: none = the paper's set (250 fibers, N 4); nf40 = the fast tier
-(40 fibers); any other tag (nf100, N8, kn4, kt0.25, ... joined with '.') = a
-variant beyond the paper, compared at the same gamma_S and seeds with the paper
-set (or with the fast tier for nf40.<...> tags). Any subset of gamma_S and
+(40 fibers); any other tag (nf100, N8, kn4, kt0.25, truncate, ... joined with
+'.') = a variant beyond the paper, compared at the same gamma_S and seeds with
+the paper set (or with the fast tier for nf40.<...> tags). Any subset of gamma_S and
 seeds may be present: what is missing is reported as "not run".
 
 Per run (tools/analyze_cycle.py's analyse_run on the last cycle, with the
 states flagged converged = 0 left out): rho_C where P first exceeds PTH on
-compression, N_C = z at the first jammed state, alpha, the P-rho loop area over
-the compression work, E_s/E_b at the end of compression, the texture. From the
-moduli file: beta (B ~ (rho - rho_C)^beta), g (G ~ (rho - rho_C)^g), the
-prefactor A_G of G = A_G (rho - rho_C)^2.5 (the paper's exponent), |G|/B.
+compression (refined by in.cycle's bisection, the rows of phase 2, where the file
+has them), N_C = z at the first jammed state (of the refinement, if any), alpha,
+the P-rho loop area over the compression work, E_s/E_b at the end of
+compression, the texture, the slips per state (mean and largest of the slips
+column over every row of the measured cycle, phase 2 and unconverged rows
+included: each is a relaxation). From runs.tsv: cycle_s, moduli_s and cycle_s
+per row of the cycle file (every row is a relaxed state). From the moduli file:
+beta (B ~ (rho - rho_C)^beta), g (G ~ (rho - rho_C)^g), the prefactor A_G of
+G = A_G (rho - rho_C)^2.5 (the paper's exponent), |G|/B.
 Per gamma_S: mean ± standard deviation over seeds (n seeds).
 
 Exponents with their windows (issue 25, item 3), for the paper set and the fast
@@ -40,10 +45,20 @@ doc/relaxation.md (fixed text) and a verdict generated from the data. The force
 balance of the states, counted from the fratio column of the cycle files (jammed
 states accepted with fmax/<F_n> > 1e-6), is stated at the top of the page.
 
+The slip rule (issue 25, item 5): each set with a tag component truncate
+(pair fiber/hertz/history slip truncate, tools/paper_study.sh SLIP=truncate)
+against its reference, the same tag without it (slip remove, the paper's rule),
+at the same gamma_S and seeds (gamma_S 0, where the rule does not act, from the
+reference for both): rho_C, N_C, the loop area, g, A_G, slips per state,
+unconverged states and cost per gamma_S, and which of the paper's friction
+results (rho_C and N_C falling and the hysteresis rising with gamma_S, g = 2.5,
+A_G rising from gamma_S 0 to 0.5) differ between the rules by more than twice
+the combined seed standard deviation. "Not run" without truncate runs.
+
 The work is split by role in tools/results/: data (reading, per-run
 quantities), exponents (local slopes, window fits, van Wyk's fit), rows
-(verdicts), deviations (the deviation sections), figures, markdown (this page)
-and readme (DATA/README.md).
+(verdicts), deviations (the deviation sections), sliprule (the slip-rule
+section), figures, markdown (this page) and readme (DATA/README.md).
 """
 import argparse
 import os

@@ -80,8 +80,10 @@ def cycle_quantities(path):
     """analyse_run on the converged states of the last cycle, plus the counts of
     all states and of the unconverged ones (every cycle), rho_C and N_C with the
     unconverged states kept (rhoC_all, NC_all), the force balance of the jammed
-    states and the exponents of P with their windows (exponents.py)"""
-    meta, raw = read_cycle(path, "converged", "fratio")
+    states, the exponents of P with their windows (exponents.py) and the slips
+    per state of the measured cycle (slip_counts)"""
+    # slips: a column of newer runs only
+    meta, raw = read_cycle(path, "converged", "fratio", *present(path, ("slips",)))
     a = analyse_run(path, None, PTH, converged_only=True)
     kept = analyse_run(path, None, PTH)
     first = analyse_run(path, 1, PTH, converged_only=True)
@@ -101,7 +103,31 @@ def cycle_quantities(path):
                 jam_fratio=raw["fratio"][(raw["P"] > PTH) & (raw["converged"] == 1)],
                 jam_flagged=int(((raw["P"] > PTH) & (raw["converged"] == 0)).sum()),
                 fit_fratio=measured["fratio"][(measured["P"] > PTH) & (measured["converged"] == 1)],
-                **pressure_exponents(jam["rho"], jam["P"], a["rhoC"]))
+                **slip_counts(raw, a["cycle"]), **pressure_exponents(jam["rho"], jam["P"], a["rhoC"]))
+
+
+def slip_counts(raw, cycle):
+    """the mean and the largest slips column (springs broken, or slid under slip
+    truncate, in one state's relaxation) over every row of the measured cycle:
+    compression, release and the rho_C refinement's phase 2 rows, converged or
+    not, as each is a relaxation that slips; nan for files without the column"""
+    if "slips" not in raw.dtype.names or not (raw["cycle"] == cycle).any():
+        return dict(slips_state=np.nan, slips_max=np.nan)
+    s = raw["slips"][raw["cycle"] == cycle]
+    return dict(slips_state=float(s.mean()), slips_max=float(s.max()))
+
+
+def run_cost(tsv, states):
+    """runs.tsv's cycle_s and moduli_s (nan without the run's line) and cycle_s per
+    row of the cycle file: every row, of phase 2 or unconverged too, is a relaxed
+    state that took time (cycle_s also holds the placement's relaxation, no row)"""
+    def seconds(key):
+        try:
+            return float(tsv[key])
+        except (TypeError, KeyError, ValueError):
+            return np.nan
+    c = seconds("cycle_s")
+    return dict(cycle_s=c, moduli_s=seconds("moduli_s"), s_state=c / states if states else np.nan)
 
 
 def jammed_halves(comp, rhoC):
@@ -228,6 +254,7 @@ def load_runs(data):
         base = os.path.basename(files["cycle"])
         r.update(tag=tag, gamma=gamma, seed=seed, name=base[len("cycle."):-len(".dat")], files=files,
                  tsv=tsv.get(base))
+        r.update(run_cost(r["tsv"], r["states"]))
         moduli, strain = files.get("moduli"), files.get("strain")
         r.update((moduli and guarded(skipped, moduli_quantities, moduli, r["rhoC"], r["measured"])) or
                  moduli_quantities(None, r["rhoC"]))

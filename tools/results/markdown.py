@@ -10,6 +10,7 @@ from .deviations import balance_statement, deviations
 from .exponents import NEAR, WINDOWS, ends
 from .figures import figure_name, gamma_colours, set_figures
 from .rows import cell, num, pm, reference_rows, span, table
+from .sliprule import TITLE as SLIP_TITLE, slip_rule_section
 
 
 
@@ -319,6 +320,7 @@ def results(runs, skipped, figdir, links, command, data, readme_link):
     out += set_section(paper, "paper", figdir, links, colour, [(set_label(FAST), fast)] + variants_of(runs, ""), "")
     out += ["", "## The deviations from the paper, with their evidence", ""] + deviations(paper, sets, links)
     out += ["", "## Beyond the paper: variants", ""] + variant_section(runs)
+    out += ["", "## " + SLIP_TITLE, ""] + slip_rule_section(runs)
     out += ["", "## Fast tier (%s fibers, for tests and exploration)" % FAST[2:], "",
             "**Small system, fast runs**: %s fibers instead of the paper's 250. These numbers are for tests and "
             "exploration, not the reproduction, and are never mixed into the tables above." % FAST[2:], ""]

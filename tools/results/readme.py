@@ -10,7 +10,7 @@ COLUMNS = """\
 ## Columns
 
 `cycle.g<gamma_S>.s<seed>[.<tag>].dat` (examples/cycle/in.cycle's output): header lines start with `#`, the
-first gives the settings (`gamma_S N Nf aspect seed dV/V K_S K_B k_n`). Until 2026-12-18 in.cycle wrote
+first gives the settings (`gamma_S N Nf aspect seed dV/V refine K_S K_B k_n`; `refine` since 2026-12-24). Until 2026-12-18 in.cycle wrote
 the material set's k_n there, not the `-var kn` of the run; the four `kn` variants' headers were corrected
 by hand to the k_n their runs used (their logs' `pair_coeff` lines, runs.tsv). A header line,
 `# columns:`, names the columns as below (in the moduli and strain files too): readers look them up by
@@ -19,7 +19,7 @@ those names (tools/fiberdat.py, `fiber_awk` in tools/common.sh). One line per re
 | column | meaning |
 |---|---|
 | cycle | 1, 2, ... (the last is measured) |
-| phase | 1 compression, -1 release, 2 the refinement of rho_C (in.cycle -var refine: states from the last one below pth in small volume steps, not part of the coarse protocol) |
+| phase | 1 compression, -1 release, 2 the refinement of rho_C (in.cycle -var refine: the bisection of the compression step across pth, not part of the coarse protocol) |
 | rho | volume fraction |
 | z | contacts per fiber, 2 contacts / Nf (contacts carrying F_n > ftol = 1e-8) |
 | P | pressure, K_B l0/L^4 |

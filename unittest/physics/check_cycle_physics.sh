@@ -31,6 +31,7 @@
 #       1e-3 of a modulus is 1e-4 of its stress difference); without
 #       friction also the linear-response B and G (compute fiber/moduli),
 #       with 0 < B < B_affine and G < G_affine
+#   refinement of rho_C: 5 bisection states bracket it to dV/V <= 0.0011
 #   start below jamming: P(first state) < PSTART = 1e-3 (the criterion
 #       below jamming) and, frictionless, no force-bearing contact (column
 #       contacts = 0: no contact carries more than ftol); with friction a
@@ -82,6 +83,23 @@ echo "g0: $u of $n states not in equilibrium"
 fiber_awk "$WORK/g0/cycle.dat" "converged P z rho" -v pj=$PJAM -v zj=$ZJAM '!/^#/ && $c_converged != 1 &&
                  !($c_P < pj && $c_z >= zj) {b=1; print "  rho " $c_rho " P " $c_P " z " $c_z}
                  END{exit b}' || bad "g0: a state not in equilibrium away from jamming"
+# the refinement of rho_C (in.cycle -var refine 0.001): after the first
+# compression state above pth, NFINE = 5 bisection states (phase 2) of the
+# 3% step from the state before it; the densest of these states at or
+# below pth and the least dense one above it end at most dV/V = 0.001
+# apart (0.00095 as volumes; rho also moves with the bond strains, below
+# 1e-4 relative, hence 0.0011)
+read nfine bracket < <(fiber_awk "$WORK/g0/cycle.dat" "phase rho P" -v pth=1e-3 '!/^#/ && !done {
+    if (!cross && $c_phase == 1 && $c_P > pth) {cross = 1; r[++n] = prho; p[n] = pP; r[++n] = $c_rho; p[n] = $c_P}
+    else if (cross && $c_phase == 2) {r[++n] = $c_rho; p[n] = $c_P; nf++}
+    else if (cross) done = 1
+    prho = $c_rho; pP = $c_P}
+  END {lo = 0; for (i = 1; i <= n; i++) if (p[i] <= pth && r[i] > lo) lo = r[i]
+       hi = 1; for (i = 1; i <= n; i++) if (p[i] > pth && r[i] > lo && r[i] < hi) hi = r[i]
+       printf "%d %.6g\n", nf, 1 - lo / hi}')
+echo "g0 refinement of rho_C: $nfine states, bracket dV/V $bracket"
+[ "$nfine" = 5 ] || bad "g0: $nfine refinement states (phase 2), not 5"
+awk -v b="$bracket" 'BEGIN {exit !(b > 0 && b <= 0.0011)}' || bad "g0: refined bracket of rho_C dV/V $bracket, not in (0, 0.0011]"
 read u n < <(unconv "$WORK/g05")
 echo "g05: $u of $n states flagged (friction, cg and fire rounds)"
 read u n < <(unconv "$WORK/g05n")
@@ -156,8 +174,8 @@ for g in g0 g05n; do
   done
 done
 
-area() {  # "loop-area compression-work fraction" of the P-rho loop of cycle.dat
-  fiber_awk "$1" "rho P phase" '!/^#/{n++; x[n]=$c_rho; y[n]=$c_P; ph[n]=$c_phase} END{a=0; w=0; for(i=1;i<=n;i++){j=i%n+1; a+=x[i]*y[j]-x[j]*y[i]
+area() {  # "loop-area compression-work fraction" of the P-rho loop of cycle.dat (its coarse states)
+  fiber_awk "$1" "rho P phase" '!/^#/ && $c_phase != 2 {n++; x[n]=$c_rho; y[n]=$c_P; ph[n]=$c_phase} END{a=0; w=0; for(i=1;i<=n;i++){j=i%n+1; a+=x[i]*y[j]-x[j]*y[i]
        if(ph[i]==1 && ph[j]==1) w+=(x[j]-x[i])*(y[i]+y[j])/2}
        if(a<0)a=-a; printf "%.6g %.6g %.6g", a/2, w, a/2/w}'
 }
