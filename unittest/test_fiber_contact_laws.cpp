@@ -3,10 +3,11 @@
    This software is distributed under the GNU General Public License.
 
    The contact physics of fiber_contact_laws.h on its own, without LAMMPS:
-   the Hertz law (force is minus the derivative of the energy), the Coulomb
-   spring (tangential only, holds up to gamma_S F_n and breaks above), the
-   contact record's weights (they rebuild the closest points from the
-   nodes) and the spring history (its anchors and the contacts it belongs to).
+   the normal laws, Hertz and linear (force is minus the derivative of the
+   energy, stiffness the force's), the Coulomb spring (tangential only,
+   holds up to gamma_S F_n and breaks above), the contact record's weights
+   (they rebuild the closest points from the nodes) and the spring history
+   (its anchors and the contacts it belongs to).
 ------------------------------------------------------------------------- */
 
 #include "fiber_contact_laws.h"
@@ -17,17 +18,26 @@
 
 using namespace FiberContact;
 
-// F_n = k_n delta^3/2 by hand; E' = F_n by central differences, whose error
-// is h^2 E'''/6 ~ 1e-10 relative for h = 1e-5 delta
-TEST(FiberContactLaws, HertzForceIsEnergyDerivative)
+// F_n = k_n delta^a by hand (a = 3/2 Hertz, 1 linear), E = k_n delta^(a+1) /
+// (a + 1) (1e-14 relative: a few operations on exact inputs); E' = F_n and
+// dF_n/ddelta = stiffness by central differences, whose error is
+// h^2 E'''/6 ~ 1e-10 relative for h = 1e-5 delta (linear: rounding, 1e-11)
+TEST(FiberContactLaws, NormalLawForceIsEnergyDerivative)
 {
-  const Hertz law{50.0};
-  for (double delta : {1e-4, 0.01, 0.1, 0.5}) {
-    EXPECT_NEAR(law.force(delta), 50.0 * std::pow(delta, 1.5), 1e-14 * law.force(delta));
-    const double h = 1e-5 * delta;
-    const double e1 = law.energy(delta + h, law.force(delta + h));
-    const double e0 = law.energy(delta - h, law.force(delta - h));
-    EXPECT_NEAR((e1 - e0) / (2.0 * h), law.force(delta), 1e-8 * law.force(delta)) << delta;
+  for (const NormalLaw::Kind kind : {NormalLaw::HERTZ, NormalLaw::LINEAR}) {
+    const NormalLaw law{50.0, kind};
+    const double a = kind == NormalLaw::HERTZ ? 1.5 : 1.0;
+    for (double delta : {1e-4, 0.01, 0.1, 0.5}) {
+      const double fn = law.force(delta), en = 50.0 * std::pow(delta, a + 1.0) / (a + 1.0);
+      EXPECT_NEAR(fn, 50.0 * std::pow(delta, a), 1e-14 * fn) << a;
+      EXPECT_NEAR(law.energy(delta, fn), en, 1e-14 * en) << a;
+      const double h = 1e-5 * delta;
+      const double e1 = law.energy(delta + h, law.force(delta + h));
+      const double e0 = law.energy(delta - h, law.force(delta - h));
+      EXPECT_NEAR((e1 - e0) / (2.0 * h), fn, 1e-8 * fn) << a << " " << delta;
+      const double k = (law.force(delta + h) - law.force(delta - h)) / (2.0 * h);
+      EXPECT_NEAR(law.stiffness(delta), k, 1e-8 * k) << a << " " << delta;
+    }
   }
 }
 

@@ -147,18 +147,19 @@ TEST(FiberHessian, BendMatchesFiniteDifferences)
   std::printf("  bend: largest relative deviation %.3g\n", worst);
 }
 
-/* sign E(delta) of segments (p0,p1), (q0,q1) (nodes 0-3 of x; a point when
-   p0 = p1 is asked for by point), its closest points found again at each
-   perturbed configuration */
-struct HertzCase {
-  double kn, diam, sign;
+/* sign E(delta) of the normal law of segments (p0,p1), (q0,q1) (nodes 0-3
+   of x; a point when p0 = p1 is asked for by point), its closest points
+   found again at each perturbed configuration */
+struct NormalCase {
+  FiberContact::NormalLaw law;
+  double diam, sign;
   bool point;
   std::vector<double> gradient(const std::vector<double> &x) const
   {
     const double *p0 = &x[0], *p1 = point ? &x[0] : &x[3], *q0 = &x[6], *q1 = &x[9];
     const FiberGeometry::SegmentPair c = FiberGeometry::segment_closest(p0, p1, q0, q1);
     const double delta = diam - c.dist;
-    const double fn = delta > 0.0 ? kn * delta * std::sqrt(delta) : 0.0;
+    const double fn = delta > 0.0 ? law.force(delta) : 0.0;
     const double w[4] = {point ? 1.0 : 1.0 - c.s, point ? 0.0 : c.s, -(1.0 - c.t), -c.t};
     std::vector<double> g(12);
     for (int k = 0; k < 4; k++)
@@ -171,16 +172,19 @@ struct HertzCase {
     const FiberGeometry::SegmentPair c = FiberGeometry::segment_closest(p0, p1, q0, q1);
     const bool free_s = !point && c.s > 0.0 && c.s < 1.0, free_t = c.t > 0.0 && c.t < 1.0;
     double H[12][12];
-    FiberHessian::hertz(p0, p1, q0, q1, c, free_s, free_t, kn, diam, sign, H);
+    FiberHessian::normal_term(p0, p1, q0, q1, c, free_s, free_t, law, diam, sign, H);
     return fd_deviation([this](const std::vector<double> &y) { return gradient(y); }, x,
                         &H[0][0], 12);
   }
 };
 
+namespace {
+
 // Crossings with both closest points inside (two free parameters), an end
 // of one segment against the other's middle (one), a point against a
 // segment (a joint's saddle, sign -1), and two points (a maximum, sign +1)
-TEST(FiberHessian, HertzMatchesFiniteDifferences)
+void normal_term_matches_finite_differences(FiberContact::NormalLaw::Kind kind_of_law,
+                                            const char *name)
 {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -204,14 +208,28 @@ TEST(FiberHessian, HertzMatchesFiniteDifferences)
       x[6 + d] = cp + h * nrm[d] - tq * b[d];
       x[9 + d] = x[6 + d] + b[d];
     }
-    const HertzCase hc{50.0, 1.0, kind >= 2 ? (kind == 2 ? -1.0 : 1.0) : 1.0, kind >= 2};
+    const NormalCase hc{
+        {50.0, kind_of_law}, 1.0, kind >= 2 ? (kind == 2 ? -1.0 : 1.0) : 1.0, kind >= 2};
     if (kind >= 2)    // the point: p's closest point
       for (int d = 0; d < 3; d++) x[d] += s0 * a[d];
     const double dev = hc.deviation(x);
     EXPECT_LT(dev, 1e-6) << what[kind] << " case " << n;
     worst[kind] = std::max(worst[kind], dev);
   }
-  for (int k = 0; k < 4; k++) std::printf("  hertz %s: largest relative deviation %.3g\n", what[k], worst[k]);
+  for (int k = 0; k < 4; k++)
+    std::printf("  %s %s: largest relative deviation %.3g\n", name, what[k], worst[k]);
+}
+
+}    // namespace
+
+TEST(FiberHessian, HertzMatchesFiniteDifferences)
+{
+  normal_term_matches_finite_differences(FiberContact::NormalLaw::HERTZ, "hertz");
+}
+
+TEST(FiberHessian, LinearMatchesFiniteDifferences)
+{
+  normal_term_matches_finite_differences(FiberContact::NormalLaw::LINEAR, "linear");
 }
 
 namespace {
@@ -226,14 +244,10 @@ namespace {
 struct SpringCase {
   double kt, s0, t0;
   int node[8], nnode;
-  // gamma > 0: the spring slides at the bound gamma F_n, F_n = kn (1 - d)^(3/2)
+  // gamma > 0: the spring slides at the bound gamma F_n, F_n = normal.force(1 - d)
   // (D = 1), as slip truncate leaves it
-  double gamma = 0.0, kn = 10.0;
-
-  double normal_force(const FiberGeometry::SegmentPair &c) const
-  {
-    return kn * std::pow(1.0 - c.dist, 1.5);
-  }
+  double gamma = 0.0;
+  FiberContact::NormalLaw normal = {10.0, FiberContact::NormalLaw::HERTZ};
 
   std::vector<double> force(const std::vector<double> &x) const
   {
@@ -245,7 +259,8 @@ struct SpringCase {
     const FiberContact::CoulombSpring law{kt, 1.0, false};
     EXPECT_TRUE(law.force(sep, c.n, 1e100, ft));
     if (gamma > 0.0) {
-      const double scale = gamma * normal_force(c) / std::sqrt(FiberGeometry::dot(ft, ft));
+      const double scale =
+          gamma * normal.force(1.0 - c.dist) / std::sqrt(FiberGeometry::dot(ft, ft));
       for (double &v : ft) v *= scale;
     }
     const FiberContact::Contact anchors =
@@ -261,8 +276,8 @@ struct SpringCase {
         FiberGeometry::segment_closest(&x[12], &x[15], &x[18], &x[21]);
     const bool free_s = c.s > 0.0 && c.s < 1.0, free_t = c.t > 0.0 && c.t < 1.0;
     nfree = (free_s ? 1 : 0) + (free_t ? 1 : 0);
-    const double fn = normal_force(c);
-    const FiberHessian::Slide slide{gamma, fn, -1.5 * fn / (1.0 - c.dist)};
+    const FiberHessian::Slide slide{gamma, normal.force(1.0 - c.dist),
+                                    -normal.stiffness(1.0 - c.dist)};
     FiberHessian::spring_jacobian(&x[0], &x[3], &x[6], &x[9], s0, t0, &x[12], &x[15], &x[18],
                                   &x[21], c, free_s, free_t, kt, J, gamma > 0.0 ? &slide : nullptr);
   }
@@ -422,16 +437,18 @@ TEST(FiberHessian, SpringJacobianMatchesFiniteDifferences)
 
 /* The same for a spring that slides at the bound (slip truncate: the
    consistent tangent of FiberHessian::Slide), over the same kinds of
-   contact and anchors, gamma_S 0.3 and 0.8, overlaps 0.1 .. 0.7 D */
+   contact and anchors, gamma_S 0.3 and 0.8, overlaps 0.1 .. 0.7 D, F_n of
+   the Hertz and the linear law */
 TEST(FiberHessian, SlidingSpringJacobianMatchesFiniteDifferences)
 {
   std::mt19937 rng(7);
   double worst = 0.0;
-  for (int n = 0; n < 90; n++) {
+  for (int n = 0; n < 180; n++) {
     const int kind = n % 3, place = (n / 3) % 3;
     const bool joint[2] = {place >= 1, place == 2};
     SpringCase sc{5.0, 0.0, 0.0, {}, 0};
     sc.gamma = (n / 9) % 2 ? 0.8 : 0.3;
+    if (n >= 90) sc.normal.kind = FiberContact::NormalLaw::LINEAR;
     const double len = (n / 18) % 2 ? 4.75 : 1.0;
     const std::vector<double> y = spring_config(rng, kind, joint, len, 0.0, 0.15 * len, sc);
     const std::vector<double> x = sc.slots(y);
@@ -440,7 +457,8 @@ TEST(FiberHessian, SlidingSpringJacobianMatchesFiniteDifferences)
     sc.jacobian(x, J, nfree);
     const double dev = fd_deviation([&](const std::vector<double> &z) { return sc.force(z); }, x,
                                     &J[0][0], 24);
-    EXPECT_LT(dev, 1e-6) << "kind " << kind << ", place " << place << ", case " << n;
+    EXPECT_LT(dev, 1e-6) << "kind " << kind << ", place " << place << ", law "
+                         << (n >= 90 ? "linear" : "hertz") << ", case " << n;
     worst = std::max(worst, dev);
   }
   std::printf("  sliding spring: largest relative deviation %.3g\n", worst);
@@ -486,8 +504,9 @@ TEST(FiberHessian, SpringJacobianIsNotSymmetric)
         const FiberGeometry::SegmentPair c =
             FiberGeometry::segment_closest(&y[0], &y[3], &y[6], &y[9]);
         double H[12][12];
-        FiberHessian::hertz(&y[0], &y[3], &y[6], &y[9], c, c.s > 0.0 && c.s < 1.0,
-                            c.t > 0.0 && c.t < 1.0, kn, diam, 1.0, H);
+        const bool free_s = c.s > 0.0 && c.s < 1.0, free_t = c.t > 0.0 && c.t < 1.0;
+        FiberHessian::normal_term(&y[0], &y[3], &y[6], &y[9], c, free_s, free_t,
+                                  {kn, FiberContact::NormalLaw::HERTZ}, diam, 1.0, H);
         std::vector<double> K(m * m, 0.0);
         double skew = 0.0, hertz = 0.0;
         for (int i = 0; i < 12; i++)

@@ -7,7 +7,8 @@
    H_ij = -d f_i / d x_j, on random bent fibers in a periodic box (contacts
    on, next to and between joints), the same in a tilted cell, and the joint
    crossings of the reference scenes, and held tangential springs (their
-   Jacobian is not symmetric). Columns of 60 random coordinates, step
+   Jacobian is not symmetric); bent and nearly parallel fibers also with
+   the linear normal law. Columns of 60 random coordinates, step
    h = 1e-6: the truncation error h^2 |E''''| and the rounding error
    eps |f| / h stay below 1e-8 of the largest entry, so the tolerance is
    1e-6 of it (the issue's criterion; the largest deviation is printed).
@@ -117,6 +118,14 @@ void parallel_fibers(Lammps &L)
   add_fiber(L, b, 2);
   styles(L);
 }
+
+// a scene's pair style with the linear normal law instead, F_n = k_n delta,
+// whose stiffness does not vanish with the overlap as Hertz's does
+void linear_law(Lammps &L)
+{
+  L.cmds({"pair_style fiber/hertz segmax 1.3 law linear", "pair_coeff 1 1 0.6 100.0"});
+}
+
 /* the bent fibers with static friction, held as fiber/newton holds them
    within a solve: the springs form unloaded at a first evaluation, then
    every node moves by up to 0.02 (a tenth of the largest overlap) and the
@@ -237,6 +246,28 @@ TEST(FiberHessianSystem, JointCrossings)
 TEST(FiberHessianSystem, NearlyParallelFibers)
 {
   check_scene("nearly parallel fibers", parallel_fibers, 1);
+}
+
+TEST(FiberHessianSystem, BentFibersLinearLaw)
+{
+  check_scene(
+      "bent fibers, law linear",
+      [](Lammps &L) {
+        bent_fibers(L, false, 202);
+        linear_law(L);
+      },
+      20);
+}
+
+TEST(FiberHessianSystem, NearlyParallelFibersLinearLaw)
+{
+  check_scene(
+      "nearly parallel fibers, law linear",
+      [](Lammps &L) {
+        parallel_fibers(L);
+        linear_law(L);
+      },
+      1);
 }
 
 TEST(FiberHessianSystem, StickingSprings)

@@ -790,7 +790,9 @@ TEST(PairFiberFriction, BadInput)
     EXPECT_THAT(L.error_of("pair_style fiber/hertz/history slip slide"),
                 HasSubstr("slip slide unknown (allowed: remove, truncate)"));
     EXPECT_THAT(L.error_of("pair_style fiber/hertz/history skin 1.0"),
-                HasSubstr("unknown keyword skin (allowed: segmax, slip)"));
+                HasSubstr("unknown keyword skin (allowed: law, segmax, slip)"));
+    EXPECT_THAT(L.error_of("pair_style fiber/hertz/history law foo"),
+                HasSubstr("law foo unknown (allowed: hertz, linear)"));
   }
   {
     Lammps L(MPI_COMM_SELF);

@@ -20,13 +20,15 @@ using ::testing::HasSubstr;
 namespace {
 
 /* box, zero bond/angle styles, special_bonds lj 1 1 1, pair fiber/hertz with
-   one type (D, kn) and the contact count as c_p[1] */
+   one type (D, kn) and further pair_style keywords (options), and the
+   contact count as c_p[1] */
 void hertz_setup(Lammps &L, const Vec3 &lo, const Vec3 &hi, const std::string &periodicity,
-                 double D, double kn, double segmax)
+                 double D, double kn, double segmax, const std::string &options = "")
 {
   fiber_box(L, lo, hi, periodicity);
   L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
-          "special_bonds lj 1 1 1", fmt::format("pair_style fiber/hertz segmax {:.17g}", segmax),
+          "special_bonds lj 1 1 1",
+          fmt::format("pair_style fiber/hertz segmax {:.17g} {}", segmax, options),
           fmt::format("pair_coeff 1 1 {:.17g} {:.17g}", D, kn), "compute p all pair fiber/hertz",
           "thermo_style custom step pe evdwl press pxx pyy pzz pxy pxz pyz c_p[1] vol",
           "thermo_modify norm no"});
@@ -80,13 +82,15 @@ Vec3 sum_force(const std::vector<double> &f, int first, int n)
   return s;
 }
 
-/* one Hertz contact of overlap delta between two single-segment fibers
-   (atoms 1-2 and 3-4): energy 0.4 k_n delta^2.5, one contact, and node
-   forces w[i] k_n delta^1.5 along axis, zero across it. Tolerance 1e-12
-   relative: a handful of floating-point operations on exact inputs. */
-void expect_point_contact(const Eval &r, double kn, double delta, int axis, const double (&w)[4])
+/* one contact of overlap delta between two single-segment fibers (atoms
+   1-2 and 3-4) under the law F = k_n delta^a (Hertz: a = 3/2): energy
+   k_n delta^(a+1) / (a+1), one contact, and node forces w[i] F along axis,
+   zero across it. Tolerance 1e-12 relative: a handful of floating-point
+   operations on exact inputs. */
+void expect_point_contact(const Eval &r, double kn, double delta, int axis, const double (&w)[4],
+                          double a = 1.5)
 {
-  const double F = kn * std::pow(delta, 1.5), E = 0.4 * kn * std::pow(delta, 2.5);
+  const double F = kn * std::pow(delta, a), E = kn * std::pow(delta, a + 1.0) / (a + 1.0);
   EXPECT_NEAR(r.e, E, 1e-12 * E);
   EXPECT_EQ(r.ncontact, 1.0);
   for (int i = 0; i < 4; i++)
@@ -126,6 +130,50 @@ TEST(PairFiberHertz, CrossedHandValues)
   EXPECT_EQ(r2.e, 0.0);
   EXPECT_EQ(r2.ncontact, 0.0);
   EXPECT_EQ(max_abs_diff(r2.f, std::vector<double>(12, 0.0)), 0.0);
+}
+
+// The same crossing with law hertz (the default, spelt out) and law linear:
+// F = k_n delta, E = 1/2 k_n delta^2 there, with the same split and virial
+// W_zz = d F; 1e-12 relative as above
+TEST(PairFiberHertz, LawCrossedHandValues)
+{
+  const double D = 1.0, kn = 1000.0, d = 0.8;
+  for (const double a : {1.5, 1.0}) {
+    Lammps L(MPI_COMM_SELF);
+    hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", D, kn, 2.5,
+                a == 1.0 ? "law linear" : "law hertz");
+    add_fiber(L, {{-0.5, 0, 0}, {1.5, 0, 0}}, 1);
+    add_fiber(L, {{0, -0.4, d}, {0, 1.6, d}}, 2);
+    expect_point_contact(evaluate(L), kn, D - d, 2, {-0.75, -0.25, 0.8, 0.2}, a);
+    const double F = kn * std::pow(D - d, a), V = 1000.0;
+    EXPECT_NEAR(L.thermo("pzz"), d * F / V, 1e-12 * d * F / V) << a;
+  }
+}
+
+// law linear is kept in restart files, by both styles (fiber/hertz/history
+// writes its settings after fiber/hertz's): read back, the crossing above
+// has the linear law's energy and forces
+TEST(PairFiberHertz, LawSurvivesRestart)
+{
+  const double D = 1.0, kn = 1000.0, d = 0.8;
+  for (const std::string style : {"fiber/hertz", "fiber/hertz/history"}) {
+    const bool history = style != "fiber/hertz";
+    const std::string file = "fiberfric_law.restart";
+    Lammps L(MPI_COMM_SELF);
+    fiber_box(L, {-5, -5, -5}, {5, 5, 5}, "f f f");
+    L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
+            "special_bonds lj 1 1 1",
+            "pair_style " + style + " segmax 2.5 law linear" + (history ? " slip truncate" : ""),
+            fmt::format("pair_coeff 1 1 {} {}{}", D, kn, history ? " 0.5" : "")});
+    add_fiber(L, {{-0.5, 0, 0}, {1.5, 0, 0}}, 1);
+    add_fiber(L, {{0, -0.4, d}, {0, 1.6, d}}, 2);
+    L.run0();
+    L.cmd("write_restart " + file);
+    L.cmds({"clear", "read_restart " + file, "compute p all pair " + style,
+            "thermo_style custom step pe evdwl c_p[1]", "thermo_modify norm no"});
+    std::remove(file.c_str());
+    expect_point_contact(evaluate(L), kn, D - d, 2, {-0.75, -0.25, 0.8, 0.2}, 1.0);
+  }
 }
 
 // Parallel segments at distance d, overlapping over part of their length:
@@ -420,9 +468,9 @@ TEST(PairFiberHertz, SlideIntoBentJointContinuous)
 /* ---------------------------------------------------------------------- */
 // dense random assembly: 80 fibers of 4 segments (random bends up to 60
 // degrees, lengths 1 +- 10%) in a periodic 6 x 6 x 6 box, D = 0.6
-void dense_assembly(Lammps &L, unsigned seed, bool periodic = true)
+void dense_assembly(Lammps &L, unsigned seed, bool periodic = true, const std::string &options = "")
 {
-  hertz_setup(L, {0, 0, 0}, {6, 6, 6}, periodic ? "p p p" : "f f f", 0.6, 100.0, 1.3);
+  hertz_setup(L, {0, 0, 0}, {6, 6, 6}, periodic ? "p p p" : "f f f", 0.6, 100.0, 1.3, options);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int m = 1; m <= 80; m++) {
@@ -440,11 +488,12 @@ void dense_assembly(Lammps &L, unsigned seed, bool periodic = true)
 // error is h^2/6 |E'''| ~ 1e-12 k_n / sqrt(delta) and the rounding error
 // 1e-16 |E| / h ~ 1e-9, so the tolerance is 1e-6 of the largest force (the
 // measured error is reported). Hundreds of contacts, near-joint ones among
-// them (the random bends make many closest points land on joints).
-TEST(PairFiberHertz, ForcesAreMinusEnergyGradient)
+// them (the random bends make many closest points land on joints). With
+// the pair_style keywords options.
+void forces_are_minus_energy_gradient(const std::string &options)
 {
   Lammps L(MPI_COMM_SELF);
-  dense_assembly(L, 11);
+  dense_assembly(L, 11, true, options);
   const Eval r0 = evaluate(L);
   std::printf("  dense assembly: %d atoms, %g contacts, E = %.6g\n", L.natoms(), r0.ncontact, r0.e);
   ASSERT_GE(r0.ncontact, 200.0);
@@ -474,6 +523,18 @@ TEST(PairFiberHertz, ForcesAreMinusEnergyGradient)
   }
   L.scatter_x(x0);
   std::printf("  max |F + dE/dx| = %.3g (max |F| = %.3g)\n", worst, fmax);
+}
+
+TEST(PairFiberHertz, ForcesAreMinusEnergyGradient)
+{
+  forces_are_minus_energy_gradient("");
+}
+
+// the same with law linear (its third derivative vanishes but where an
+// overlap starts: the error is rounding, unless a contact forms within h)
+TEST(PairFiberHertz, LinearLawForcesAreMinusEnergyGradient)
+{
+  forces_are_minus_energy_gradient("law linear");
 }
 
 // Near-joint contacts, by construction: a straight fiber crossing a bent
@@ -830,7 +891,11 @@ TEST_F(PairFiberHertzErrors, Coefficients)
 TEST_F(PairFiberHertzErrors, Settings)
 {
   EXPECT_THAT(L->error_of("pair_style fiber/hertz cutoff 3"),
-              HasSubstr("unknown keyword cutoff (allowed: segmax)"));
+              HasSubstr("unknown keyword cutoff (allowed: law, segmax)"));
+  EXPECT_THAT(L->error_of("pair_style fiber/hertz law foo"),
+              HasSubstr("law foo unknown (allowed: hertz, linear)"));
+  EXPECT_THAT(L->error_of("pair_style fiber/hertz law"), HasSubstr("law needs a value"));
+  EXPECT_THAT(L->error_of("pair_style fiber/hertz law linear segmax 1.5"), HasSubstr("no error"));
   EXPECT_THAT(L->error_of("pair_style fiber/hertz segmax"), HasSubstr("segmax needs a value"));
   EXPECT_THAT(L->error_of("pair_style fiber/hertz segmax 0"), HasSubstr("segmax = 0 must be > 0"));
   EXPECT_THAT(L->error_of("pair_style fiber/hertz segmax 1.5"), HasSubstr("no error"));

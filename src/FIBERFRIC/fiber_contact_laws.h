@@ -19,15 +19,26 @@
 
 namespace FiberContact {
 
-// Hertz repulsion of two cylinders: F_n = k_n delta^(3/2), E = 2/5 k_n delta^(5/2)
-struct Hertz {
+/* The normal repulsion of two cylinders at overlap delta: Hertz (the
+   paper), F_n = k_n delta^(3/2), E = 2/5 k_n delta^(5/2), or linear,
+   F_n = k_n delta, E = 1/2 k_n delta^2 (harmonic soft spheres: near jamming
+   the pressure's exponent follows the law's, 1.5 against 1) */
+struct NormalLaw {
+  enum Kind { HERTZ, LINEAR };
   double kn;
+  Kind kind;
 
-  double force(double delta) const { return kn * delta * std::sqrt(delta); }
-  double energy(double delta, double fn) const { return 0.4 * fn * delta; }
+  double force(double delta) const
+  {
+    return kind == HERTZ ? kn * delta * std::sqrt(delta) : kn * delta;
+  }
+  // E from delta and its force: E = F_n delta / (a + 1) for F_n ~ delta^a
+  double energy(double delta, double fn) const { return (kind == HERTZ ? 0.4 : 0.5) * fn * delta; }
+  // dF_n / d delta
+  double stiffness(double delta) const { return kind == HERTZ ? 1.5 * kn * std::sqrt(delta) : kn; }
 };
 
-/* Nearly parallel segments have a line of closest points, and the Hertz
+/* Nearly parallel segments have a line of closest points, and the normal
    term of its nearest point is not differentiable where the line's two ends
    (the ends of the overlap) are equally near: the contact jumps between
    them, up to a segment apart, as the axes tilt through parallel (twisted,
@@ -89,7 +100,7 @@ struct Blend {
 };
 
 inline bool parallel_blend(const double p0[3], const double p1[3], const double q0[3],
-                           const double q1[3], const Hertz &law, double diam, Blend &out)
+                           const double q1[3], const NormalLaw &law, double diam, Blend &out)
 {
   using FiberGeometry::dot;
   double *grad = out.grad, *slope = out.slope;
@@ -253,7 +264,7 @@ struct CoulombSpring {
 // law and (gamma > 0) the spring
 struct Model {
   double diam;
-  Hertz normal;
+  NormalLaw normal;
   CoulombSpring spring;
 
   bool frictional() const { return spring.gamma > 0.0; }

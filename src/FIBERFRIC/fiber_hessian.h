@@ -4,10 +4,10 @@
 
    Second derivatives of the fiber model's energy terms, beside the terms
    they derive from (fiber_geometry.h, fiber_contact_laws.h): stretching of
-   a segment, bending at a node, and the Hertz term of a pair of closest
-   points (a contact, a joint's saddle or a facing-joint maximum). Each is a
-   dense block over the few nodes of the term, row-major in (node, x y z),
-   to be added into the system's sparse Hessian. The static-friction
+   a segment, bending at a node, and the normal contact term of a pair of
+   closest points (a contact, a joint's saddle or a facing-joint maximum).
+   Each is a dense block over the few nodes of the term, row-major in
+   (node, x y z), to be added into the system's sparse Hessian. The static-friction
    spring's force is no gradient: its block is the force's Jacobian, not
    symmetric. Pure functions, no LAMMPS types.
 ------------------------------------------------------------------------- */
@@ -110,8 +110,8 @@ inline void bend(const double a[3], const double b[3], double kb, double H[9][9]
    free_s, free_t) keep d_w d = 0, so dw = -d_ww^-1 d_wu du; a parameter at a
    segment end stays there (a joint, a fiber end, or a point given as
    p0 = p1 with free_s false). The mixed second derivatives of d are what the
-   distance's Hessian (hertz) and the normal's derivative (spring_jacobian)
-   are made of. */
+   distance's Hessian (normal_term) and the normal's derivative
+   (spring_jacobian) are made of. */
 struct ClosestMotion {
   double d, w[4];       // distance; node weights of g: 1 - s, s, -(1 - t), -t
   double P[3][3];       // I - n n^T
@@ -199,22 +199,23 @@ inline void free_parameters(const FiberContact::Contact &ct, bool &free_s, bool 
 }
 
 /* sign E(delta) of the closest points c of segments (p0,p1) and (q0,q1),
-   E = 2/5 k_n delta^(5/2), delta = D - d: H over (p0, p1, q0, q1). The
+   E the normal law's energy, delta = D - d: H over (p0, p1, q0, q1). The
    closest points move with the nodes (closest_motion): the distance's
    Hessian is d_uu - d_uw d_ww^-1 d_wu over the free parameters. Then
-   H = sign (E''(d) grad d grad d^T + E'(d) grad^2 d), E'(d) =
-   -k_n delta^(3/2), E''(d) = 3/2 k_n delta^(1/2). Where the axes meet
-   (d = 0) the normal has no derivative: only the E'' term is kept. */
-inline void hertz(const double p0[3], const double p1[3], const double q0[3], const double q1[3],
-                  const FiberGeometry::SegmentPair &c, bool free_s, bool free_t, double kn,
-                  double diam, double sign, double H[12][12])
+   H = sign (E''(d) grad d grad d^T + E'(d) grad^2 d), E'(d) = -F_n,
+   E''(d) = dF_n/d delta. Where the axes meet (d = 0) the normal has no
+   derivative: only the E'' term is kept. */
+inline void normal_term(const double p0[3], const double p1[3], const double q0[3],
+                        const double q1[3], const FiberGeometry::SegmentPair &c, bool free_s,
+                        bool free_t, const FiberContact::NormalLaw &law, double diam, double sign,
+                        double H[12][12])
 {
   const double d = c.dist, delta = diam - d;
   for (int i = 0; i < 12; i++)
     for (int j = 0; j < 12; j++) H[i][j] = 0.0;
   if (delta <= 0.0) return;
   const double w[4] = {1.0 - c.s, c.s, -(1.0 - c.t), -c.t};
-  const double e1 = -kn * delta * std::sqrt(delta), e2 = 1.5 * kn * std::sqrt(delta);
+  const double e1 = -law.force(delta), e2 = law.stiffness(delta);
   const double *n = c.n;
 
   // the E'' term: grad d = w_k n at node k
@@ -327,28 +328,28 @@ inline void spring_jacobian(const double a0[3], const double a1[3], const double
 /* The energy FiberContact::parallel_blend added for nearly parallel
    segments (p0,p1), (q0,q1), b, over their nodes: sum_e w_e (E_e - E*) has
    H = sum_e [w_e (H_e - H*) + grad(E_e - E*) grad w_e^T] + d slope / du,
-   slope = sum_e (E_e - E*) grad w_e: the Hertz terms of each end and of the
-   closest points weighted (hertz), and the Jacobian of slope by central
-   differences (it is small where the closest points are ill-conditioned,
-   (E_e - E*) w'(x) with w'(0) = 0, and varies over the window: the step is
-   1e-3 of that), symmetrised. */
+   slope = sum_e (E_e - E*) grad w_e: the normal terms of each end and of
+   the closest points weighted (normal_term), and the Jacobian of slope by
+   central differences (it is small where the closest points are
+   ill-conditioned, (E_e - E*) w'(x) with w'(0) = 0, and varies over the
+   window: the step is 1e-3 of that), symmetrised. */
 inline void parallel_blend(const double p0[3], const double p1[3], const double q0[3],
-                           const double q1[3], const FiberContact::Hertz &law, double diam,
+                           const double q1[3], const FiberContact::NormalLaw &law, double diam,
                            const FiberContact::Blend &b, double H[12][12])
 {
   for (int i = 0; i < 12; i++)
     for (int j = 0; j < 12; j++) H[i][j] = 0.0;
-  const auto add_hertz = [&](const FiberGeometry::SegmentPair &c, double sign) {
+  const auto add_term = [&](const FiberGeometry::SegmentPair &c, double sign) {
     double Ht[12][12];
     const bool free_s = c.s > 0.0 && c.s < 1.0;
     const bool free_t = c.t > 0.0 && c.t < 1.0;
-    hertz(p0, p1, q0, q1, c, free_s, free_t, law.kn, diam, sign, Ht);
+    normal_term(p0, p1, q0, q1, c, free_s, free_t, law, diam, sign, Ht);
     for (int i = 0; i < 12; i++)
       for (int j = 0; j < 12; j++) H[i][j] += Ht[i][j];
   };
   for (int side = 0; side < b.nend; side++) {
-    add_hertz(b.end[side], b.w[side]);
-    add_hertz(b.c, -b.w[side]);
+    add_term(b.end[side], b.w[side]);
+    add_term(b.c, -b.w[side]);
     for (int i = 0; i < 12; i++)
       for (int j = 0; j < 12; j++) H[i][j] += b.de[side][i] * b.dw[side][j];
   }

@@ -3,12 +3,12 @@
    This software is distributed under the GNU General Public License.
 ------------------------------------------------------------------------- */
 
-// Hertz repulsion between fiber segments (bonds) whose axes come closer than
-// the fiber diameter. Every atom owns the segments to its bond partners with
-// larger tags; the neighbor list of owners (cutoff D + 2 segmax) then visits
-// every pair of segments that can touch exactly once. At each list build it
-// is reduced to the segment pairs within D + skin (build_candidates), and
-// force evaluations visit only those.
+// Normal repulsion (Hertz or linear) between fiber segments (bonds) whose
+// axes come closer than the fiber diameter. Every atom owns the segments to
+// its bond partners with larger tags; the neighbor list of owners (cutoff
+// D + 2 segmax) then visits every pair of segments that can touch exactly
+// once. At each list build it is reduced to the segment pairs within D + skin
+// (build_candidates), and force evaluations visit only those.
 
 #include "pair_fiber_hertz.h"
 
@@ -47,8 +47,9 @@ static constexpr double SEGMIN_RELATIVE = 1.0e-9;
 
 PairFiberHertz::PairFiberHertz(LAMMPS *lmp) :
     Pair(lmp), diam(nullptr), kn(nullptr), model(nullptr), segmax(0.0), segmax_user(0),
-    partner_tag(nullptr), partner(nullptr), bound(nullptr), nmax_partner(0), ncontact(0),
-    nevaluation(0), contact_step(-1), record_step(-1), nrecord(0), records(nullptr), maxrecord(0)
+    law(FiberContact::NormalLaw::HERTZ), partner_tag(nullptr), partner(nullptr), bound(nullptr),
+    nmax_partner(0), ncontact(0), nevaluation(0), contact_step(-1), record_step(-1), nrecord(0),
+    records(nullptr), maxrecord(0)
 {
   single_enable = 1;
   single_extra = 3;
@@ -441,7 +442,7 @@ bool PairFiberHertz::peak(int other, int joint, int far, const double *p) const
 }
 
 /* ----------------------------------------------------------------------
-   sign times the Hertz force of the contact's overlap along its normal,
+   sign times the normal law's force of the contact's overlap along its normal,
    shared between the nodes with the contact's weights; energy and virial
    tallied once per contact (the owner list is newton-on). Returns F_n.
 ------------------------------------------------------------------------- */
@@ -705,12 +706,13 @@ void PairFiberHertz::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style fiber/hertz [segmax L]
+   pair_style fiber/hertz [segmax L] [law hertz|linear]
 ------------------------------------------------------------------------- */
 
 void PairFiberHertz::settings(int narg, char **arg)
 {
   segmax_user = 0;
+  law = FiberContact::NormalLaw::HERTZ;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "segmax") == 0) {
@@ -720,8 +722,19 @@ void PairFiberHertz::settings(int narg, char **arg)
         error->all(FLERR, "Pair style fiber/hertz: segmax = {} must be > 0", segmax);
       segmax_user = 1;
       iarg += 2;
+    } else if (strcmp(arg[iarg], "law") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Pair style fiber/hertz: law needs a value");
+      if (strcmp(arg[iarg + 1], "hertz") == 0)
+        law = FiberContact::NormalLaw::HERTZ;
+      else if (strcmp(arg[iarg + 1], "linear") == 0)
+        law = FiberContact::NormalLaw::LINEAR;
+      else
+        error->all(FLERR, "Pair style fiber/hertz: law {} unknown (allowed: hertz, linear)",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else
-      error->all(FLERR, "Pair style fiber/hertz: unknown keyword {} (allowed: segmax)", arg[iarg]);
+      error->all(FLERR, "Pair style fiber/hertz: unknown keyword {} (allowed: law, segmax)",
+                 arg[iarg]);
   }
 }
 
@@ -791,7 +804,9 @@ double PairFiberHertz::init_one(int i, int j)
   diam[j][i] = diam[i][j];
   kn[j][i] = kn[i][j];
   // frictionless until a style with friction sets the spring
-  model[i][j] = model[j][i] = {diam[i][j], {kn[i][j]}, {0.0, 0.0}};
+  const FiberContact::NormalLaw normal = {kn[i][j],
+                                          static_cast<FiberContact::NormalLaw::Kind>(law)};
+  model[i][j] = model[j][i] = {diam[i][j], normal, {0.0, 0.0}};
   return diam[i][j] + 2.0 * segmax;
 }
 
@@ -839,6 +854,7 @@ void PairFiberHertz::write_restart_settings(FILE *fp)
   fwrite(&segmax, sizeof(double), 1, fp);
   fwrite(&segmax_user, sizeof(int), 1, fp);
   fwrite(&mix_flag, sizeof(int), 1, fp);
+  fwrite(&law, sizeof(int), 1, fp);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -849,10 +865,12 @@ void PairFiberHertz::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &segmax, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &segmax_user, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &mix_flag, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &law, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&segmax, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&segmax_user, 1, MPI_INT, 0, world);
   MPI_Bcast(&mix_flag, 1, MPI_INT, 0, world);
+  MPI_Bcast(&law, 1, MPI_INT, 0, world);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -873,7 +891,7 @@ void PairFiberHertz::write_data_all(FILE *fp)
 
 /* ----------------------------------------------------------------------
    the contacts between the segments owned by atoms i and j, as the last
-   force evaluation left them: their energy (Hertz terms, parallel blend and,
+   force evaluation left them: their energy (normal terms, parallel blend and,
    with friction, the springs); svector: the sum of their F_n, of their
    |F_t| and the number that stick. fforce is 0: contact forces act at the
    closest points of the segments, not along the line between i and j.
@@ -1006,7 +1024,7 @@ double PairFiberHertz::memory_usage()
 }
 
 /* ----------------------------------------------------------------------
-   the Hessian of the Hertz terms at the configuration of the last force
+   the Hessian of the normal terms at the configuration of the last force
    evaluation: each term's closest points move with its nodes, a point on a
    segment end (joint, fiber end) stays there
 ------------------------------------------------------------------------- */
@@ -1019,8 +1037,8 @@ void PairFiberHertz::add_hessian(FiberHessianSink &sink)
         bool free_s, free_t;
         FiberHessian::free_parameters(ct, free_s, free_t);
         double H[12][12];
-        FiberHessian::hertz(x[ct.node[0]], x[ct.node[1]], x[ct.node[2]], x[ct.node[3]], ct.c,
-                            free_s, free_t, m.normal.kn, m.diam, sign, H);
+        FiberHessian::normal_term(x[ct.node[0]], x[ct.node[1]], x[ct.node[2]], x[ct.node[3]], ct.c,
+                                  free_s, free_t, m.normal, m.diam, sign, H);
         sink.add(ct.node, H);
       },
       [&](const FiberContact::Model &m, const int(&node)[4], const FiberContact::Blend &b) {

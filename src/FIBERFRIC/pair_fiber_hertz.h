@@ -47,10 +47,11 @@ class PairFiberHertz : public Pair, public FiberHessianTerms {
   void add_hessian(FiberHessianSink &) override;
 
  protected:
-  double **diam, **kn;            // per type pair: fiber diameter D, Hertz stiffness k_n
+  double **diam, **kn;            // per type pair: fiber diameter D, normal stiffness k_n
   FiberContact::Model **model;    // per type pair: the contact model (init_one)
   double segmax;                  // longest segment the cutoffs allow for
   int segmax_user;                // 1 if segmax was set in pair_style
+  int law;                        // normal law of every type pair: FiberContact::NormalLaw::Kind
 
   // chain topology per owned and ghost atom: tags and local indices (closest
   // image) of the up to two bond partners; 0 / -1 where there is none

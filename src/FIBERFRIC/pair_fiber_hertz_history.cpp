@@ -36,7 +36,8 @@ using FiberContact::Spring;
 // whatever pair styles the writing run made before
 static constexpr char HISTORY_ID[] = "FIBER_SPRINGS";
 
-// default k_t: secant normal stiffness F_n/delta of the Hertz law at 1% overlap
+// default k_t: secant normal stiffness F_n/delta of the Hertz law at 1%
+// overlap, under law linear too (the friction stays the paper's)
 static constexpr double KT_OVERLAP = 0.01;
 
 /* ---------------------------------------------------------------------- */
@@ -207,7 +208,7 @@ int PairFiberHertzHistory::pull(Candidate &cand, int slot, int orient, const Con
         false,
         slid ? m.spring.gamma : 0.0,
         fn,
-        ct.delta > 0.0 ? -1.5 * fn / ct.delta : 0.0};    // F_n = k_n delta^(3/2)
+        -m.normal.stiffness(ct.delta)};
     FiberHessian::free_parameters(ct, t.free_s, t.free_t);
     spring_terms.push_back(t);
   }
@@ -412,7 +413,7 @@ void PairFiberHertzHistory::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style fiber/hertz/history [segmax L] [slip remove|truncate]
+   pair_style fiber/hertz/history [segmax L] [law hertz|linear] [slip remove|truncate]
 ------------------------------------------------------------------------- */
 
 void PairFiberHertzHistory::settings(int narg, char **arg)
@@ -431,12 +432,13 @@ void PairFiberHertzHistory::settings(int narg, char **arg)
         error->all(FLERR,
                    "Pair style fiber/hertz/history: slip {} unknown (allowed: remove, truncate)",
                    arg[iarg + 1]);
-    } else if (strcmp(arg[iarg], "segmax") == 0) {
+    } else if (strcmp(arg[iarg], "segmax") == 0 || strcmp(arg[iarg], "law") == 0) {
       base.push_back(arg[iarg]);
       base.push_back(arg[iarg + 1]);
     } else
       error->all(FLERR,
-                 "Pair style fiber/hertz/history: unknown keyword {} (allowed: segmax, slip)",
+                 "Pair style fiber/hertz/history: unknown keyword {} (allowed: law, segmax, "
+                 "slip)",
                  arg[iarg]);
   }
   PairFiberHertz::settings(static_cast<int>(base.size()), base.data());
