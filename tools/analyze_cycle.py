@@ -108,19 +108,21 @@ def analyse_run(path, cyc, pth, converged_only=False):
     """the quantities of the module docstring for one cycle.dat; converged_only:
     leave out the states flagged converged = 0"""
     meta, d = read_cycle(path, *(("converged",) if converged_only else ()))
-    if converged_only:
-        d = d[d["converged"] == 1]
     gamma = float(meta.get("gamma_S", "nan"))
     seed = int(meta.get("seed", "0"))
     c = int(d["cycle"].max()) if cyc is None else cyc
-    dc = d[d["cycle"] == c]
-    comp, rel = dc[dc["phase"] == 1], dc[dc["phase"] == -1]
     # a later cycle starts where the release before it ended (no contact
     # left, P < Pmin): that state opens its compression, so that rho_C is
-    # bracketed even when the first compression step already jams
-    before = d[(d["cycle"] == c - 1) & (d["phase"] == -1)]
+    # bracketed even when the first compression step already jams (a
+    # flagged release end is left out as any flagged state, not replaced
+    # by the release state before it)
+    before = d[(d["cycle"] == c - 1) & (d["phase"] == -1)][-1:]
+    if converged_only:
+        d, before = d[d["converged"] == 1], before[before["converged"] == 1]
+    dc = d[d["cycle"] == c]
+    comp, rel = dc[dc["phase"] == 1], dc[dc["phase"] == -1]
     if len(before):
-        comp = np.concatenate([before[-1:], comp])
+        comp = np.concatenate([before, comp])
     rho, z, P = comp["rho"], comp["z"], comp["P"]
     rhoC, i = interp_cross(rho, P, pth)
     # the contacts jump at jamming: N_C is z of the first jammed state
@@ -143,7 +145,9 @@ def analyse_run(path, cyc, pth, converged_only=False):
                 best, rhoCf, alphaf = res, rc, cf[0]
     lx = np.concatenate([rho, rel["rho"]])
     AP = loop_area(lx, np.concatenate([P, rel["P"]]))
-    W = float(np.sum(0.5 * (P[1:] + P[:-1]) * np.diff(rho)))  # compression work, integral P drho
+    # compression work, integral P drho (the loop over it needs jammed states: a
+    # compression whose jammed states are all flagged has none)
+    W = float(np.sum(0.5 * (P[1:] + P[:-1]) * np.diff(rho)))
     Az = loop_area(lx, np.concatenate([z, rel["z"]]))
     # monotonicity above jamming: largest relative drop of P between successive states
     Pj = P[m]
@@ -152,7 +156,7 @@ def analyse_run(path, cyc, pth, converged_only=False):
         drop = max(drop, (Pj[k - 1] - Pj[k]) / Pj[k - 1])
     return dict(path=path, gamma=gamma, seed=seed, cycle=c, comp=comp, rel=rel, rhoC=rhoC, NC=NC,
                 rhoC_coarse=rhoC_coarse, NC_coarse=NC_coarse, nfine=nfine,
-                rhoCf=rhoCf, alphaf=alphaf, fdiss=AP / W if W > 0 else float("nan"),
+                rhoCf=rhoCf, alphaf=alphaf, fdiss=AP / W if W > 0 and m.sum() >= 2 else float("nan"),
                 alpha=alpha, dalpha=dalpha, pref=pref, AP=AP, Az=Az, P0=P[0], z0=z[0],
                 maxdrop=drop, Pmax=P.max(), Nf=int(meta.get("Nf", "0")),
                 Es=comp["E_stretch"][-1], Eb=comp["E_bend"][-1], T=texture(comp))

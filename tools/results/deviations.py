@@ -146,7 +146,11 @@ ALPHA_LITERATURE = [
     "Silbert, Liu and Nagel, Phys. Rev. E 68, 011306, 2003): 3/2 for Hertz contacts (a = 5/2), 1 for linear "
     "ones. FIBERFRIC's contacts are Hertzian (F_n = k_n δ^3/2, MODEL.md): where the contacts rather than the "
     "fibers' bending take the compression, next to jamming, the same count gives 1.5, and the slope should "
-    "follow the contact law (issue 25, item 3 asks for the rerun with a linear contact law, 1 against 1.5).",
+    "follow the contact law. Measured with `pair_style fiber/hertz law hertz|linear` (40 fibers, 5 seeds, "
+    "[jamming.md](jamming.md)): with Hertz contacts the slope next to jamming is 1.28 (median of 8 states "
+    "within 0.02 of rho_C), rising to 2.4 beyond 0.05 and 3-4 at 0.1; the linear law's states next to jamming "
+    "are mostly out of balance (fiber/newton with a stiffness that jumps where contacts open), so the test "
+    "against 1 is inconclusive.",
     "",
     "**Measured elsewhere in the repository.** Under the older acceptance rule (P stopped moving), states near "
     "jamming relaxed further by 4-65% in P ([relaxation.md](relaxation.md), MODEL.md): the near-jamming "
