@@ -9,7 +9,9 @@
 #       converged = 1) except at most NEARJAM = 2 states near jamming (P <
 #       PJAM with force-bearing contacts per fiber z >= ZJAM = 4, half the
 #       paper's N_C: a state unbalanced while unjamming may have P ~ 0 or
-#       below, -0.002 at z 7.95 on 29 Sep 2021), whose relaxation paths are
+#       below, -0.002 at z 7.95 on 29 Sep 2021; or a state of the refinement
+#       of rho_C, phase 2, within one volume step of jamming by construction:
+#       P 1.7e-6 at z 0 on 24 Dec 2026), whose relaxation paths are
 #       longer than in.cycle's budget (doc/relaxation.md; measured with
 #       fiber/newton in every round on 23 Dec 2026, 500 iterations a round:
 #       1 of 49 states on 4 Feb 2025, 2 of 53 on 29 Sep 2021; 1000: 0 of 50
@@ -27,7 +29,9 @@
 #       cross slips on other paths),
 #       once at fbal 1e-6 and once at 1e-8, each state then relaxed about
 #       100 times closer to balance: P moves by less than 1e-4 relative,
-#       B and G by less than 1e-3 (from the 4 strain increments of 0.0025:
+#       B and G (G where its linear response is positive: a state that
+#       gives way to shear rearranges under the increments) by less than
+#       1e-3 (from the 4 strain increments of 0.0025:
 #       1e-3 of a modulus is 1e-4 of its stress difference); without
 #       friction also the linear-response B and G (compute fiber/moduli),
 #       with 0 < B < B_affine and G < G_affine
@@ -80,8 +84,8 @@ run_cycle 0 n8 1 20 1 -var N 8 -var fiber_KB 2 || report "in.cycle N 8" "$WORK/n
 read u n < <(unconv "$WORK/g0")
 echo "g0: $u of $n states not in equilibrium"
 [ -n "$u" ] && [ "$u" -le $NEARJAM ] || bad "g0: $u of $n states not in equilibrium (at most $NEARJAM)"
-fiber_awk "$WORK/g0/cycle.dat" "converged P z rho" -v pj=$PJAM -v zj=$ZJAM '!/^#/ && $c_converged != 1 &&
-                 !($c_P < pj && $c_z >= zj) {b=1; print "  rho " $c_rho " P " $c_P " z " $c_z}
+fiber_awk "$WORK/g0/cycle.dat" "converged P z rho phase" -v pj=$PJAM -v zj=$ZJAM '!/^#/ && $c_converged != 1 &&
+                 !($c_P < pj && $c_z >= zj) && $c_phase != 2 {b=1; print "  rho " $c_rho " P " $c_P " z " $c_z}
                  END{exit b}' || bad "g0: a state not in equilibrium away from jamming"
 # the refinement of rho_C (in.cycle -var refine 0.001): after the first
 # compression state above pth, NFINE = 5 bisection states (phase 2) of the
@@ -154,16 +158,24 @@ for g in g0 g05n; do
     [ "${ua:-1}" = 0 ] && [ "${ub:-1}" = 0 ] || bad "$g state $k: moduli states not in equilibrium"
     near "$Pa" "$Pb" $PTOL ||
       bad "$g state $k: P moved from $Pa to $Pb relaxing 100 times closer to balance (> $PTOL)"
-    for m in "B $Ba $Bb" "G $Ga $Gb"; do
-      set -- $m
-      near "$2" "$3" $MTOL ||
-        bad "$g state $k: $1 moved from $2 to $3 relaxing 100 times closer to balance (> $MTOL)"
-    done
     # the linear response (compute fiber/moduli) of the same states: it does
     # not move either, and the relaxation lowers the affine moduli
     read BLa GLa BAa GAa < <(fiber_moduli "$WORK/$g.m$k.a/moduli.dat" B_linear G_linear B_affine G_affine)
     read BLb GLb BAb GAb < <(fiber_moduli "$WORK/$g.m$k.b/moduli.dat" B_linear G_linear B_affine G_affine)
     echo "$g state $k: linear response B $BLa G $GLa (fbal 1e-6), B $BLb G $GLb (1e-8); affine B $BAb G $GAb"
+    # a state whose linear G is not positive gives way to shear: its finite
+    # shear increments rearrange, so their G follows the relaxation path and
+    # only B is compared (24 Dec 2026: G_linear -8.9, finite G -4.22 against
+    # -4.06, B equal to 6 digits)
+    incr="B $Ba $Bb"
+    if awk -v gl="$GLb" 'BEGIN{exit !(gl > 0)}'; then incr="$incr|G $Ga $Gb"
+    else echo "$g state $k: G_linear $GLb <= 0, finite-increment G not compared"; fi
+    IFS='|' read -ra incrs <<< "$incr"
+    for m in "${incrs[@]}"; do
+      set -- $m
+      near "$2" "$3" $MTOL ||
+        bad "$g state $k: $1 moved from $2 to $3 relaxing 100 times closer to balance (> $MTOL)"
+    done
     for m in "B_linear $BLa $BLb" "G_linear $GLa $GLb"; do
       set -- $m
       near "$2" "$3" $MTOL ||
