@@ -48,7 +48,9 @@ box=0.769; NBEFORE=2; RHOTOL=1e-9; JTOL=3e-3
 rm -rf "$WORK"; mkdir -p "$WORK"
 for np in 1 8; do
   t0=$(date +%s)
-  CYCLE_NP=$np run_cycle 0.5 np$np 0 $MAXITER $PSTART -var min cg ||
+  # (no refinement of rho_C: its 5 states next to jamming would double a
+  # run that ends at the first jammed state, and the ranks are the test)
+  CYCLE_NP=$np run_cycle 0.5 np$np 0 $MAXITER $PSTART -var min cg -var refine 0 ||
     report "in.cycle gamma_S 0.5 on $np ranks" "$WORK/np$np" $?
   echo "np $np: in.cycle took $(( $(date +%s) - t0 )) s"
 done
