@@ -56,11 +56,13 @@ def texture(t):
 
 
 def interp_cross(x, y, yth):
-    """first x where y goes above yth (linear interpolation), index of it"""
+    """first x where y goes above yth (linear interpolation), index of it; nan and
+    None when y starts above yth (the crossing is not bracketed: x[0] would only
+    be an upper bound, as when a flagged release end is left out)"""
     for i in range(len(y)):
         if y[i] > yth:
             if i == 0:
-                return x[0], 0
+                return float("nan"), None
             f = (yth - y[i - 1]) / (y[i] - y[i - 1])
             return x[i - 1] + f * (x[i] - x[i - 1]), i
     return float("nan"), None

@@ -5,6 +5,7 @@ Phys. Rev. E 80, 016115). Nothing in the output is edited by hand.
 
   /usr/bin/python3 tools/make_results.py doc/data > doc/results.md
   /usr/bin/python3 tools/make_results.py doc/data -o doc/results.md [--figures doc/figures]
+      [--before doc/data/pre-criterion]
 
 Reads DATA/runs.tsv and DATA/{cycle,moduli,strain}.g<gamma>.s<seed>[.<tag>].dat.
 Writes the markdown (stdout, or -o), the figures results_<set>_*.png (default:
@@ -55,9 +56,15 @@ results (rho_C and N_C falling and the hysteresis rising with gamma_S, g = 2.5,
 A_G rising from gamma_S 0 to 0.5) differ between the rules by more than twice
 the combined seed standard deviation. "Not run" without truncate runs.
 
+How the numbers moved (issue 25, item 1), with --before DIR: DIR holds earlier
+runs in the same layout (doc/data/pre-criterion: the runs accepted by the older
+criterion); each set and gamma_S in both gets the seed means before and now and
+their change against twice the combined seed sd, and DIR/README.md is written
+for DIR's files as for DATA's.
+
 The work is split by role in tools/results/: data (reading, per-run
 quantities), exponents (local slopes, window fits, van Wyk's fit), rows
-(verdicts), deviations (the deviation sections), sliprule (the slip-rule
+(verdicts), deviations (the deviation sections), moved (before and now), sliprule (the slip-rule
 section), figures, markdown (this page) and readme (DATA/README.md).
 """
 import argparse
@@ -75,15 +82,23 @@ def main():
     ap.add_argument("data", help="the folder of runs.tsv and the .dat files (doc/data)")
     ap.add_argument("-o", "--output", help="write the markdown here (default: stdout)")
     ap.add_argument("--figures", help="folder for the figures (default: figures/ beside the markdown)")
+    ap.add_argument("--before", help="a folder of earlier runs to compare with (doc/data/pre-criterion)")
     a = ap.parse_args()
     doc = os.path.dirname(os.path.abspath(a.output)) if a.output else os.path.dirname(os.path.abspath(a.data))
     figdir = a.figures or os.path.join(doc, "figures")
     os.makedirs(figdir, exist_ok=True)
-    command = "/usr/bin/python3 tools/make_results.py %s %s %s" % (
-        a.data, "-o" if a.output else ">", a.output or os.path.relpath(os.path.join(doc, "results.md")))
+    command = "/usr/bin/python3 tools/make_results.py %s %s %s%s" % (
+        a.data, "-o" if a.output else ">", a.output or os.path.relpath(os.path.join(doc, "results.md")),
+        " --before " + a.before if a.before else "")
     runs, skipped, tsv = load_runs(a.data)
+    before = None
+    if a.before:
+        before, bskipped, btsv = load_runs(a.before)
+        with open(os.path.join(a.before, "README.md"), "w") as f:
+            f.write(readme(before, bskipped, btsv, command))
     text = results(runs, skipped, figdir, os.path.relpath(figdir, doc), command, a.data,
-                   os.path.relpath(os.path.join(a.data, "README.md"), doc))
+                   os.path.relpath(os.path.join(a.data, "README.md"), doc),
+                   before and (before, a.before))
     with open(os.path.join(a.data, "README.md"), "w") as f:
         f.write(readme(runs, skipped, tsv, command))
     if a.output:

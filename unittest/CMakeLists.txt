@@ -183,6 +183,12 @@ fiberfric_input_test(cycle.checkpoint "ERROR: checkpoint = -1:" checkpoint=-1)
 fiberfric_input_test(cycle.resume "ERROR: resume = maybe:" resume=maybe)
 fiberfric_input_test(cycle.progress "ERROR: progress = file:" progress=file)
 fiberfric_input_test(cycle.resume_none "ERROR: resume yes: no checkpoint" resume=yes)
+# a checkpoint of other settings (the variables the check reads, as
+# tools/cycle_checkpoint.lmp writes them): the error names the checkpoint's
+fiberfric_input_test(cycle.resume_settings
+                     "ERROR: resume yes: cycle.dat.checkpoint was made with gamma=0,N=4,"
+                     COPY=${CMAKE_CURRENT_SOURCE_DIR}/input/checkpoint.gamma0:cycle.dat.checkpoint
+                     resume=yes gamma=0.5)
 
 # checkpoint and resume (unittest/resume/check_resume.sh): a run killed by a
 # signal from the test after K rows, then resumed, writes the file of an

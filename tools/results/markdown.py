@@ -9,6 +9,7 @@ from .data import (FAST, HALVES, PTH, SEEDS, by_gamma, describe_tag, reference_t
 from .deviations import balance_statement, deviations
 from .exponents import NEAR, WINDOWS, ends
 from .figures import figure_name, gamma_colours, set_figures
+from .moved import moved_section
 from .rows import cell, num, pm, reference_rows, span, table
 from .sliprule import TITLE as SLIP_TITLE, slip_rule_section
 
@@ -290,17 +291,28 @@ def resolution_text(runs, dvv):
 
 def kept_text(runs):
     """how much keeping the unconverged states would change rho_C and N_C"""
-    changed = [r for r in runs if not (np.isclose(r["rhoC"], r["rhoC_all"], rtol=0, atol=1e-9)
-                                       and np.isclose(r["NC"], r["NC_all"], rtol=0, atol=1e-9))]
+    changed = [r for r in runs if not (np.isclose(r["rhoC"], r["rhoC_all"], rtol=0, atol=1e-9, equal_nan=True)
+                                       and np.isclose(r["NC"], r["NC_all"], rtol=0, atol=1e-9, equal_nan=True))]
     if not changed:
         return "Keeping them would change no run's rho_C or N_C."
-    return ("Keeping them (tools/analyze_cycle.py's default) changes rho_C and N_C in %d of %d runs, by up to %s "
-            "and %s (per-run tables)." % (len(changed), len(runs),
-                                          num(max(abs(r["rhoC"] - r["rhoC_all"]) for r in changed), 2),
-                                          num(max(abs(r["NC"] - r["NC_all"]) for r in changed), 2)))
+    # without the flagged states a run may have no accepted state below pth before its first jammed one
+    lost = [r for r in changed if not np.isfinite(r["rhoC"])]
+    moved = [r for r in changed if np.isfinite(r["rhoC"])]
+    text = "Keeping them (tools/analyze_cycle.py's default) changes rho_C and N_C in %d of %d runs" % (
+        len(changed), len(runs))
+    if moved:
+        text += ", by up to %s and %s (per-run tables)" % (
+            num(np.nanmax([abs(r["rhoC"] - r["rhoC_all"]) for r in moved]), 2),
+            num(np.nanmax([abs(r["NC"] - r["NC_all"]) for r in moved]), 2))
+    if lost:
+        text += "; in %d of them (%s) no accepted state below P = %g precedes the first jammed one of the measured " \
+                "compression, so that rho_C is not bracketed and is n/a" % (
+                    len(lost), ", ".join(r["name"] for r in lost), PTH)
+    return text + "."
 
 
-def results(runs, skipped, figdir, links, command, data, readme_link):
+def results(runs, skipped, figdir, links, command, data, readme_link, before=None):
+    """the page; before: (earlier runs, their folder) for the section of how the numbers moved"""
     paper, fast = tagged(runs, ""), tagged(runs, FAST)
     sets = [(set_label(""), paper)] + variants_of(runs, "") + variants_of(runs, FAST) + [(set_label(FAST), fast)]
     colour = gamma_colours(runs)
@@ -316,6 +328,8 @@ def results(runs, skipped, figdir, links, command, data, readme_link):
            "## What was run", ""] + protocol_text(runs) + [""] + what_was_run(sets)
     if skipped:
         out += ["", "Not used: " + "; ".join("%s: %s" % s for s in skipped) + "."]
+    if before:
+        out += ["", "## Before and after the force-balance criterion", ""] + moved_section(runs, *before)
     out += ["", "## The paper's set (250 fibers, N 4)", ""]
     out += set_section(paper, "paper", figdir, links, colour, [(set_label(FAST), fast)] + variants_of(runs, ""), "")
     out += ["", "## The deviations from the paper, with their evidence", ""] + deviations(paper, sets, links)

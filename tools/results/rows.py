@@ -101,6 +101,15 @@ def apart(ra, rb, key):
     return mb - ma, 2 * np.hypot(sa, sb)
 
 
+def gap(ra, rb, key):
+    """b - a of the seed means of key, twice their combined seed sd, and whether it
+    can be judged: both sides need 2 seeds with a value, as mean_sd
+    takes the sd of one seed as 0 and any difference would count"""
+    d, s = apart(ra, rb, key)
+    n = min(mean_sd(ra, key)[2], mean_sd(rb, key)[2])
+    return d, s, bool(n >= 2 and np.isfinite(d))
+
+
 def pooled_fit(runs, points):
     """log-log fit over the (dx, y) points of all runs: exponent, its standard error, points"""
     xy = [points(r) for r in runs]

@@ -6,7 +6,7 @@ and which of the paper's friction results change with the rule."""
 import numpy as np
 
 from .data import by_gamma, set_label, tagged
-from .rows import apart, cell, mean_sd, num, row_each, row_hysteresis, row_prefactor, row_trend, table
+from .rows import cell, gap, num, row_each, row_hysteresis, row_prefactor, row_trend, table
 
 TRUNCATE = "truncate"
 TITLE = "The slip rule: remove (the paper's) against truncate"
@@ -68,15 +68,6 @@ def rule_rows(tag, br, bt):
         rows += [[tag, "%g" % g, rule, seeds_of(rr)] + [cell(rr, k, p) for _, k, p in QUANTITIES]
                  for rule, rr in both]
     return rows
-
-
-def gap(ra, rb, key):
-    """truncate - remove of the seed means of key, twice their combined seed sd, and
-    whether it can be judged: both rules need 2 seeds with a value, as mean_sd
-    takes the sd of one seed as 0 and any difference would count"""
-    d, s = apart(ra, rb, key)
-    n = min(mean_sd(ra, key)[2], mean_sd(rb, key)[2])
-    return d, s, bool(n >= 2 and np.isfinite(d))
 
 
 def gap_text(g, d, s, judged):

@@ -3,7 +3,8 @@
 # examples/moduli/in.moduli (tools/check_settings.lmp) or tools/paper_study.sh
 # with some settings changed, in a fresh WORKDIR.
 #   check_input.sh LMP REPO WORKDIR TARGET EXPECT [NAME=VALUE ...]
-# TARGET cycle or moduli: each NAME=VALUE is a -var NAME VALUE; study: the
+# TARGET cycle or moduli: each NAME=VALUE is a -var NAME VALUE, but COPY=SRC:DEST
+# copies the file SRC to WORKDIR/DEST before the run; study: the
 # environment, with OUT and DATA in WORKDIR and LMP a missing file. EXPECT:
 #   the start of the error line ("ERROR: gamma = -0.1:"): the run must exit
 #       non-zero with it and before any work (lmp: no data file read, no
@@ -20,7 +21,12 @@ t0=$(date +%s.%N)
 case $TARGET in
   cycle|moduli)
     args=()
-    for a in "$@"; do args+=(-var "${a%%=*}" "${a#*=}"); done
+    for a in "$@"; do
+      case $a in
+        COPY=*) a=${a#COPY=}; cp "${a%%:*}" "${a#*:}" || exit 1 ;;
+        *) args+=(-var "${a%%=*}" "${a#*=}") ;;
+      esac
+    done
     "$LMP" -in "$REPO/examples/$TARGET/in.$TARGET" -nocite -log log.lammps \
       -var tools "$REPO/tools" -var potentials "$REPO/potentials" "${args[@]}" > out.txt 2>&1 ;;
   study)
