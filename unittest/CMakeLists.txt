@@ -119,6 +119,13 @@ add_test(NAME physics.friction_8ranks
                  ${MPIEXEC_EXECUTABLE})
 set_tests_properties(physics.friction_8ranks PROPERTIES TIMEOUT 900 PROCESSORS 2 LABELS "physics;mpi")
 
+# doc/results.md regenerated from doc/data is the committed page
+# (unittest/results/check_results.sh)
+add_test(NAME results.up_to_date
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/results/check_results.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/results)
+set_tests_properties(results.up_to_date PROPERTIES TIMEOUT 120 LABELS results)
+
 # the make route (tools/install-into-lammps.sh, Install.sh, make yes-fiberfric)
 # on a copy of this build's LAMMPS tree: version header, compiles, uninstall
 add_test(NAME make_route
