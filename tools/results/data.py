@@ -157,7 +157,7 @@ def moduli_quantities(path, rhoC, measured=None):
     whose strain paths all converged: over all of them (beta, g) and over the windows
     of exponents.py, the local slopes, |G|/B (and linear-response |G|/B where the
     file has it), and fratio of the cycle state each was measured from (measured:
-    the states of the measured compression)"""
+    the states of the measured compression; None: not applicable, nan)"""
     d = read_columns(path, MODULI + present(path, LINEAR)) if path else None
     if d is None:
         none = (np.array([]), np.array([]))
@@ -256,7 +256,11 @@ def load_runs(data):
                  tsv=tsv.get(base))
         r.update(run_cost(r["tsv"], r["states"]))
         moduli, strain = files.get("moduli"), files.get("strain")
-        r.update((moduli and guarded(skipped, moduli_quantities, moduli, r["rhoC"], r["measured"])) or
+        # under the criterion (no accepted jammed state out of balance) in.moduli
+        # relaxes each state again to it and flags what fails: the cycle state's
+        # own balance then says nothing of the moduli state (it may be a flagged one)
+        source = r["measured"] if (r["jam_fratio"] > FBAL).any() else None
+        r.update((moduli and guarded(skipped, moduli_quantities, moduli, r["rhoC"], source)) or
                  moduli_quantities(None, r["rhoC"]))
         r.update((strain and guarded(skipped, normal_stress, strain)) or normal_stress(None))
         r.update((strain and guarded(skipped, shear_linearity, strain)) or shear_linearity(None))

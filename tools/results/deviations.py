@@ -48,7 +48,8 @@ def balance_table(sets):
                   "accepted (converged = 1)", "accepted with fmax/<F_n> > %s" % sci(FBAL),
                   "accepted with fmax/<F_n> > %s" % sci(FAR_OFF), "median fmax/<F_n> of the accepted",
                   "states of the fits above %s (measured compression)" % sci(FBAL),
-                  "moduli states measured from a cycle state above %s" % sci(FBAL)],
+                  "moduli states measured from a cycle state above %s (runs accepted before the criterion; "
+                  "under it in.moduli relaxes each state to it again)" % sci(FBAL)],
                  [balance_row(label, runs) for label, runs in sets if runs])
 
 
