@@ -33,9 +33,14 @@ fiberfric_mpi_env() {
 fiberfric_private_lmp() {
   local lmp=${LMP:-$FIBERFRIC_BUILD_DIR/lmp}
   mkdir -p "$1/bin"
-  # the library beside the binary: LMP may be another release's build
-  flock "${FIBERFRIC_BUILD_LOCK:-/tmp/fiberfric-build.lock}" \
-    cp "$lmp" "$(dirname "$lmp")/liblammps.so.0" "$1/bin/"
+  # the library beside the binary: LMP may be another release's build; each
+  # is copied beside and renamed over, as a run of another study in the same
+  # folder may be using the old one (cp would rewrite its pages in place)
+  local f
+  for f in "$lmp" "$(dirname "$lmp")/liblammps.so.0"; do
+    flock "${FIBERFRIC_BUILD_LOCK:-/tmp/fiberfric-build.lock}" \
+      sh -c 'cp "$1" "$2.new.$$" && mv -f "$2.new.$$" "$2"' - "$f" "$1/bin/$(basename "$f")" || return 1
+  done
   export LD_LIBRARY_PATH="$1/bin${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 }
 
