@@ -173,6 +173,11 @@ fiberfric_input_test(moduli.deps_steps "ERROR: deps = 0.003:" deps=0.003 file=${
 fiberfric_input_test(moduli.file "ERROR: file = ${input_work}/none:" file=${input_work}/none)
 fiberfric_input_test(moduli.linear "ERROR: linear = maybe:" linear=maybe file=${input_restart})
 fiberfric_input_test(moduli.file_N "ERROR: N = 8:" N=8 file=${input_restart})
+# a state with negative curvature: in.moduli without linear response
+add_test(NAME input.moduli.unstable
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/input/check_unstable.sh $<TARGET_FILE:lmp>
+                 ${CMAKE_SOURCE_DIR} ${input_work}/moduli.unstable)
+set_tests_properties(input.moduli.unstable PROPERTIES TIMEOUT 60 LABELS input)
 set_tests_properties(input.moduli.valid input.moduli.N input.moduli.ftol input.moduli.eps
                      input.moduli.deps input.moduli.deps_steps input.moduli.file_N
                      PROPERTIES FIXTURES_REQUIRED input_restart)
