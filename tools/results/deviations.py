@@ -299,8 +299,10 @@ G_LITERATURE = [
     "outside the linear window (below 1e-5 to 1e-4). Under `slip truncate` the fall is 6 to 69 times. The "
     "frictional moduli at 1%, and with them g, depend on the amplitude and the slip rule. "
     "[relaxation.md](relaxation.md): finite-increment moduli with friction are path-dependent at the level of "
-    "the tolerance (one 40-fiber state: B 186 against 224, G 42 against 48 at fbal 1e-6 against 1e-8). Issue "
-    "25, item 5 asks for the two slip rules compared over seeds.",
+    "the tolerance (one 40-fiber state: B 186 against 224, G 42 against 48 at fbal 1e-6 against 1e-8). The "
+    "two slip rules are compared over seeds at 40 fibers in the slip-rule section below. With friction most "
+    "jammed states fail the force-balance criterion and are left out ([relaxation.md](relaxation.md), "
+    "*Friction*): the friction numbers here rest on the few that pass.",
 ]
 
 
@@ -335,8 +337,15 @@ def g_verdict(rf, bg, fr):
                 "the slip rule; the rerun and the slip-rule comparison (items 1 and 5) decide." % (why, seen))
     if len(ok) == len(fr):
         return "**reproduced:** %s." % seen
-    return ("**open:** %s; the amplitude and the slip rule are the candidates (items 4 and 5), not measured on "
-            "this set." % seen)
+    if not any(np.isfinite(r["g"]) for r in rf):
+        jam = sum(len(r["jam_fratio"]) + r["jam_flagged"] for r in rf)
+        return ("**open:** no run with friction has a g: under the force-balance criterion %d of its %d jammed "
+                "cycle states and %d of its %d moduli states are out of balance and left out "
+                "([relaxation.md](relaxation.md), *Friction*: the solvers do not balance frictional states at "
+                "this size)." % (sum(r["jam_flagged"] for r in rf), jam, sum(r["mod_bad"] for r in rf),
+                                 sum(r["mod_n"] for r in rf)))
+    return ("**open:** %s; the amplitude and the slip rule are the candidates (doc/moduli.md, and the slip-rule "
+            "section at 40 fibers), not measured on this set." % seen)
 
 
 def deviations(paper, sets, links):
