@@ -92,18 +92,22 @@ def refined(comp, i, fine, pth, rhoC, NC):
     phase 2), which bisects the step across pth from comp[i - 1] to comp[i]:
     the densest state at or below pth and the least dense one above it
     (beyond that) bracket rho_C, interpolated between them; N_C is z of the
-    upper one. The coarse rhoC and NC without a refinement."""
-    if i is None or i == 0 or len(fine) == 0:
-        return rhoC, NC, len(fine)
+    upper one. The coarse rhoC and NC without a refinement. Also the densities
+    of the two ends of the bracket (nan without a crossing)."""
+    if i is None:
+        return rhoC, NC, len(fine), float("nan"), float("nan")
+    coarse = rhoC, NC, len(fine), comp["rho"][i - 1], comp["rho"][i]
+    if len(fine) == 0:
+        return coarse
     states = np.concatenate([comp[i - 1:i + 1], fine])
     below = states[states["P"] <= pth]
     lo = below[np.argmax(below["rho"])]
     above = states[(states["P"] > pth) & (states["rho"] > lo["rho"])]
     if len(above) == 0:
-        return rhoC, NC, len(fine)
+        return coarse
     hi = above[np.argmin(above["rho"])]
     f = (pth - lo["P"]) / (hi["P"] - lo["P"])
-    return lo["rho"] + f * (hi["rho"] - lo["rho"]), hi["z"], len(fine)
+    return lo["rho"] + f * (hi["rho"] - lo["rho"]), hi["z"], len(fine), lo["rho"], hi["rho"]
 
 
 def analyse_run(path, cyc, pth, converged_only=False):
@@ -130,7 +134,13 @@ def analyse_run(path, cyc, pth, converged_only=False):
     # the contacts jump at jamming: N_C is z of the first jammed state
     NC = z[i] if i is not None else float("nan")
     rhoC_coarse, NC_coarse = rhoC, NC
-    rhoC, NC, nfine = refined(comp, i, dc[dc["phase"] == 2], pth, rhoC, NC)
+    rhoC, NC, nfine, lo, hi = refined(comp, i, dc[dc["phase"] == 2], pth, rhoC, NC)
+    # flagged states left out may leave two accepted states many volume steps
+    # apart around the crossing: rho_C is not resolved there (N_C would be z
+    # of a state far above jamming), and is n/a
+    dvv = float(meta.get("dV/V", "nan"))
+    if hi / lo > (1.0 + 1e-9) / (1.0 - dvv):
+        rhoC = NC = rhoC_coarse = NC_coarse = float("nan")
     m = P > pth
     alpha, dalpha, pref = loglog_fit(rho[m] - rhoC, P[m])
     # 3-parameter fit P = A (rho - rho_C)^alpha over P > pth: scan rho_C below

@@ -11,7 +11,7 @@ import numpy as np
 from .data import FAR_OFF, FBAL, PTH, by_gamma, set_gammas
 from .exponents import NEAR, WINDOWS, ends
 from .figures import figure_name
-from .rows import GB_MAX, TARGET, cell, num, per_gamma, span, table, trend
+from .rows import GB_MAX, TARGET, cell, num, over_finite, per_gamma, span, table, trend
 
 
 
@@ -200,7 +200,7 @@ def alpha_verdict(runs, bg, gammas, s0, s1):
     fit, where = within_text(bg, gammas, "alpha", "P", TARGET["alpha"])
     pattern = ("%s; the local slope runs from %s (median over runs at the first inner state) to %s (at the "
                "last); van Wyk's form fits worse than the power law in %d of %d runs" % (
-                   where, num(np.nanmedian(s0), 2), num(np.nanmedian(s1), 2),
+                   where, num(over_finite(np.median, s0), 2), num(over_finite(np.median, s1), 2),
                    sum(r["rms_vw"] > r["rms_power"] for r in runs), len(runs)))
     why = unbalanced(runs, "fit_fratio")
     if why:

@@ -10,7 +10,7 @@ from .deviations import balance_statement, deviations
 from .exponents import NEAR, WINDOWS, ends
 from .figures import figure_name, gamma_colours, set_figures
 from .moved import moved_section
-from .rows import cell, num, pm, reference_rows, span, table
+from .rows import cell, num, over_finite, pm, reference_rows, span, table
 from .sliprule import TITLE as SLIP_TITLE, slip_rule_section
 
 
@@ -302,11 +302,12 @@ def kept_text(runs):
         len(changed), len(runs))
     if moved:
         text += ", by up to %s and %s (per-run tables)" % (
-            num(np.nanmax([abs(r["rhoC"] - r["rhoC_all"]) for r in moved]), 2),
-            num(np.nanmax([abs(r["NC"] - r["NC_all"]) for r in moved]), 2))
+            num(over_finite(np.max, [abs(r["rhoC"] - r["rhoC_all"]) for r in moved]), 2),
+            num(over_finite(np.max, [abs(r["NC"] - r["NC_all"]) for r in moved]), 2))
     if lost:
-        text += "; in %d of them (%s) no accepted state below P = %g precedes the first jammed one of the measured " \
-                "compression, so that rho_C is not bracketed and is n/a" % (
+        text += "; in %d of them (%s) no two accepted states at most one volume step apart bracket the crossing " \
+                "of P = %g on the measured compression (the states around it are flagged), so that rho_C is not " \
+                "resolved and is n/a, and with it N_C and the fits that need rho_C" % (
                     len(lost), ", ".join(r["name"] for r in lost), PTH)
     return text + "."
 

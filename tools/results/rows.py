@@ -27,6 +27,14 @@ def pm(x, dx, p=3):
     return "%s ± %s" % (num(x, p), num(dx, 2)) if np.isfinite(x) else "n/a"
 
 
+def over_finite(fn, values):
+    """fn (np.median, np.max, ...) of the finite values, nan without any (no
+    warning, as numpy's nan-functions give on all-nan input)"""
+    v = np.asarray(values, float)
+    v = v[np.isfinite(v)]
+    return float(fn(v)) if len(v) else float("nan")
+
+
 def span(values, p=3):
     """the range of values over runs, 'a to b' (or 'a' when they print alike), n/a without finite ones"""
     v = [x for x in values if np.isfinite(x)]
