@@ -167,7 +167,7 @@ def analyse_run(path, cyc, pth, converged_only=False):
     for k in range(1, len(Pj)):
         drop = max(drop, (Pj[k - 1] - Pj[k]) / Pj[k - 1])
     return dict(path=path, gamma=gamma, seed=seed, cycle=c, comp=comp, rel=rel, rhoC=rhoC, NC=NC,
-                rhoC_coarse=rhoC_coarse, NC_coarse=NC_coarse, nfine=nfine,
+                rhoC_coarse=rhoC_coarse, NC_coarse=NC_coarse, nfine=nfine, bracket=(lo, hi),
                 rhoCf=rhoCf, alphaf=alphaf, fdiss=AP / W if W > 0 and m.sum() >= 2 else float("nan"),
                 alpha=alpha, dalpha=dalpha, pref=pref, AP=AP, Az=Az, P0=P[0], z0=z[0],
                 maxdrop=drop, Pmax=P.max(), Nf=int(meta.get("Nf", "0")),

@@ -93,7 +93,7 @@ def cycle_quantities(path):
     jam = a["comp"][a["comp"]["P"] > PTH]
     return dict(halves, a=a, meta=meta, states=len(raw), unconv=int((raw["converged"] == 0).sum()),
                 unconv_cycle=int(((raw["cycle"] == a["cycle"]) & (raw["converged"] == 0)).sum()),
-                rhoC=a["rhoC"], NC=a["NC"], rhoC_all=kept["rhoC"], NC_all=kept["NC"],
+                rhoC=a["rhoC"], NC=a["NC"], rhoC_all=kept["rhoC"], NC_all=kept["NC"], bracket=a["bracket"],
                 alpha=a["alpha"], dalpha=a["dalpha"], npts=int((a["comp"]["P"] > PTH).sum()),
                 fdiss=a["fdiss"], EsEb=a["Es"] / a["Eb"], Tdev=float(np.abs(T - 1).max()),
                 Tspan=float((T.max(0) - T.min(0)).max()), Tend=texture(a["comp"])[-1],

@@ -146,8 +146,16 @@ def vanwyk_table(runs, fits_figure):
                    "rho_0 (van Wyk)", "alpha", "rms of ln P, power law", "rms of ln P, van Wyk"], rows))
 
 
+def rhoC_text(r):
+    """rho_C, or where it lies when the accepted states around the crossing are too far apart"""
+    lo, hi = r["bracket"]
+    if np.isfinite(r["rhoC"]) or not (np.isfinite(lo) and np.isfinite(hi)):
+        return num(r["rhoC"], 4)
+    return "n/a: in (%s, %s)" % (num(lo, 4), num(hi, 4))
+
+
 def run_table(runs):
-    rows = [[r["name"], r["cycle"], "%d (%d)" % (r["states"], r["unconv"]), num(r["rhoC"], 4), num(r["NC"]),
+    rows = [[r["name"], r["cycle"], "%d (%d)" % (r["states"], r["unconv"]), rhoC_text(r), num(r["NC"]),
              "%s, %s" % (num(r["rhoC_all"], 4), num(r["NC_all"])),
              "%s (%d)" % (pm(r["alpha"], r["dalpha"]), r["npts"]),
              "%s, %s" % (num(r["rhoCf"], 4), num(r["alphaf"])), num(r["fdiss"], 2), num(r["Pend"]),
