@@ -95,7 +95,9 @@ def main():
     if a.before:
         before, bskipped, btsv = load_runs(a.before)
         with open(os.path.join(a.before, "README.md"), "w") as f:
-            f.write(readme(before, bskipped, btsv, command))
+            f.write(readme(before, bskipped, btsv, command,
+                           "%s: the runs before the force-balance criterion (accepted when P stopped moving), "
+                           "kept for doc/results.md's comparison, before and after" % a.before))
     text = results(runs, skipped, figdir, os.path.relpath(figdir, doc), command, a.data,
                    os.path.relpath(os.path.join(a.data, "README.md"), doc),
                    before and (before, a.before))
