@@ -303,7 +303,7 @@ def kept_text(runs):
                                        and np.isclose(r["NC"], r["NC_all"], rtol=0, atol=1e-9, equal_nan=True))]
     if not changed:
         return "Keeping them would change no run's rho_C or N_C."
-    # without the flagged states a run may have no accepted state below pth before its first jammed one
+    # without the flagged states the crossing may be left unresolved (analyze_cycle.py: rho_C n/a)
     lost = [r for r in changed if not np.isfinite(r["rhoC"])]
     moved = [r for r in changed if np.isfinite(r["rhoC"])]
     text = "Keeping them (tools/analyze_cycle.py's default) changes rho_C and N_C in %d of %d runs" % (

@@ -7,7 +7,7 @@ import numpy as np
 
 from .data import by_gamma, set_label, tagged
 from .deviations import balance_table
-from .rows import cell, gap, num, table
+from .rows import cell, gap, gap_words, table
 
 # (quantity, key of the run, significant digits)
 QUANTITIES = (("rho_C", "rhoC", 4), ("N_C", "NC", 3), ("alpha", "alpha", 3), ("alpha, upper half", "alpha_upper", 3),
@@ -18,10 +18,7 @@ QUANTITIES = (("rho_C", "rhoC", 4), ("N_C", "NC", 3), ("alpha", "alpha", 3), ("a
 
 def change_text(old, new, key):
     d, s, judged = gap(old, new, key)
-    if not np.isfinite(d):
-        return "n/a"
-    return "%s%s (%s)" % ("+" if d > 0 else "", num(d, 2), "twice the combined seed sd %s: %s" % (
-        num(s, 2), "beyond" if abs(d) > s else "within") if judged else "one seed on a side: no scatter")
+    return gap_words(d, s, judged, "one seed on a side: no scatter") if np.isfinite(d) else "n/a"
 
 
 def moved_rows(runs, before):

@@ -118,6 +118,13 @@ def gap(ra, rb, key):
     return d, s, bool(n >= 2 and np.isfinite(d))
 
 
+def gap_words(d, s, judged, alone):
+    """a gap of rows.gap as '+d (twice the combined seed sd s: beyond|within)', or
+    with the words alone where one side has a single seed"""
+    return "%s%s (%s)" % ("+" if d > 0 else "", num(d, 2), "twice the combined seed sd %s: %s" % (
+        num(s, 2), "beyond" if abs(d) > s else "within") if judged else alone)
+
+
 def pooled_fit(runs, points):
     """log-log fit over the (dx, y) points of all runs: exponent, its standard error, points"""
     xy = [points(r) for r in runs]

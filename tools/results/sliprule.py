@@ -6,7 +6,7 @@ and which of the paper's friction results change with the rule."""
 import numpy as np
 
 from .data import by_gamma, set_label, tagged
-from .rows import cell, gap, num, row_each, row_hysteresis, row_prefactor, row_trend, table
+from .rows import cell, gap, gap_words, row_each, row_hysteresis, row_prefactor, row_trend, table
 
 TRUNCATE = "truncate"
 TITLE = "The slip rule: remove (the paper's) against truncate"
@@ -73,9 +73,7 @@ def rule_rows(tag, br, bt):
 def gap_text(g, d, s, judged):
     if not np.isfinite(d):
         return "gamma_S %g n/a" % g
-    return "gamma_S %g %s%s (%s)" % (g, "+" if d > 0 else "", num(d, 2), "one seed: no scatter" if not judged else
-                                      "twice the combined seed sd %s: %s" % (num(s, 2), "beyond" if abs(d) > s
-                                                                             else "within"))
+    return "gamma_S %g %s" % (g, gap_words(d, s, judged, "one seed: no scatter"))
 
 
 # the verdicts of dependence, in the order of the summary

@@ -167,10 +167,9 @@ for g in g0 g05n; do
     # shear increments rearrange, so their G follows the relaxation path and
     # only B is compared (24 Dec 2026: G_linear -8.9, finite G -4.22 against
     # -4.06, B equal to 6 digits)
-    incr="B $Ba $Bb"
-    if awk -v gl="$GLb" 'BEGIN{exit !(gl > 0)}'; then incr="$incr|G $Ga $Gb"
+    incrs=("B $Ba $Bb")
+    if awk -v gl="$GLb" 'BEGIN{exit !(gl > 0)}'; then incrs+=("G $Ga $Gb")
     else echo "$g state $k: G_linear $GLb <= 0, finite-increment G not compared"; fi
-    IFS='|' read -ra incrs <<< "$incr"
     for m in "${incrs[@]}"; do
       set -- $m
       near "$2" "$3" $MTOL ||
