@@ -7,7 +7,8 @@
    H_ij = -d f_i / d x_j, on random bent fibers in a periodic box (contacts
    on, next to and between joints), the same in a tilted cell, and the joint
    crossings of the reference scenes, and held tangential springs (their
-   Jacobian is not symmetric); bent and nearly parallel fibers also with
+   Jacobian is not symmetric), also at the evaluation where they form;
+   bent and nearly parallel fibers also with
    the linear normal law. Columns of 60 random coordinates, step
    h = 1e-6: the truncation error h^2 |E''''| and the rounding error
    eps |f| / h stay below 1e-8 of the largest entry, so the tolerance is
@@ -146,6 +147,16 @@ void sticking_springs(Lammps &L)
   L.scatter_x(x);
 }
 
+/* the bent fibers with static friction at the evaluation where their
+   springs form, unloaded: the next one pulls them, so the step fiber/newton
+   solves from this evaluation's Hessian needs their Jacobian already */
+void newborn_springs(Lammps &L)
+{
+  bent_fibers(L, false, 404);
+  L.cmds({"pair_style fiber/hertz/history segmax 1.3", "pair_coeff 1 1 0.6 100.0 0.1"});
+  dynamic_cast<LAMMPS_NS::FiberHessianTerms *>(L.lmp->force->pair)->hold_springs(true, true);
+}
+
 // largest |H_ij + d f_i / d x_j| over random columns j, relative to max |H|
 double fd_deviation(Lammps &L, const std::vector<double> &H, int ncol)
 {
@@ -278,4 +289,13 @@ TEST(FiberHessianSystem, StickingSprings)
   EXPECT_GE(pv[1], 20.0);
   EXPECT_EQ(pv[2], 0.0);
   EXPECT_GT(pv[4], 0.0);
+}
+
+TEST(FiberHessianSystem, NewbornSprings)
+{
+  const std::vector<double> pv =
+      check_scene("springs where they form", newborn_springs, 20, "fiber/hertz/history");
+  // at the configuration they formed at, the springs carry no force
+  EXPECT_GE(pv[1], 20.0);
+  EXPECT_LT(pv[4], 1e-20);
 }

@@ -166,6 +166,10 @@ TEST(MinFiberNewton, MaxcgIsChecked)
               HasSubstr("fiber/maxcg 0: must be at least 1"));
   EXPECT_THAT(L.error_of("min_modify fiber/maxcg"),
               HasSubstr("fiber/maxcg command: needs a value"));
+  EXPECT_THAT(L.error_of("min_modify fiber/restart 0"),
+              HasSubstr("fiber/restart 0: must be at least 1"));
+  EXPECT_THAT(L.error_of("min_modify fiber/restart"),
+              HasSubstr("fiber/restart command: needs a value"));
 }
 
 /* min_modify fiber/progress: with a period below any iteration's time a

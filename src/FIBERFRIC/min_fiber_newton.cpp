@@ -70,16 +70,18 @@ static constexpr int MAXCG_DEFAULT = 500;
 // shortened trials of one Newton step, and their shortest fraction per try
 static constexpr int MAX_BACKTRACK = 3;
 static constexpr double BACKTRACK_MIN = 0.1;
-// Krylov vectors kept by GMRES before it restarts
-static constexpr int GMRES_RESTART = 30;
+// Krylov vectors kept by GMRES before it restarts: with held springs
+// GMRES(30) stagnates at maxcg where 100 converges in 40-100 products
+// (doc/relaxation.md)
+static constexpr int RESTART_DEFAULT = 100;
 
 /* ---------------------------------------------------------------------- */
 
 MinFiberNewton::MinFiberNewton(LAMMPS *lmp) :
-    Min(lmp), maxcg(MAXCG_DEFAULT), lambda(LAMBDA_START), nu(2.0), gprevious(0.0),
-    eta_previous(ETA_MAX), x0(nullptr), dx(nullptr), nproduct(0), tassemble(0.0), tsolve(0.0),
-    frictional(false), symmetric(true), nslip(0), npass(0), every(0.0), tstart(0.0), tprogress(0.0),
-    to_stdout(false), ngroup(0)
+    Min(lmp), maxcg(MAXCG_DEFAULT), restart(RESTART_DEFAULT), lambda(LAMBDA_START), nu(2.0),
+    gprevious(0.0), eta_previous(ETA_MAX), x0(nullptr), dx(nullptr), nproduct(0), tassemble(0.0),
+    tsolve(0.0), frictional(false), symmetric(true), nslip(0), npass(0), every(0.0), tstart(0.0),
+    tprogress(0.0), to_stdout(false), ngroup(0)
 {
   // evaluations repeated within an iteration (trial steps) start from the
   // springs the iteration started with (fix FIBER_SPRINGS)
@@ -103,6 +105,7 @@ void MinFiberNewton::init()
 
 /* ----------------------------------------------------------------------
    min_modify fiber/maxcg N: products with H per Newton iteration at most
+   min_modify fiber/restart N: Krylov vectors GMRES keeps (held springs)
    min_modify fiber/progress T [stdout]: a line every T seconds of a
    minimization (0: none), also on standard output with stdout
 ------------------------------------------------------------------------- */
@@ -113,6 +116,12 @@ int MinFiberNewton::modify_param(int narg, char **arg)
     if (narg < 2) error->all(FLERR, "Illegal min_modify fiber/maxcg command: needs a value");
     maxcg = utils::inumeric(FLERR, arg[1], false, lmp);
     if (maxcg < 1) error->all(FLERR, "Min_modify fiber/maxcg {}: must be at least 1", maxcg);
+    return 2;
+  }
+  if (strcmp(arg[0], "fiber/restart") == 0) {
+    if (narg < 2) error->all(FLERR, "Illegal min_modify fiber/restart command: needs a value");
+    restart = utils::inumeric(FLERR, arg[1], false, lmp);
+    if (restart < 1) error->all(FLERR, "Min_modify fiber/restart {}: must be at least 1", restart);
     return 2;
   }
   if (strcmp(arg[0], "fiber/progress") != 0) return 0;
@@ -518,7 +527,7 @@ int MinFiberNewton::solve(Model &model)
     const double sigma = lambda * scale;
     const FiberPCG::BlockJacobi M(H, sigma, group, ngroup, symmetric);
     const FiberPCG::Step s = symmetric ? FiberPCG::solve(H, sigma, M, g, tol, maxcg)
-                                       : FiberPCG::gmres(H, sigma, M, g, tol, maxcg, GMRES_RESTART);
+                                       : FiberPCG::gmres(H, sigma, M, g, tol, maxcg, restart);
     nproduct += s.iterations;
     if (!s.negative && (symmetric || 2.0 * s.gHp + s.Hp2 < 0.0)) return take(s);
     if (!flow_descends) break;

@@ -197,26 +197,36 @@ int PairFiberHertzHistory::pull(Candidate &cand, int slot, int orient, const Con
   const FiberLammps::Rows f = FiberLammps::rows(atom->f);
   for (int n = 0; n < 4; n++)
     for (int d = 0; d < 3; d++) f[anchors.node[n]][d] += anchors.w[n] * ft[d];
-  if (keep_terms) {
-    SpringTerm t{
-        {node[0], node[1], node[2], node[3], ct.node[0], ct.node[1], ct.node[2], ct.node[3]},
-        s.s0,
-        s.t0,
-        m.spring.kt,
-        ct.c,
-        false,
-        false,
-        slid ? m.spring.gamma : 0.0,
-        fn,
-        -m.normal.stiffness(ct.delta)};
-    FiberHessian::free_parameters(ct, t.free_s, t.free_t);
-    spring_terms.push_back(t);
-  }
+  keep_term(node, s.s0, s.t0, ct, m, fn, slid);
   nstick++;
   espring += m.spring.energy(ft);
   ftmag = sqrt(FiberGeometry::dot(ft, ft));
   if (evflag) tally(anchors, 0.0, ft, sep);
   return 1;
+}
+
+/* ----------------------------------------------------------------------
+   the Jacobian term of a spring anchored at s0 of (node[0],node[1]) and t0
+   of (node[2],node[3]) across contact ct, kept for add_hessian while
+   fiber/newton runs; slid: it slid to the bound in this evaluation
+------------------------------------------------------------------------- */
+
+void PairFiberHertzHistory::keep_term(const int node[4], double s0, double t0, const Contact &ct,
+                                      const FiberContact::Model &m, double fn, bool slid)
+{
+  if (!keep_terms) return;
+  SpringTerm t{{node[0], node[1], node[2], node[3], ct.node[0], ct.node[1], ct.node[2], ct.node[3]},
+               s0,
+               t0,
+               m.spring.kt,
+               ct.c,
+               false,
+               false,
+               slid ? m.spring.gamma : 0.0,
+               fn,
+               -m.normal.stiffness(ct.delta)};
+  FiberHessian::free_parameters(ct, t.free_s, t.free_t);
+  spring_terms.push_back(t);
 }
 
 /* ----------------------------------------------------------------------
@@ -301,6 +311,9 @@ void PairFiberHertzHistory::contacts_done()
       // new spring at the contact points: no tangential force yet
       cand.spring = springs->add(
           {seg[0], seg[1], seg[2], seg[3], ct.c.s, ct.c.t, seg[0], seg[1], seg[2], seg[3]});
+      // it pulls from the next evaluation on, which the step solved from
+      // this one's Hessian already reaches
+      keep_term(ct.node, ct.c.s, ct.c.t, ct, *pc.model, pc.fn, false);
       nstick++;
     }
     if (pc.record >= 0) {

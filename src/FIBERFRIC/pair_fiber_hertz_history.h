@@ -77,6 +77,8 @@ class PairFiberHertzHistory : public PairFiberHertz {
            double, double &);
   int spring_now(const FiberContact::Contact &, const FiberContact::Model &, double &,
                  double &) override;
+  void keep_term(const int[4], double, double, const FiberContact::Contact &,
+                 const FiberContact::Model &, double, bool);
   double separation(const FiberContact::Spring &, const FiberContact::Contact &) const;
 
   // a contact that found no spring on this rank during the loop: its
