@@ -350,8 +350,9 @@ inline Step cauchy(const BlockMatrix &H, const Vector &g)
 }
 
 /* GMRES(restart) on (H + sigma I) p = -g from p = 0, preconditioned by M
-   from the right (so that |r| is the true residual's norm), to |r| <= tol
-   or maxit products; H need not be symmetric. Modified Gram-Schmidt and
+   from the right (so that |r| is the true residual's norm; M is fixed, so
+   p = M (V y) needs no preconditioned basis), to |r| <= tol or maxit
+   products; H need not be symmetric. Modified Gram-Schmidt and
    Givens rotations (Saad, Iterative Methods for Sparse Linear Systems,
    6.5). negative is never set: the caller judges p by its model of |g|^2. */
 inline Step gmres(const BlockMatrix &H, double sigma, const BlockJacobi &M, const Vector &g,
@@ -361,17 +362,15 @@ inline Step gmres(const BlockMatrix &H, double sigma, const BlockJacobi &M, cons
   Step s{Vector::Zero(n), 0.0, 0.0, 0.0, 0.0, 0, false};
   Vector r = -g;
   double beta = r.norm();
-  std::vector<Vector> V, Z;
+  std::vector<Vector> V;
   while (beta > tol && s.iterations < maxit) {
     V.assign(1, r / beta);
-    Z.clear();
     Eigen::MatrixXd R = Eigen::MatrixXd::Zero(restart + 1, restart);
     Vector cs(restart), sn(restart), e = Vector::Zero(restart + 1);
     e[0] = beta;
     int j = 0;
     while (j < restart && s.iterations < maxit) {
-      Z.push_back(M.apply(V[j]));
-      Vector w = H.times(Z[j], sigma);
+      Vector w = H.times(M.apply(V[j]), sigma);
       s.iterations++;
       for (int i = 0; i <= j; i++) {
         R(i, j) = w.dot(V[i]);
@@ -396,7 +395,9 @@ inline Step gmres(const BlockMatrix &H, double sigma, const BlockJacobi &M, cons
     }
     if (j == 0) break;
     const Vector y = R.topLeftCorner(j, j).triangularView<Eigen::Upper>().solve(e.head(j));
-    for (int i = 0; i < j; i++) s.p += y[i] * Z[i];
+    Vector u = Vector::Zero(n);
+    for (int i = 0; i < j; i++) u += y[i] * V[i];
+    s.p += M.apply(u);
     r = -g - H.times(s.p, sigma);
     s.iterations++;
     const double last = beta;
