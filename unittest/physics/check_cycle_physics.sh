@@ -18,13 +18,13 @@
 #       on 4 Feb 2025); in every run the column converged
 #       is the criterion applied to the state's own columns (contacts > 0:
 #       fmax/<F_n> <= FBAL = 1e-6; none: |P| < 1e-6). With friction states
-#       may be flagged (the default cg and fire rounds: 12 of 45 on 23 Dec
-#       2026), and so may they with -var min newton_cg (g05n: fiber/newton
-#       with its return mapping, alternating with cg; 14 of 45, three of
-#       them at P 26-38: doc/relaxation.md), which the check runs end to end
+#       may be flagged (the default fiber/newton and cg rounds, g05: 3 of
+#       49 on 24 Dec 2026), and so may they with -var min cg_fire (g05c:
+#       cg and fire rounds, the rule before; 15 of 50 the same day:
+#       doc/relaxation.md), which the check runs end to end
 #   the criterion means equilibrium: in.moduli on two saved states of the
-#       g0 and g05n runs (near jamming, the first accepted with P > PJAM,
-#       and the deepest accepted; g05n's relaxed with newton_cg too; with friction
+#       g0 and g05 runs (near jamming, the first accepted with P > PJAM,
+#       and the deepest accepted; with friction
 #       only the relaxed state's P is compared, as the strain increments
 #       cross slips on other paths),
 #       once at fbal 1e-6 and once at 1e-8, each state then relaxed about
@@ -73,8 +73,8 @@ rm -rf "$WORK"; mkdir -p "$WORK"
 # runs, and each run takes a few seconds
 run_cycle 0 g0 1 || report "in.cycle gamma_S 0" "$WORK/g0" $?
 run_cycle 0.5 g05 1 || report "in.cycle gamma_S 0.5" "$WORK/g05" $?
-run_cycle 0.5 g05n 1 $MAXITER $PMAX -var min newton_cg ||
-  report "in.cycle gamma_S 0.5 newton_cg" "$WORK/g05n" $?
+run_cycle 0.5 g05c 0 $MAXITER $PMAX -var min cg_fire ||
+  report "in.cycle gamma_S 0.5 cg_fire" "$WORK/g05c" $?
 # too few iterations: the states are flagged, not silently kept
 run_cycle 0 short 0 2 1 || report "in.cycle maxiter 2" "$WORK/short" $?
 # N = 8 with K_B = N/4 (the material of N = 4), states saved for in.moduli
@@ -105,11 +105,11 @@ echo "g0 refinement of rho_C: $nfine states, bracket dV/V $bracket"
 [ "$nfine" = 5 ] || bad "g0: $nfine refinement states (phase 2), not 5"
 awk -v b="$bracket" 'BEGIN {exit !(b > 0 && b <= 0.0011)}' || bad "g0: refined bracket of rho_C dV/V $bracket, not in (0, 0.0011]"
 read u n < <(unconv "$WORK/g05")
-echo "g05: $u of $n states flagged (friction, cg and fire rounds)"
-read u n < <(unconv "$WORK/g05n")
-echo "g05n: $u of $n states flagged (friction, fiber/newton and cg rounds)"
+echo "g05: $u of $n states flagged (friction, fiber/newton and cg rounds)"
+read u n < <(unconv "$WORK/g05c")
+echo "g05c: $u of $n states flagged (friction, cg and fire rounds)"
 # the flag is the criterion of the state's own columns
-for g in g0 g05 g05n; do flag_is_criterion $g "$WORK/$g/cycle.dat"; done
+for g in g0 g05 g05c; do flag_is_criterion $g "$WORK/$g/cycle.dat"; done
 read P0 c0 < <(fiber_awk "$WORK/g0/cycle.dat" "phase P contacts" '!/^#/ && $c_phase==1 {print $c_P, $c_contacts; exit}')
 echo "g0 first state: P $P0, force-bearing contacts $c0"
 [ "$c0" = 0 ] || bad "g0: $c0 force-bearing contacts at start"
@@ -131,24 +131,22 @@ moduli() {  # restart dir fbal [method] -> "P B G unconverged"
     -var potentials "$REPO/potentials" > output 2>&1 || { report "in.moduli $2" "$WORK/$2" $?; return 1; }
   fiber_moduli moduli.dat P B G unconverged
 }
-for g in g0 g05n; do
-  method=auto
-  [ $g = g0 ] || method=newton_cg
+for g in g0 g05; do
   # the first accepted compression state past PJAM, and the deepest accepted
   kjam=$(fiber_awk "$WORK/$g/cycle.dat" "phase P converged" -v pj=$PJAM '!/^#/ && $c_phase==1 {k++
            if ($c_P > pj && $c_converged == 1) {print k; exit}}')
   kdeep=$(fiber_awk "$WORK/$g/cycle.dat" "phase converged" '!/^#/ && $c_phase==1 {k++; if ($c_converged == 1) d = k}
             END{print d}')
   for k in $kjam $kdeep; do
-    read Pa Ba Ga ua < <(moduli "$WORK/$g/restart.1.$k" $g.m$k.a 1e-6 $method)
-    read Pb Bb Gb ub < <(moduli "$WORK/$g/restart.1.$k" $g.m$k.b 1e-8 $method)
+    read Pa Ba Ga ua < <(moduli "$WORK/$g/restart.1.$k" $g.m$k.a 1e-6)
+    read Pb Bb Gb ub < <(moduli "$WORK/$g/restart.1.$k" $g.m$k.b 1e-8)
     echo "$g state $k: fbal 1e-6: P $Pa B $Ba G $Ga ($ua unconverged); fbal 1e-8: P $Pb B $Bb G $Gb ($ub)"
     # with friction the strain increments cross slips, and where one run
     # slips and the other not they follow other stick-slip paths to other
     # equilibria (23 Dec 2026: B and G of both states moved by 2-20%, from
     # the first increments on, doc/relaxation.md): there the relaxed state
     # itself must not move
-    if [ $g = g05n ]; then
+    if [ $g = g05 ]; then
       P0a=$(fiber_awk "$WORK/$g.m$k.a/moduli.dat" "branch P" '!/^#/ && $c_branch == 0 {print $c_P}')
       P0b=$(fiber_awk "$WORK/$g.m$k.b/moduli.dat" "branch P" '!/^#/ && $c_branch == 0 {print $c_P}')
       near "$P0a" "$P0b" $PTOL ||
