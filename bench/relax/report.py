@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Write doc/relaxation.md from bench/relax/results.tsv and threshold.tsv
-(bench/relax/run.sh) and friction_cycle.tsv (friction_cycle.sh). The prose around the tables is kept in
+(bench/relax/run.sh), friction_cycle.tsv (friction_cycle.sh) and the fast
+tier's friction runs before and after the relaxation rule changed
+(fast_rerun/before.tsv and runs.tsv, tools/paper_study.sh's runs.tsv lines). The prose around the tables is kept in
 relaxation_text.md (sections between the generated tables)."""
 import csv
 import os
@@ -48,6 +50,29 @@ def friction_table(fc):
     return '\n'.join(out)
 
 
+def rerun_table(before, after):
+    old = {r['file']: r for r in before}
+    out = ['| run | states (flagged), cg and fire rounds | states (flagged), fiber/newton and cg rounds | '
+           'moduli relaxations flagged (of 54), before / now | cycle_s, before / now | moduli_s, before / now |',
+           '|---' * 6 + '|']
+    keys = ('states', 'unconverged', 'cycle_s', 'moduli_s')
+    total = {k: [0, 0] for k in keys}
+    for r in after:
+        o = old[r['file']]
+        out.append('| %s | %s (%s) | %s (%s) | %s / %s | %s / %s | %s / %s |' %
+                   (r['file'][len('cycle.'):-len('.dat')], o['states'], o['unconverged'], r['states'],
+                    r['unconverged'], o['moduli_unconverged'], r['moduli_unconverged'], o['cycle_s'],
+                    r['cycle_s'], o['moduli_s'], r['moduli_s']))
+        for k in keys:
+            total[k][0] += int(o[k])
+            total[k][1] += int(r[k])
+    t = total
+    out.append('| all %d | %d (%d) | %d (%d) | | %d / %d | %d / %d |' %
+               (len(after), t['states'][0], t['unconverged'][0], t['states'][1], t['unconverged'][1],
+                t['cycle_s'][0], t['cycle_s'][1], t['moduli_s'][0], t['moduli_s'][1]))
+    return '\n'.join(out)
+
+
 res = rows('results.tsv')
 thr = rows('threshold.tsv')
 text = open(os.path.join(here, 'relaxation_text.md')).read()
@@ -55,6 +80,7 @@ text = text.replace('@LAMMPS@', res[0]['lammps'] if res else '?')
 text = text.replace('@METHODS@', methods_table(res))
 text = text.replace('@THRESHOLD@', threshold_table(thr))
 text = text.replace('@FRICTION@', friction_table(rows('friction_cycle.tsv')))
+text = text.replace('@FASTRERUN@', rerun_table(rows('fast_rerun/before.tsv'), rows('fast_rerun/runs.tsv')))
 with open(os.path.join(root, 'doc', 'relaxation.md'), 'w') as f:
     f.write(text)
 print('wrote doc/relaxation.md')
