@@ -189,6 +189,10 @@ TEST(FiberPCG, GmresSolvesANonSymmetricSystem)
   EXPECT_LE((H * s.p + 3.0 * s.p + g).norm(), tol * (1.0 + 1e-6));
   // the cap is a cap (products, the last residual's included)
   EXPECT_LE(gmres(B, 0.0, M, g, 1e-14 * g.norm(), 5, N).iterations, 6);
+  // a restart past the cap (min_fiber_newton's default, none) keeps only
+  // the products the cap allows: 2^20 vectors' Hessenberg matrix would not
+  // fit in memory
+  EXPECT_LE(gmres(B, 0.0, M, g, 1e-14 * g.norm(), 5, 1 << 20).iterations, 6);
 
   // the transposed product, and the Cauchy step of |g + H p|^2: along
   // -H^T g, decreasing it by |H^T g|^4 / |H H^T g|^2

@@ -365,11 +365,13 @@ inline Step gmres(const BlockMatrix &H, double sigma, const BlockJacobi &M, cons
   std::vector<Vector> V;
   while (beta > tol && s.iterations < maxit) {
     V.assign(1, r / beta);
-    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(restart + 1, restart);
-    Vector cs(restart), sn(restart), e = Vector::Zero(restart + 1);
+    // a cycle spends at most the products left (and one more on r)
+    const int m = std::min(restart, std::max(maxit - s.iterations, 1));
+    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(m + 1, m);
+    Vector cs(m), sn(m), e = Vector::Zero(m + 1);
     e[0] = beta;
     int j = 0;
-    while (j < restart && s.iterations < maxit) {
+    while (j < m && s.iterations < maxit) {
       Vector w = H.times(M.apply(V[j]), sigma);
       s.iterations++;
       for (int i = 0; i <= j; i++) {

@@ -70,10 +70,11 @@ static constexpr int MAXCG_DEFAULT = 500;
 // shortened trials of one Newton step, and their shortest fraction per try
 static constexpr int MAX_BACKTRACK = 3;
 static constexpr double BACKTRACK_MIN = 0.1;
-// Krylov vectors kept by GMRES before it restarts: with held springs
-// GMRES(30) stagnates at maxcg where 100 converges in 40-100 products
-// (doc/relaxation.md)
-static constexpr int RESTART_DEFAULT = 100;
+// Krylov vectors kept by GMRES before it restarts, 0: none within maxcg.
+// With held springs restarted GMRES stagnates near jamming (GMRES(100) on
+// c22 at maxcg in every solve, where the unrestarted one converges in
+// about 170 products; doc/relaxation.md)
+static constexpr int RESTART_DEFAULT = 0;
 
 /* ---------------------------------------------------------------------- */
 
@@ -526,8 +527,9 @@ int MinFiberNewton::solve(Model &model)
   for (; lambda <= LAMBDA_MAX; lambda *= LAMBDA_UP) {
     const double sigma = lambda * scale;
     const FiberPCG::BlockJacobi M(H, sigma, group, ngroup, symmetric);
-    const FiberPCG::Step s = symmetric ? FiberPCG::solve(H, sigma, M, g, tol, maxcg)
-                                       : FiberPCG::gmres(H, sigma, M, g, tol, maxcg, restart);
+    const FiberPCG::Step s = symmetric
+        ? FiberPCG::solve(H, sigma, M, g, tol, maxcg)
+        : FiberPCG::gmres(H, sigma, M, g, tol, maxcg, restart > 0 ? restart : maxcg);
     nproduct += s.iterations;
     if (!s.negative && (symmetric || 2.0 * s.gHp + s.Hp2 < 0.0)) return take(s);
     if (!flow_descends) break;

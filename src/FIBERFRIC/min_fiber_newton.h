@@ -46,7 +46,7 @@ class MinFiberNewton : public Min {
 
   std::vector<FiberHessianTerms *> terms;    // the force styles, each with its Hessian
   int maxcg;                                 // products with H per iteration at most
-  int restart;                               // Krylov vectors of GMRES before a restart
+  int restart;                               // Krylov vectors of GMRES before a restart (0: maxcg)
   double lambda;                             // Levenberg-Marquardt shift, relative to mean diag H
   double nu;                                 // its growth factor after a rejected step
   double gprevious, eta_previous;            // |g| and the CG forcing term of the last solve
