@@ -8,7 +8,8 @@
    result ten times longer with cg does not move its pressure (by less than
    1e-8 relative: at that force balance the remaining energy change is of
    order fmax^2 / k). On 2 ranks the result is the same as on 1. The same
-   state with static friction is brought to balance under the Coulomb rule.
+   state with static friction is brought to balance under the Coulomb rule,
+   also next to jamming, where shortened steps raise the shift.
    Styles without a Hessian are refused by name; min_modify fiber/progress
    writes its lines to the log.
 ------------------------------------------------------------------------- */
@@ -127,6 +128,32 @@ TEST(MinFiberNewton, ForceBalanceWithFriction)
     EXPECT_NEAR(s.P, r.P, 1e-9 * r.P);
     EXPECT_EQ(S.compute_vector("p", 3), slips);
   }
+}
+
+/* near jamming with friction (the state with gamma_S 0.2, the cell grown
+   by 5% in length with fibers moved rigidly): there the held Jacobian is
+   near singular, and steps at a small shift are so long that only their
+   shortening by 1e-3 to 1e-4 lowers |f|^2, by as little. A shortened step
+   therefore raises the shift with held springs; the state balances in
+   312-400 iterations (1-4 ranks), where keeping the shift after a
+   shortened step (the rule without friction) took 998 */
+TEST(MinFiberNewton, ShortenedStepsRaiseTheShiftWithFriction)
+{
+  Lammps L;
+  frictional_state(L);
+  const double step0 = L.thermo("step");
+  L.cmds({fmt::format("pair_coeff 1 1 {} {:.17g} 0.2", jammed40_D, paper_kn()),
+          "fix affine all fiber/affine",
+          "change_box all x scale 1.05 y scale 1.05 z scale 1.05 remap", "min_style fiber/newton",
+          "min_modify norm max", "minimize 0 1.0e-12 600 1800"});
+  const double niter = L.thermo("step") - step0, fn = L.compute_vector("st", 11),
+               fmax = L.thermo("fmax");
+  EXPECT_GT(fn, 0.0);
+  EXPECT_LT(fmax, 1e-9 * fn);
+  EXPECT_LT(niter, 600.0);
+  if (L.lmp->comm->me == 0)
+    std::printf("  near jamming with friction: %g iterations, fmax / <F_n> %.3g\n", niter,
+                fmax / fn);
 }
 
 // with thermo_modify norm yes LAMMPS's minimizer energy is per atom: the

@@ -364,8 +364,8 @@ double MinFiberNewton::agreement(double actual, double predicted, double ebefore
 
 /* ----------------------------------------------------------------------
    Levenberg-Marquardt after Nielsen: the shift shrinks by how well the
-   model predicted a full step, stays after a shortened one and grows when
-   no step was taken
+   model predicted a full step, stays after a shortened one (grows, with
+   held springs) and grows when no step was taken
 ------------------------------------------------------------------------- */
 
 void MinFiberNewton::adapt(double rho, bool shortened)
@@ -374,7 +374,11 @@ void MinFiberNewton::adapt(double rho, bool shortened)
     if (!shortened) {
       const double q = 2.0 * std::fmin(rho, 1.0) - 1.0;
       lambda = std::fmax(lambda * std::fmax(1.0 / 3.0, 1.0 - q * q * q), LAMBDA_MIN);
-    }
+    } else if (!symmetric)
+      // a held Jacobian near singular gives huge steps at a small shift,
+      // which only cut to 1e-4 of themselves lower |f|^2, and then by
+      // 1e-4 of it (doc/relaxation.md, c22): a larger shift turns them
+      lambda = std::fmin(lambda * LAMBDA_UP, LAMBDA_MAX);
     nu = 2.0;
   } else {
     lambda = std::fmin(lambda * nu, LAMBDA_MAX);

@@ -18,9 +18,10 @@
 #       on 4 Feb 2025); in every run the column converged
 #       is the criterion applied to the state's own columns (contacts > 0:
 #       fmax/<F_n> <= FBAL = 1e-6; none: |P| < 1e-6). With friction states
-#       may be flagged (the default fiber/newton and cg rounds, g05: 3 of
-#       49 on 24 Dec 2026), and so may they with -var min cg_fire (g05c:
-#       cg and fire rounds, the rule before; 15 of 50 the same day:
+#       may be flagged (the default fiber/newton and cg rounds, g05: 0 of
+#       49 on 24 Dec 2026 with shortened steps raising the shift, 3 of 49
+#       before), and so may they with -var min cg_fire (g05c: cg and fire
+#       rounds, the rule before; 15 of 49 the same day:
 #       doc/relaxation.md), which the check runs end to end
 #   the criterion means equilibrium: in.moduli on two saved states of the
 #       g0 and g05 runs (near jamming, the first accepted with P > PJAM,
