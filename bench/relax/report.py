@@ -2,7 +2,7 @@
 """Write doc/relaxation.md from bench/relax/results.tsv and threshold.tsv
 (bench/relax/run.sh), friction_cycle.tsv (friction_cycle.sh) and the fast
 tier's friction runs before and after the relaxation rule changed
-(fast_rerun/before.tsv and runs.tsv, tools/paper_study.sh's runs.tsv lines). The prose around the tables is kept in
+(fast_rerun/before.tsv, runs.tsv and raise.tsv, tools/paper_study.sh's runs.tsv lines). The prose around the tables is kept in
 relaxation_text.md (sections between the generated tables)."""
 import csv
 import os
@@ -50,9 +50,9 @@ def friction_table(fc):
     return '\n'.join(out)
 
 
-def rerun_table(before, after):
+def rerun_table(before, after, label_before, label_after):
     old = {r['file']: r for r in before}
-    out = ['| run | states (flagged), cg and fire rounds | states (flagged), fiber/newton and cg rounds | '
+    out = ['| run | states (flagged), %s | states (flagged), %s | ' % (label_before, label_after) +
            'moduli relaxations flagged (of 54), before / now | cycle_s, before / now | moduli_s, before / now |',
            '|---' * 6 + '|']
     keys = ('states', 'unconverged', 'cycle_s', 'moduli_s')
@@ -80,7 +80,11 @@ text = text.replace('@LAMMPS@', res[0]['lammps'] if res else '?')
 text = text.replace('@METHODS@', methods_table(res))
 text = text.replace('@THRESHOLD@', threshold_table(thr))
 text = text.replace('@FRICTION@', friction_table(rows('friction_cycle.tsv')))
-text = text.replace('@FASTRERUN@', rerun_table(rows('fast_rerun/before.tsv'), rows('fast_rerun/runs.tsv')))
+text = text.replace('@FASTRERUN@', rerun_table(rows('fast_rerun/before.tsv'), rows('fast_rerun/runs.tsv'),
+                                               'cg and fire rounds', 'fiber/newton and cg rounds'))
+text = text.replace('@FASTRAISE@', rerun_table(rows('fast_rerun/runs.tsv'), rows('fast_rerun/raise.tsv'),
+                                               'shift kept after a shortened step',
+                                               'shift raised after a shortened step'))
 with open(os.path.join(root, 'doc', 'relaxation.md'), 'w') as f:
     f.write(text)
 print('wrote doc/relaxation.md')

@@ -103,6 +103,9 @@ class FiberHessianTerms {
   // Jacobian), between solves they slip. keep: each evaluation keeps what
   // add_hessian needs of its springs.
   virtual bool has_springs() const { return false; }
+  // whether a solve holds them (slip truncate slides them in every
+  // evaluation instead)
+  virtual bool holds_springs() const { return has_springs(); }
   virtual void hold_springs(bool /*hold*/, bool /*keep*/) {}
   // springs of the last force evaluation that slip, on this rank: broken,
   // or past the Coulomb bound while held

@@ -81,8 +81,8 @@ static constexpr int RESTART_DEFAULT = 0;
 MinFiberNewton::MinFiberNewton(LAMMPS *lmp) :
     Min(lmp), maxcg(MAXCG_DEFAULT), restart(RESTART_DEFAULT), lambda(LAMBDA_START), nu(2.0),
     gprevious(0.0), eta_previous(ETA_MAX), x0(nullptr), dx(nullptr), nproduct(0), tassemble(0.0),
-    tsolve(0.0), frictional(false), symmetric(true), nslip(0), npass(0), every(0.0), tstart(0.0),
-    tprogress(0.0), to_stdout(false), ngroup(0)
+    tsolve(0.0), frictional(false), held(false), symmetric(true), nslip(0), npass(0), every(0.0),
+    tstart(0.0), tprogress(0.0), to_stdout(false), ngroup(0)
 {
   // evaluations repeated within an iteration (trial steps) start from the
   // springs the iteration started with (fix FIBER_SPRINGS)
@@ -162,8 +162,11 @@ void MinFiberNewton::setup_style()
   fix_minimize->add_vector(3);    // x0
   fix_minimize->add_vector(3);    // dx
   // before the setup evaluation: the first step needs its springs
-  frictional = false;
-  for (FiberHessianTerms *t : terms) frictional = frictional || t->has_springs();
+  frictional = held = false;
+  for (FiberHessianTerms *t : terms) {
+    frictional = frictional || t->has_springs();
+    held = held || t->holds_springs();
+  }
   hold(true);
 }
 
@@ -374,10 +377,11 @@ void MinFiberNewton::adapt(double rho, bool shortened)
     if (!shortened) {
       const double q = 2.0 * std::fmin(rho, 1.0) - 1.0;
       lambda = std::fmax(lambda * std::fmax(1.0 / 3.0, 1.0 - q * q * q), LAMBDA_MIN);
-    } else if (!symmetric)
+    } else if (held && !symmetric)
       // a held Jacobian near singular gives huge steps at a small shift,
       // which only cut to 1e-4 of themselves lower |f|^2, and then by
       // 1e-4 of it (doc/relaxation.md, c22): a larger shift turns them
+      // (not so for truncate's kinks: 1.3-1.4 times the states flagged)
       lambda = std::fmin(lambda * LAMBDA_UP, LAMBDA_MAX);
     nu = 2.0;
   } else {

@@ -54,7 +54,8 @@ class MinFiberNewton : public Min {
   double *dx;                                // the step of the owned atoms (fix_minimize)
   bigint nproduct;                           // products with H in this minimization
   double tassemble, tsolve;                  // seconds in add_hessian and gather, and in solve
-  bool frictional;                           // a style holds springs (return mapping)
+  bool frictional;                           // a style has springs (return mapping)
+  bool held;                                 // and holds them within a solve
   bool symmetric;                            // H of this iteration is symmetric
   bigint nslip, npass;                       // slips, and iterations that had them
   double every;                              // seconds between progress lines (0: none)

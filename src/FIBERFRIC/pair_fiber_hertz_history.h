@@ -36,6 +36,7 @@ class PairFiberHertzHistory : public PairFiberHertz {
   void *extract(const char *, int &) override;
   void add_hessian(FiberHessianSink &) override;
   bool has_springs() const override { return springs != nullptr; }
+  bool holds_springs() const override { return springs != nullptr && !truncate; }
   void hold_springs(bool, bool) override;
   int slips() const override { return hold ? nover : nbreak; }
   int sticking() const override { return nstick; }
