@@ -42,10 +42,11 @@ struct Relaxed {
   double einitial, eprevious, efinal;    // as Min::run reports them
 };
 
-Relaxed newton(Lammps &L)
+Relaxed newton(Lammps &L, int maxiter = 300, int maxeval = 1000)
 {
   const double step0 = L.thermo("step");
-  L.cmds({"min_style fiber/newton", "min_modify norm max", "minimize 0 1.0e-12 300 1000"});
+  L.cmds({"min_style fiber/newton", "min_modify norm max",
+          fmt::format("minimize 0 1.0e-12 {} {}", maxiter, maxeval)});
   const LAMMPS_NS::Min *m = L.lmp->update->minimize;
   return {L.compute_scalar("pv"),
           L.thermo("fmax"),
@@ -141,19 +142,16 @@ TEST(MinFiberNewton, ShortenedStepsRaiseTheShiftWithFriction)
 {
   Lammps L;
   frictional_state(L);
-  const double step0 = L.thermo("step");
   L.cmds({fmt::format("pair_coeff 1 1 {} {:.17g} 0.2", jammed40_D, paper_kn()),
           "fix affine all fiber/affine",
-          "change_box all x scale 1.05 y scale 1.05 z scale 1.05 remap", "min_style fiber/newton",
-          "min_modify norm max", "minimize 0 1.0e-12 600 1800"});
-  const double niter = L.thermo("step") - step0, fn = L.compute_vector("st", 11),
-               fmax = L.thermo("fmax");
-  EXPECT_GT(fn, 0.0);
-  EXPECT_LT(fmax, 1e-9 * fn);
-  EXPECT_LT(niter, 600.0);
+          "change_box all x scale 1.05 y scale 1.05 z scale 1.05 remap"});
+  const Relaxed r = newton(L, 600, 1800);
+  EXPECT_GT(r.fn, 0.0);
+  EXPECT_LT(r.fmax, 1e-9 * r.fn);
+  EXPECT_LT(r.niter, 600.0);
   if (L.lmp->comm->me == 0)
-    std::printf("  near jamming with friction: %g iterations, fmax / <F_n> %.3g\n", niter,
-                fmax / fn);
+    std::printf("  near jamming with friction: %g iterations, fmax / <F_n> %.3g\n", r.niter,
+                r.fmax / r.fn);
 }
 
 // with thermo_modify norm yes LAMMPS's minimizer energy is per atom: the

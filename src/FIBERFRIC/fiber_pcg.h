@@ -365,8 +365,8 @@ inline Step gmres(const BlockMatrix &H, double sigma, const BlockJacobi &M, cons
   std::vector<Vector> V;
   while (beta > tol && s.iterations < maxit) {
     V.assign(1, r / beta);
-    // a cycle spends at most the products left (and one more on r)
-    const int m = std::min(restart, std::max(maxit - s.iterations, 1));
+    // a cycle holds at most the products left (at least one: the loop's test)
+    const int m = std::min(restart, maxit - s.iterations);
     Eigen::MatrixXd R = Eigen::MatrixXd::Zero(m + 1, m);
     Vector cs(m), sn(m), e = Vector::Zero(m + 1);
     e[0] = beta;
