@@ -464,6 +464,81 @@ TEST(FiberHessian, SlidingSpringJacobianMatchesFiniteDifferences)
   std::printf("  sliding spring: largest relative deviation %.3g\n", worst);
 }
 
+/* FiberHessian::spring_loads against the change along du of how far the
+   held force is past the bound, h = |ft_h| - gamma_S F_n, by central
+   differences (step 1e-6 of the motion): over the kinds of contact and
+   anchors above, gamma_S 0.3 and 0.8, 20 random motions each. It must say
+   "loads" exactly where h grows. Motions whose rate of h is within 1e-6
+   of its scale, |grad |ft_h|| + gamma_S |grad F_n|, are left out: there
+   the differences' error (relative 1e-8 or less) could decide the sign,
+   and either piece is right to that order. */
+TEST(FiberHessian, SpringLoadsWhereItsForceOutgrowsTheBound)
+{
+  std::mt19937 rng(8);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  int nload = 0, nstick = 0, nclose = 0;
+  for (int n = 0; n < 90; n++) {
+    const int kind = n % 3, place = (n / 3) % 3;
+    const bool joint[2] = {place >= 1, place == 2};
+    SpringCase sc{5.0, 0.0, 0.0, {}, 0};
+    const double gamma = (n / 9) % 2 ? 0.8 : 0.3;
+    const double len = (n / 18) % 2 ? 4.75 : 1.0;
+    const std::vector<double> y = spring_config(rng, kind, joint, len, 0.0, 0.15 * len, sc);
+    const std::vector<double> x = sc.slots(y);
+    const auto past = [&](const std::vector<double> &z) {
+      const FiberGeometry::SegmentPair c =
+          FiberGeometry::segment_closest(&z[12], &z[15], &z[18], &z[21]);
+      double sep[3], ft[3];
+      for (int d = 0; d < 3; d++)
+        sep[d] = (z[d] + sc.s0 * (z[3 + d] - z[d])) - (z[6 + d] + sc.t0 * (z[9 + d] - z[6 + d]));
+      const double ft2 = FiberContact::CoulombSpring{sc.kt, 1.0, false}.held(sep, c.n, ft);
+      return std::sqrt(ft2) - gamma * sc.normal.force(1.0 - c.dist);
+    };
+    const FiberGeometry::SegmentPair c =
+        FiberGeometry::segment_closest(&x[12], &x[15], &x[18], &x[21]);
+    const bool free_s = c.s > 0.0 && c.s<1.0, free_t = c.t> 0.0 && c.t < 1.0;
+    const FiberHessian::Slide slide{gamma, sc.normal.force(1.0 - c.dist),
+                                    -sc.normal.stiffness(1.0 - c.dist)};
+    for (int m = 0; m < 20; m++) {
+      double du[24];
+      std::vector<double> xp(x), xm(x);
+      for (int i = 0; i < 24; i++) du[i] = gauss(rng);
+      // a node in several slots moves once
+      for (int k = 0; k < 8; k++)
+        for (int l = 0; l < k; l++)
+          if (sc.node[l] == sc.node[k])
+            for (int d = 0; d < 3; d++) du[3 * k + d] = du[3 * l + d];
+      const double h = 1e-6;
+      for (int i = 0; i < 24; i++) {
+        xp[i] += h * du[i];
+        xm[i] -= h * du[i];
+      }
+      const double rate = (past(xp) - past(xm)) / (2.0 * h);
+      double gft[3][24], ft[3];
+      FiberHessian::held_spring_rate(&x[0], &x[3], &x[6], &x[9], sc.s0, sc.t0, &x[12], &x[15],
+                                     &x[18], &x[21], c, free_s, free_t, sc.kt, gft, ft);
+      double scale = 0.0;
+      for (int i = 0; i < 3; i++)
+        for (int col = 0; col < 24; col++) scale += gft[i][col] * gft[i][col];
+      scale = (std::sqrt(scale) + gamma * std::fabs(slide.dfn_dd) * 2.0) * std::sqrt(24.0);
+      if (std::fabs(rate) < 1e-6 * scale) {
+        nclose++;
+        continue;
+      }
+      const bool loads =
+          FiberHessian::spring_loads(&x[0], &x[3], &x[6], &x[9], sc.s0, sc.t0, &x[12], &x[15],
+                                     &x[18], &x[21], c, free_s, free_t, sc.kt, slide, du);
+      EXPECT_EQ(loads, rate > 0.0) << "case " << n << ", motion " << m << ", rate " << rate;
+      (loads ? nload : nstick)++;
+    }
+  }
+  // both pieces occur, or the test shows nothing
+  EXPECT_GT(nload, 100);
+  EXPECT_GT(nstick, 100);
+  std::printf("  spring_loads: %d motions load, %d unload, %d too close to tell\n", nload, nstick,
+              nclose);
+}
+
 /* How far the held spring's force is from a gradient: ||J - J^T|| / ||J||
    of its Jacobian over the fiber nodes, alone and in the contact's
    stiffness K = H_hertz - J, for segments of the paper's length l0 =

@@ -248,6 +248,43 @@ struct Slide {
   double gamma, fn, dfn_dd;
 };
 
+/* The rate of the held spring's tangential force ft = -k_t P sep on the
+   first fiber (spring_jacobian's arguments), d ft / du over the 8 node
+   slots, and ft itself */
+inline void held_spring_rate(const double a0[3], const double a1[3], const double b0[3],
+                             const double b1[3], double s0, double t0, const double p0[3],
+                             const double p1[3], const double q0[3], const double q1[3],
+                             const FiberGeometry::SegmentPair &c, bool free_s, bool free_t,
+                             double kt, double dft[3][24], double ft[3])
+{
+  const double v[4] = {1.0 - s0, s0, -(1.0 - t0), -t0};
+  const double *n = c.n;
+  double sep[3], P[3][3];
+  for (int i = 0; i < 3; i++) {
+    sep[i] = (a0[i] + s0 * (a1[i] - a0[i])) - (b0[i] + t0 * (b1[i] - b0[i]));
+    for (int j = 0; j < 3; j++) P[i][j] = (i == j ? 1.0 : 0.0) - n[i] * n[j];
+  }
+  for (int i = 0; i < 3; i++)
+    ft[i] = -kt * (P[i][0] * sep[0] + P[i][1] * sep[1] + P[i][2] * sep[2]);
+
+  // -k_t v_l P at the anchors, k_t ((n.sep) dn + n sep^T dn) at the contact nodes
+  for (int i = 0; i < 3; i++)
+    for (int l = 0; l < 4; l++)
+      for (int j = 0; j < 3; j++) {
+        dft[i][3 * l + j] = -kt * v[l] * P[i][j];
+        dft[i][12 + 3 * l + j] = 0.0;
+      }
+  if (c.dist > 0.0) {
+    double Dn[3][12];
+    closest_motion(p0, p1, q0, q1, c, free_s, free_t).normal_derivative(Dn);
+    const double sn = FiberGeometry::dot(sep, n);
+    for (int col = 0; col < 12; col++) {
+      const double sdn = sep[0] * Dn[0][col] + sep[1] * Dn[1][col] + sep[2] * Dn[2][col];
+      for (int i = 0; i < 3; i++) dft[i][12 + col] = kt * (sn * Dn[i][col] + n[i] * sdn);
+    }
+  }
+}
+
 /* The static-friction spring of CoulombSpring::force, held (no Coulomb
    break): ft = -k_t P sep on the first fiber, sep = sum_k v_k a_k the
    separation of the anchors at s0 of (a0,a1) and t0 of (b0,b1), v = (1 - s0,
@@ -274,55 +311,52 @@ inline void spring_jacobian(const double a0[3], const double a1[3], const double
                             const FiberGeometry::SegmentPair &c, bool free_s, bool free_t,
                             double kt, double J[24][24], const Slide *slide = nullptr)
 {
-  for (int i = 0; i < 24; i++)
-    for (int j = 0; j < 24; j++) J[i][j] = 0.0;
+  double dft[3][24], ft[3];
+  held_spring_rate(a0, a1, b0, b1, s0, t0, p0, p1, q0, q1, c, free_s, free_t, kt, dft, ft);
+  const double ftmag = std::sqrt(FiberGeometry::dot(ft, ft));
+  if (slide && ftmag > 0.0) {
+    const double r = slide->gamma * slide->fn / ftmag;
+    double t[3], dfn[24] = {0.0};
+    for (int i = 0; i < 3; i++) t[i] = ft[i] / ftmag;
+    FiberContact::add_distance_gradient(c, slide->dfn_dd, dfn + 12);
+    for (int col = 0; col < 24; col++) {
+      const double td = t[0] * dft[0][col] + t[1] * dft[1][col] + t[2] * dft[2][col];
+      for (int i = 0; i < 3; i++)
+        dft[i][col] = r * (dft[i][col] - t[i] * td) + slide->gamma * t[i] * dfn[col];
+    }
+  }
   const double v[4] = {1.0 - s0, s0, -(1.0 - t0), -t0};
-  const double *n = c.n;
-  double sep[3], P[3][3];
-  for (int i = 0; i < 3; i++) {
-    sep[i] = (a0[i] + s0 * (a1[i] - a0[i])) - (b0[i] + t0 * (b1[i] - b0[i]));
-    for (int j = 0; j < 3; j++) P[i][j] = (i == j ? 1.0 : 0.0) - n[i] * n[j];
-  }
-
-  // dft/du: -k_t v_l P at the anchors, k_t ((n.sep) dn + n sep^T dn) at the contact nodes
-  double dft[3][24];
-  for (int i = 0; i < 3; i++)
-    for (int l = 0; l < 4; l++)
-      for (int j = 0; j < 3; j++) {
-        dft[i][3 * l + j] = -kt * v[l] * P[i][j];
-        dft[i][12 + 3 * l + j] = 0.0;
-      }
-  if (c.dist > 0.0) {
-    double Dn[3][12];
-    closest_motion(p0, p1, q0, q1, c, free_s, free_t).normal_derivative(Dn);
-    const double sn = FiberGeometry::dot(sep, n);
-    for (int col = 0; col < 12; col++) {
-      const double sdn = sep[0] * Dn[0][col] + sep[1] * Dn[1][col] + sep[2] * Dn[2][col];
-      for (int i = 0; i < 3; i++) dft[i][12 + col] = kt * (sn * Dn[i][col] + n[i] * sdn);
-    }
-  }
-  if (slide) {
-    double ft[3], ftmag = 0.0;
-    for (int i = 0; i < 3; i++) {
-      ft[i] = -kt * (P[i][0] * sep[0] + P[i][1] * sep[1] + P[i][2] * sep[2]);
-      ftmag += ft[i] * ft[i];
-    }
-    ftmag = std::sqrt(ftmag);
-    if (ftmag > 0.0) {
-      const double r = slide->gamma * slide->fn / ftmag;
-      double t[3], dfn[24] = {0.0};
-      for (int i = 0; i < 3; i++) t[i] = ft[i] / ftmag;
-      FiberContact::add_distance_gradient(c, slide->dfn_dd, dfn + 12);
-      for (int col = 0; col < 24; col++) {
-        const double td = t[0] * dft[0][col] + t[1] * dft[1][col] + t[2] * dft[2][col];
-        for (int i = 0; i < 3; i++)
-          dft[i][col] = r * (dft[i][col] - t[i] * td) + slide->gamma * t[i] * dfn[col];
-      }
-    }
-  }
   for (int k = 0; k < 4; k++)
     for (int i = 0; i < 3; i++)
       for (int col = 0; col < 24; col++) J[3 * k + i][col] = v[k] * dft[i][col];
+  for (int k = 4; k < 8; k++)
+    for (int i = 0; i < 3; i++)
+      for (int col = 0; col < 24; col++) J[3 * k + i][col] = 0.0;
+}
+
+/* Whether the node motion du (the 8 slots of spring_jacobian) carries a
+   spring at the Coulomb bound past it, to first order: its held force
+   grows along itself faster than the bound, t.dft_h > gamma_S dF_n.
+   Otherwise it sticks. At the bound the force is only piecewise smooth
+   (sliding one way, sticking the other): this picks the piece of a
+   step. */
+inline bool spring_loads(const double a0[3], const double a1[3], const double b0[3],
+                         const double b1[3], double s0, double t0, const double p0[3],
+                         const double p1[3], const double q0[3], const double q1[3],
+                         const FiberGeometry::SegmentPair &c, bool free_s, bool free_t, double kt,
+                         const Slide &slide, const double du[24])
+{
+  double dft[3][24], ft[3], dfn[24] = {0.0};
+  held_spring_rate(a0, a1, b0, b1, s0, t0, p0, p1, q0, q1, c, free_s, free_t, kt, dft, ft);
+  FiberContact::add_distance_gradient(c, slide.dfn_dd, dfn + 12);
+  const double ftmag = std::sqrt(FiberGeometry::dot(ft, ft));
+  double grow = 0.0, bound = 0.0;
+  for (int col = 0; col < 24; col++) {
+    const double td = ft[0] * dft[0][col] + ft[1] * dft[1][col] + ft[2] * dft[2][col];
+    grow += td * du[col];
+    bound += slide.gamma * ftmag * dfn[col] * du[col];
+  }
+  return grow > bound;
 }
 
 /* The energy FiberContact::parallel_blend added for nearly parallel

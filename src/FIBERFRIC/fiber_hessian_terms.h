@@ -107,6 +107,10 @@ class FiberHessianTerms {
   // evaluation instead)
   virtual bool holds_springs() const { return has_springs(); }
   virtual void hold_springs(bool /*hold*/, bool /*keep*/) {}
+  // springs at the Coulomb bound (slip truncate) whose Jacobian the step
+  // (by atom ID, 3 per ID) gives another piece, on this rank: sliding
+  // where it loads them, sticking where it unloads them
+  virtual int choose_slides(const std::vector<double> & /*step*/) { return 0; }
   // springs of the last force evaluation that slip, on this rank: broken,
   // or past the Coulomb bound while held
   virtual int slips() const { return 0; }

@@ -75,14 +75,17 @@ static constexpr double BACKTRACK_MIN = 0.1;
 // c22 at maxcg in every solve, where the unrestarted one converges in
 // about 170 products; doc/relaxation.md)
 static constexpr int RESTART_DEFAULT = 0;
+// solves again per Newton iteration with the pieces the step takes at the
+// Coulomb bound (slip truncate); a spring can flip back and forth
+static constexpr int MAX_PIECE_SOLVES = 3;
 
 /* ---------------------------------------------------------------------- */
 
 MinFiberNewton::MinFiberNewton(LAMMPS *lmp) :
     Min(lmp), maxcg(MAXCG_DEFAULT), restart(RESTART_DEFAULT), lambda(LAMBDA_START), nu(2.0),
     gprevious(0.0), eta_previous(ETA_MAX), x0(nullptr), dx(nullptr), nproduct(0), tassemble(0.0),
-    tsolve(0.0), frictional(false), held(false), symmetric(true), nslip(0), npass(0), every(0.0),
-    tstart(0.0), tprogress(0.0), to_stdout(false), ngroup(0)
+    tsolve(0.0), frictional(false), held(false), symmetric(true), nslip(0), npass(0), npiece(0),
+    nresolve(0), every(0.0), tstart(0.0), tprogress(0.0), to_stdout(false), ngroup(0)
 {
   // evaluations repeated within an iteration (trial steps) start from the
   // springs the iteration started with (fix FIBER_SPRINGS)
@@ -191,7 +194,7 @@ int MinFiberNewton::iterate(int maxiter)
   nu = 2.0;
   gprevious = 0.0;
   eta_previous = ETA_MAX;
-  nproduct = nslip = npass = 0;
+  nproduct = nslip = npass = npiece = nresolve = 0;
   tassemble = tsolve = 0.0;
   tstart = tprogress = MPI_Wtime();
   group.clear();
@@ -208,6 +211,11 @@ int MinFiberNewton::iterate(int maxiter)
     if (frictional)
       utils::logmesg(lmp, "  fiber/newton: {} slips in {} iterations that had them\n", nslip,
                      npass);
+    if (nresolve)
+      utils::logmesg(lmp,
+                     "  fiber/newton: {} springs at the Coulomb bound changed piece, {} "
+                     "solves again\n",
+                     npiece, nresolve);
   }
   return stop;
 }
@@ -425,22 +433,15 @@ void MinFiberNewton::restore()
 }
 
 /* ----------------------------------------------------------------------
-   dx = the trust-region step at the current positions, solved on rank 0
-   from the Hessian blocks and forces of every rank; returns the model's
-   terms of it
+   dx = the trust-region step at the current positions, solved on every
+   rank from the Hessian blocks and forces of all ranks, and with springs
+   sliding at the Coulomb bound (slip truncate) again until each takes the
+   piece of its Jacobian the step takes; returns the model's terms of it
 ------------------------------------------------------------------------- */
 
 MinFiberNewton::Model MinFiberNewton::newton_step()
 {
   const double t0 = MPI_Wtime();
-  FiberHessianSink sink(atom->tag);
-  sink.blocks.swap(myblocks);
-  sink.blocks.clear();
-  for (FiberHessianTerms *t : terms) t->add_hessian(sink);
-  myblocks.swap(sink.blocks);
-  int mine = sink.symmetric ? 1 : 0, all;
-  MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, world);
-  symmetric = all == 1;
   const int nlocal = atom->nlocal;
   mynodes.resize(NODE * nlocal);    // atom ID, f, fiber (molecule ID)
   for (int i = 0; i < nlocal; i++) {
@@ -449,23 +450,44 @@ MinFiberNewton::Model MinFiberNewton::newton_step()
     mynodes[NODE * i + 4] = atom->molecule_flag ? (double) atom->molecule[i]
                                                 : (double) atom->tag[i];
   }
-  FiberMPI::gather(myblocks, MPI_DOUBLE, world, -1, blocks);
   FiberMPI::gather(mynodes, MPI_DOUBLE, world, -1, nodes);
-  const double t1 = MPI_Wtime();
+  tassemble += MPI_Wtime() - t0;
 
-  // every rank solves with the same data and arithmetic, and so takes the
-  // same decisions: no broadcast
-  step.assign(3 * atom->natoms, 0.0);
   Model model{0.0, 0.0, 0.0, 0.0};
-  const int ok = solve(model);
-  const double t2 = MPI_Wtime();
-  tassemble += t1 - t0;
-  tsolve += t2 - t1;
-  if (!ok)
-    error->all(FLERR,
-               "Min style fiber/newton: no step of H + lambda I decreases its model even at "
-               "lambda {}",
-               LAMBDA_MAX);
+  for (int pass = 0;; pass++) {
+    const double t1 = MPI_Wtime();
+    FiberHessianSink sink(atom->tag);
+    sink.blocks.swap(myblocks);
+    sink.blocks.clear();
+    for (FiberHessianTerms *t : terms) t->add_hessian(sink);
+    myblocks.swap(sink.blocks);
+    int mine = sink.symmetric ? 1 : 0, all;
+    MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_MIN, world);
+    symmetric = all == 1;
+    FiberMPI::gather(myblocks, MPI_DOUBLE, world, -1, blocks);
+    const double t2 = MPI_Wtime();
+
+    // every rank solves with the same data and arithmetic, and so takes
+    // the same decisions: no broadcast
+    step.assign(3 * atom->natoms, 0.0);
+    const int ok = solve(model, pass > 0);
+    tassemble += t2 - t1;
+    tsolve += MPI_Wtime() - t2;
+    if (!ok)
+      error->all(FLERR,
+                 "Min style fiber/newton: no step of H + lambda I decreases its model even at "
+                 "lambda {}",
+                 LAMBDA_MAX);
+    // springs at the bound whose Jacobian is not the piece the step takes:
+    // solve again with the pieces it takes (a semismooth Newton step)
+    if (pass == MAX_PIECE_SOLVES || !frictional || held) break;
+    bigint changed = 0, allchanged;
+    for (FiberHessianTerms *t : terms) changed += t->choose_slides(step);
+    MPI_Allreduce(&changed, &allchanged, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (allchanged == 0) break;
+    npiece += allchanged;
+    nresolve++;
+  }
   for (int i = 0; i < nlocal; i++)
     for (int d = 0; d < 3; d++) dx[3 * i + d] = step[3 * (atom->tag[i] - 1) + d];
   return model;
@@ -480,7 +502,7 @@ MinFiberNewton::Model MinFiberNewton::newton_step()
    until the step decreases the model of |g|^2); returns 0 if it never does
 ------------------------------------------------------------------------- */
 
-int MinFiberNewton::solve(Model &model)
+int MinFiberNewton::solve(Model &model, bool again)
 {
   static_assert(FiberHessianSink::BLOCK == FiberPCG::BlockMatrix::LIST,
                 "the sink's blocks are the matrix's list");
@@ -510,14 +532,17 @@ int MinFiberNewton::solve(Model &model)
   }
   if ((int) group.size() != n) ngroup = FiberPCG::fiber_groups(nodes, NODE, 4, n, group);
   const double gnorm = g.norm();
-  double eta = ETA_MAX;
-  if (gprevious > 0.0) {
-    const double ratio = gnorm / gprevious, safe = EW_GAMMA * eta_previous * eta_previous;
-    eta = std::fmin(ETA_MAX, std::fmax(EW_GAMMA * ratio * ratio, safe > EW_SAFE ? safe : 0.0));
+  // a solve again at the same state keeps its tolerance
+  if (!again) {
+    double eta = ETA_MAX;
+    if (gprevious > 0.0) {
+      const double ratio = gnorm / gprevious, safe = EW_GAMMA * eta_previous * eta_previous;
+      eta = std::fmin(ETA_MAX, std::fmax(EW_GAMMA * ratio * ratio, safe > EW_SAFE ? safe : 0.0));
+    }
+    gprevious = gnorm;
+    eta_previous = eta;
   }
-  gprevious = gnorm;
-  eta_previous = eta;
-  const double tol = eta * gnorm;
+  const double tol = eta_previous * gnorm;
 
   // one shift for every coordinate: Marquardt's diag(H) scaling would need a
   // huge shift where compressed contacts make a diagonal entry small or

@@ -58,6 +58,7 @@ class MinFiberNewton : public Min {
   bool held;                                 // and holds them within a solve
   bool symmetric;                            // H of this iteration is symmetric
   bigint nslip, npass;                       // slips, and iterations that had them
+  bigint npiece, nresolve;                   // pieces changed at the bound, solves again
   double every;                              // seconds between progress lines (0: none)
   double tstart, tprogress;                  // wall time of the start and of the last line
   bool to_stdout;                            // progress lines also on standard output
@@ -72,7 +73,7 @@ class MinFiberNewton : public Min {
   int newton_iterations(int);
   int newton_iteration(double &, double &);
   Model newton_step();
-  int solve(Model &);
+  int solve(Model &, bool);
   double force_norm(double);
   double agreement(double, double, double, bool);
   void adapt(double, bool);

@@ -222,9 +222,11 @@ void PairFiberHertzHistory::keep_term(const int node[4], double s0, double t0, c
                ct.c,
                false,
                false,
-               slid ? m.spring.gamma : 0.0,
+               m.spring.gamma,
                fn,
-               -m.normal.stiffness(ct.delta)};
+               -m.normal.stiffness(ct.delta),
+               slid,
+               slid};
   FiberHessian::free_parameters(ct, t.free_s, t.free_t);
   spring_terms.push_back(t);
 }
@@ -645,11 +647,39 @@ void PairFiberHertzHistory::add_hessian(FiberHessianSink &sink)
     const FiberHessian::Slide slide{t.gamma, t.fn, t.dfn_dd};
     FiberHessian::spring_jacobian(x[t.node[0]], x[t.node[1]], x[t.node[2]], x[t.node[3]], t.s0,
                                   t.t0, x[t.node[4]], x[t.node[5]], x[t.node[6]], x[t.node[7]], t.c,
-                                  t.free_s, t.free_t, t.kt, J, t.gamma > 0.0 ? &slide : nullptr);
+                                  t.free_s, t.free_t, t.kt, J, t.slides ? &slide : nullptr);
     // the system's Hessian is minus the force's Jacobian
     for (auto &row : J)
       for (double &h : row) h = -h;
     sink.add(t.node, J);
     sink.symmetric = false;
   }
+}
+
+/* ----------------------------------------------------------------------
+   the piece of each spring at the Coulomb bound along the step (by atom
+   ID, 3 per ID: every rank has all of it): sliding where the step loads
+   it past the bound, sticking where it unloads it; returns the springs
+   of this rank whose piece changed
+------------------------------------------------------------------------- */
+
+int PairFiberHertzHistory::choose_slides(const std::vector<double> &step)
+{
+  const FiberLammps::Rows x = FiberLammps::rows(atom->x);
+  const tagint *tag = atom->tag;
+  int changed = 0;
+  for (SpringTerm &t : spring_terms) {
+    if (!t.at_bound) continue;
+    double du[24];
+    for (int k = 0; k < 8; k++)
+      for (int d = 0; d < 3; d++) du[3 * k + d] = step[3 * (tag[t.node[k]] - 1) + d];
+    const FiberHessian::Slide slide{t.gamma, t.fn, t.dfn_dd};
+    const bool loads = FiberHessian::spring_loads(
+        x[t.node[0]], x[t.node[1]], x[t.node[2]], x[t.node[3]], t.s0, t.t0, x[t.node[4]],
+        x[t.node[5]], x[t.node[6]], x[t.node[7]], t.c, t.free_s, t.free_t, t.kt, slide, du);
+    if (loads == t.slides) continue;
+    t.slides = loads;
+    changed++;
+  }
+  return changed;
 }

@@ -35,6 +35,7 @@ class PairFiberHertzHistory : public PairFiberHertz {
   void write_data_all(FILE *) override;
   void *extract(const char *, int &) override;
   void add_hessian(FiberHessianSink &) override;
+  int choose_slides(const std::vector<double> &) override;
   bool has_springs() const override { return springs != nullptr; }
   bool holds_springs() const override { return springs != nullptr && !truncate; }
   void hold_springs(bool, bool) override;
@@ -57,14 +58,16 @@ class PairFiberHertzHistory : public PairFiberHertz {
 
   // the springs of the last evaluation as their Jacobian takes them:
   // anchor nodes (a0, a1, b0, b1) and contact nodes (p0, p1, q0, q1);
-  // a spring that slid (slip truncate) also with gamma_S (0 for one that
-  // held), F_n and dF_n/dd (FiberHessian::Slide)
+  // with gamma_S, F_n and dF_n/dd (FiberHessian::Slide); one that slid
+  // (slip truncate) sits at the bound, and the step decides whether it
+  // takes the sliding Jacobian (choose_slides)
   struct SpringTerm {
     int node[8];
     double s0, t0, kt;
     FiberGeometry::SegmentPair c;
     bool free_s, free_t;
     double gamma, fn, dfn_dd;
+    bool at_bound, slides;
   };
   bool hold, keep_terms;    // hold_springs
   std::vector<SpringTerm> spring_terms;
