@@ -85,6 +85,9 @@ text = text.replace('@FASTRERUN@', rerun_table(rows('fast_rerun/before.tsv'), ro
 text = text.replace('@FASTRAISE@', rerun_table(rows('fast_rerun/runs.tsv'), rows('fast_rerun/raise.tsv'),
                                                'shift kept after a shortened step',
                                                'shift raised after a shortened step'))
+raised = [r for r in rows('fast_rerun/raise.tsv') if r['file'].endswith('.truncate.dat')]
+text = text.replace('@FASTSEMI@', rerun_table(raised, rows('fast_rerun/semismooth.tsv'),
+                                              'sliding Jacobian kept', 'the piece the step takes'))
 with open(os.path.join(root, 'doc', 'relaxation.md'), 'w') as f:
     f.write(text)
 print('wrote doc/relaxation.md')
