@@ -32,7 +32,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from analyze_cycle import analyse_run  # noqa: E402
 
 # which knob's reference a knob is measured against
-REF_OF = {"min": "tol"}
+REF_OF = {"min": "fbal"}
 KNOB_TEXT = {"base": "baseline", "N": "segments N", "dvv": "dV/V", "tol": "ftol/maxiter",
              "min": "minimizer", "kn": "k_n factor", "kt": "k_t factor", "skin": "skin (D)",
              "seed": "seed", "fbal": "fbal"}
@@ -102,9 +102,11 @@ def main():
     relaxation = ("without friction fiber/newton in every round, at most 500 iterations, up to 6 "
                   "rounds, to the force-balance criterion fmax <= fbal <F_n> with fbal 1e-6 "
                   "(below jamming: no force-bearing contact and |P| < 1e-6)" if frictionless else
-                  "with friction rounds of cg and fire in turn, cg first below jamming, to ftol "
-                  "1e-8, maxiter 5000 per round, up to 6 rounds, each followed by a 1000-iteration "
-                  "check")
+                  "with friction rounds of fiber/newton and cg in turn, cg first below jamming, at "
+                  "most 1000 Newton or 5000 cg iterations a round, up to 6 rounds, to the "
+                  "force-balance criterion fmax <= fbal <F_n> with fbal 1e-6 (below jamming: no "
+                  "force-bearing contact and |P| < 1e-6); minimizer cg_fire: rounds of cg and fire "
+                  "in turn, the rule before")
     intro = ("One compression-release cycle of %d fibers (N = %s, aspect 20, "
              "`potentials/paper_reduced`), gamma_S = %s, from the random assembly at volume "
              "fraction %.3f up to P > %g and back, run by `examples/cycle/in.cycle`. One knob at a "
@@ -114,8 +116,9 @@ def main():
              "(column unconverged) and left out of every measure. "
              "rho_C is where P first exceeds %g K_B l0/L^4; alpha is the exponent of P = A (rho - "
              "rho_C)^alpha fitted above it (n/a: fewer than 4 states there). Errors are relative to the knob's reference "
-             "run (its finest setting, marked *); quickmin is compared with the reference of the "
-             "stopping rule; rho_C < x: P exceeds the threshold already at the first state. CPU = "
+             "run (its finest setting, marked *); the minimizer knob is compared with the reference of "
+             "fbal; rho_C n/a: states next to the threshold are flagged, and the accepted "
+             "states around it lie more than a volume step apart (tools/analyze_cycle.py); rho_C < x: P exceeds the threshold already at the first state. CPU = "
              "user+sys of the lmp process (whole run, including the relaxation of the random "
              "placement); force evaluations = those of the cycle. Load average at the start of each "
              "run in `bench/tradeoff/TSV`.\n"
@@ -127,7 +130,8 @@ def main():
     P("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 
     def row(r, e, name, value):
-        rho = ("< %.4f" % r["comp"]["rho"][0]) if r["below"] else "%.4f" % r["rhoC"]
+        rho = ("< %.4f" % r["comp"]["rho"][0]) if r["below"] else (
+            "%.4f" % r["rhoC"] if np.isfinite(r["rhoC"]) else "n/a")
         P("| %s | %s | %.1f | %.1f | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %.2f |" % (
             name, value, r["cpu"], r["wall"], r["cycle_evals"], int(r["states"]), r["unconverged"], rho,
             ("%.2f" % r["NC"]) if np.isfinite(r["NC"]) else "n/a",
@@ -153,12 +157,17 @@ def main():
     floor_text = ("the skin runs (same physics, other summation order) differ from the skin "
                   "reference by %s in rho_C; " % ", ".join(pct(e["e_rho"]) for r, e in skin)
                   if skin else "")
-    P("\nNoise floor and scatter: %sseeds %s give rho_C = %.4f ± %.4f (%.1f%%), N_C = "
-      "%.2f ± %.2f and alpha = %.2f ± %.2f (standard deviation). Errors below these are not "
-      "resolved by a single run of this small system.\n" % (
-          floor_text, ", ".join(str(r["seed"]) for r in seeds), rhos.mean(), rhos.std(ddof=1),
-          100 * rhos.std(ddof=1) / rhos.mean(), ncs.mean(), ncs.std(ddof=1), alphas.mean(),
-          alphas.std(ddof=1)))
+    def spread(v):
+        """mean, standard deviation and count of the seeds that give a value"""
+        v = v[np.isfinite(v)]
+        return (v.mean(), v.std(ddof=1), len(v)) if len(v) >= 2 else (np.nan, np.nan, len(v))
+
+    (rm, rs, rn), (nm, ns, nn), (am, as_, an) = spread(rhos), spread(ncs), spread(alphas)
+    P("\nNoise floor and scatter: %sseeds %s give rho_C = %.4f ± %.4f (%.1f%%, n %d), N_C = "
+      "%.2f ± %.2f (n %d) and alpha = %.2f ± %.2f (n %d) (standard deviation over the seeds "
+      "that give one). Errors below these are not resolved by a single run of this small "
+      "system.\n" % (floor_text, ", ".join(str(r["seed"]) for r in seeds), rm, rs, 100 * rs / rm,
+                     rn, nm, ns, nn, am, as_, an))
 
     # N = 1, 2: a bond must be shorter than half the box (minimum image), and
     # pair fiber/hertz asks for a box side > 2 segmax = 2.4 l0
@@ -181,8 +190,11 @@ def main():
     # Pareto front over (CPU, |error in rho_C|) for the numerical knobs (same
     # model); the baseline's error is its larger one against their references
     numeric = ("dvv", "tol", "min", "fbal")
-    scatter = rhos.std(ddof=1) / rhos.mean()
-    pts = [(base["cpu"], max(abs(base_err[k]["e_rho"]) for k in numeric if k in base_err), "baseline")]
+    scatter = rs / rm
+    # (a reference without rho_C, all its states near the threshold flagged, gives none)
+    base_e = [abs(base_err[k]["e_rho"]) for k in numeric
+              if k in base_err and np.isfinite(base_err[k]["e_rho"])]
+    pts = [(base["cpu"], max(base_e), "baseline")] if base_e else []
     pts += [(r["cpu"], abs(e["e_rho"]), "%s %s" % (r["knob"], r["value"]))
             for r, ref, e in lines if e and r["knob"] in numeric and np.isfinite(e["e_rho"])]
     front = sorted([p for p in pts if not any(q[0] <= p[0] and q[1] <= p[1] and q != p for q in pts)])
@@ -218,7 +230,7 @@ def main():
     knobs = [k for k in ("N", "dvv", "tol", "fbal", "kn", "kt", "seed") if any(r["knob"] == k for r in rows)]
     fig, axs = plt.subplots(2, 3, figsize=(11, 6.5), sharex=True, sharey=True)
     for ax, k in zip(axs.flat, knobs):
-        for r in [base] + [r for r in rows if r["knob"] == k or (k == "tol" and r["knob"] == "min")]:
+        for r in [base] + [r for r in rows if r["knob"] == k or (k == REF_OF["min"] and r["knob"] == "min")]:
             lab = "baseline" if r is base else "%s %s" % (r["knob"], r["value"])
             line, = ax.plot(r["comp"]["rho"], r["comp"]["P"], "-", lw=1, label=lab)
             ax.plot(r["rel"]["rho"], r["rel"]["P"], "--", lw=1, color=line.get_color())

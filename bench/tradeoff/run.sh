@@ -5,19 +5,19 @@
 # keeps each run's per-state output in bench/tradeoff/dat/; the errors against
 # the reference runs are computed by bench/tradeoff/report.py. With GAMMA
 # other than 0.5, results.gamma$GAMMA.tsv and dat.gamma$GAMMA/ (GAMMA=0:
-# fiber/newton in every round, and the force-balance tolerance fbal as the
-# stopping knob).
+# fiber/newton in every round). The stopping knob is the force-balance
+# tolerance fbal; with friction the minimizer knob is cg_fire, the rule
+# before fiber/newton.
 #
 #   bench/tradeoff/run.sh        (env: LMP=build/lmp NF=40 GAMMA=0.5 CASES="knob:value ...")
 #
-# Baseline: in.cycle's relaxation (min auto: with friction cg and fire rounds
-# in turn, cg first below jamming, 5 maxiter = 5000 iterations each; ftol
-# 1e-8, up to 6 rounds to the force-balance criterion, every state in
-# equilibrium or flagged: doc/relaxation.md; the table of doc/performance.md
-# was measured with the criterion before it, P moving by less than 1% in a
-# check, and 5000 iterations a round), N 4, dV/V 0.03, k_n and k_t of
-# the material set, skin 0.5, seed 1. Knobs (the value ending in * is the
-# knob's reference, its finest setting):
+# Baseline: in.cycle's relaxation (min auto: with friction fiber/newton and
+# cg rounds in turn, cg first below jamming, 1000 Newton and 5000 cg
+# iterations a round; ftol 1e-8, up to 6 rounds to the force-balance
+# criterion fmax <= fbal <F_n>, fbal 1e-6, every state in equilibrium or
+# flagged: doc/relaxation.md), N 4, dV/V 0.03, k_n and k_t of the material
+# set, skin 0.5, seed 1. Knobs (the value ending in * is the knob's
+# reference, its finest setting):
 #   N     segments per fiber at fixed fiber length; K_B = N/4 keeps the
 #         material (K_B l0, K_S/l0, k_n) of N = 4
 #   dvv   volume step dV/V
@@ -43,7 +43,7 @@ if [ "$GAMMA" = 0 ]; then
   cases="base N:8 N:16* dvv:0.01 dvv:0.003* fbal:1e-2 fbal:1e-4 fbal:1e-8* kn:0.25 kn:4* skin:1.0*
     seed:2 seed:3"
 else
-  cases="base N:8 N:16* dvv:0.01 dvv:0.003* tol:1e-4/200 tol:1e-6/400 tol:1e-10/4000* min:quickmin
+  cases="base N:8 N:16* dvv:0.01 dvv:0.003* fbal:1e-2 fbal:1e-4 fbal:1e-8* min:cg_fire
     kn:0.25 kn:4* kt:0.25 kt:4* skin:0.2 skin:1.0* seed:2 seed:3"
 fi
 CASES=${CASES:-$cases}
