@@ -9,7 +9,8 @@
    tolerance within N products and returns the model's terms g.p and p.H
    p, and an indefinite H is reported while its blocks are made positive
    definite, and solved once shifted; GMRES solves a non-symmetric H, and
-   its Cauchy step decreases |g + H p|^2 as it should.
+   its Cauchy step decreases |g + H p|^2 as it should, and started from
+   the solution of a system one block away it needs fewer products.
    Tolerances: the CG tolerance where CG stops on it, 1e-12
    relative for the rounding of the model's terms and 1e-13 for products
    in 30 x 30 systems.
@@ -19,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 using namespace FiberPCG;
@@ -205,4 +207,47 @@ TEST(FiberPCG, GmresSolvesANonSymmetricSystem)
               std::pow(d.squaredNorm(), 2) / (H * d).squaredNorm(), 1e-10 * g.squaredNorm());
   EXPECT_NEAR(-(2.0 * c.gHp + c.Hp2), g.squaredNorm() - (g + H * c.p).squaredNorm(),
               1e-10 * g.squaredNorm());
+}
+
+// GMRES from a start: the solution of a system that differs in one block
+// (a spring that changed piece, min_fiber_newton's solve again) needs fewer
+// products than a solve from zero to the same true residual (at a Newton
+// solve's forcing term, 1e-2, far fewer), and from the solution itself only
+// the product of its residual
+TEST(FiberPCG, GmresStartsFromTheStepItCorrects)
+{
+  const Eigen::MatrixXd S = random_matrix(0.5, 10.0, false, 21);
+  std::mt19937 gen(22);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd A(N, N);
+  for (int i = 0; i < N; i++)
+    for (int j = 0; j < N; j++) A(i, j) = u(gen);
+  const Eigen::MatrixXd H = S + 0.5 * (A - A.transpose());
+  Eigen::MatrixXd H2 = H;
+  for (int r = 0; r < 3; r++)
+    for (int c = 0; c < 3; c++) H2(3 * 2 + r, 3 * 7 + c) += 0.05 * u(gen);
+  const BlockMatrix B = blocks_of(H), B2 = blocks_of(H2);
+  const BlockJacobi M(B, 0.0, groups(), 5, false);
+  const Vector g = random_vector(23);
+  double tol = 1e-2 * g.norm();
+  const Step loose = gmres(B, 0.0, M, g, tol, 400, N);
+  const int loose_cold = gmres(B2, 0.0, M, g, tol, 400, N).iterations;
+  const Step loose_warm = gmres(B2, 0.0, M, g, tol, 400, N, &loose.p);
+  EXPECT_LE((H2 * loose_warm.p + g).norm(), tol);
+  EXPECT_LE(2 * loose_warm.iterations, loose_cold);
+  tol = 1e-9 * g.norm();
+  const Step before = gmres(B, 0.0, M, g, tol, 400, N);
+  const Step cold = gmres(B2, 0.0, M, g, tol, 400, N);
+  const Step warm = gmres(B2, 0.0, M, g, tol, 400, N, &before.p);
+  EXPECT_LE((H2 * warm.p + g).norm(), tol * (1.0 + 1e-6));
+  EXPECT_LE((H2 * cold.p + g).norm(), tol * (1.0 + 1e-6));
+  EXPECT_LT(warm.iterations, cold.iterations);
+  const Vector Hp = H2 * warm.p;
+  EXPECT_NEAR(warm.gHp, g.dot(Hp), 1e-12 * g.norm() * Hp.norm());
+  EXPECT_NEAR(warm.Hp2, Hp.squaredNorm(), 1e-12 * Hp.squaredNorm());
+  const Step again = gmres(B2, 0.0, M, g, tol, 400, N, &warm.p);
+  EXPECT_EQ(again.iterations, 1);
+  EXPECT_EQ((again.p - warm.p).norm(), 0.0);
+  std::printf("  GMRES from zero %d products, from the step before %d (tolerance 1e-2: %d, %d)\n",
+              cold.iterations, warm.iterations, loose_cold, loose_warm.iterations);
 }

@@ -160,9 +160,11 @@ TEST(MinFiberNewton, ShortenedStepsRaiseTheShiftWithFriction)
 /* slip truncate: a spring that slid sits at the Coulomb bound, where its
    force is only piecewise smooth (it slides if a step loads it, sticks if
    the step unloads it); each step is solved again with the piece it takes
-   at every such spring. The jammed state with gamma_S 0.2 balances in 10
-   iterations on 1 to 4 ranks (20 springs change piece), where keeping the
-   sliding Jacobian of every spring that slid took 16 */
+   at every such spring, GMRES starting from the step it corrects. The
+   jammed state with gamma_S 0.2 balances in 9 iterations on 1 to 4 ranks
+   (24 springs change piece; 276 Hessian products, where solving again from
+   zero took 10 iterations and 398), where keeping the sliding Jacobian of
+   every spring that slid took 16 */
 TEST(MinFiberNewton, TruncatedSpringsTakeThePieceOfTheStep)
 {
   Lammps L;

@@ -349,18 +349,24 @@ inline Step cauchy(const BlockMatrix &H, const Vector &g)
   return s;
 }
 
-/* GMRES(restart) on (H + sigma I) p = -g from p = 0, preconditioned by M
-   from the right (so that |r| is the true residual's norm; M is fixed, so
-   p = M (V y) needs no preconditioned basis), to |r| <= tol or maxit
+/* GMRES(restart) on (H + sigma I) p = -g from p = x0 (or 0), preconditioned
+   by M from the right (so that |r| is the true residual's norm; M is fixed,
+   so p = M (V y) needs no preconditioned basis), to |r| <= tol or maxit
    products; H need not be symmetric. Modified Gram-Schmidt and
    Givens rotations (Saad, Iterative Methods for Sparse Linear Systems,
-   6.5). negative is never set: the caller judges p by its model of |g|^2. */
+   6.5). negative is never set: the caller judges p by its model of |g|^2.
+   A start x0 near the solution (the solution of a system that differs in
+   a few blocks) leaves the Krylov space only its correction to find. */
 inline Step gmres(const BlockMatrix &H, double sigma, const BlockJacobi &M, const Vector &g,
-                  double tol, int maxit, int restart)
+                  double tol, int maxit, int restart, const Vector *x0 = nullptr)
 {
   const int n = (int) g.size();
-  Step s{Vector::Zero(n), 0.0, 0.0, 0.0, 0.0, 0, false};
+  Step s{x0 ? *x0 : Vector(Vector::Zero(n)), 0.0, 0.0, 0.0, 0.0, 0, false};
   Vector r = -g;
+  if (x0) {
+    r -= H.times(*x0, sigma);
+    s.iterations++;
+  }
   double beta = r.norm();
   std::vector<Vector> V;
   while (beta > tol && s.iterations < maxit) {

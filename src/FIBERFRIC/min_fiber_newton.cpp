@@ -468,8 +468,9 @@ MinFiberNewton::Model MinFiberNewton::newton_step()
     const double t2 = MPI_Wtime();
 
     // every rank solves with the same data and arithmetic, and so takes
-    // the same decisions: no broadcast
-    step.assign(3 * atom->natoms, 0.0);
+    // the same decisions: no broadcast (a solve again starts from the step
+    // it corrects)
+    if (pass == 0) step.assign(3 * atom->natoms, 0.0);
     const int ok = solve(model, pass > 0);
     tassemble += t2 - t1;
     tsolve += MPI_Wtime() - t2;
@@ -543,6 +544,9 @@ int MinFiberNewton::solve(Model &model, bool again)
     eta_previous = eta;
   }
   const double tol = eta_previous * gnorm;
+  // a solve again corrects the step of the pieces before: only the springs
+  // that changed piece changed their blocks
+  const Vector start = again ? Vector(Eigen::Map<const Vector>(step.data(), 3 * n)) : Vector();
 
   // one shift for every coordinate: Marquardt's diag(H) scaling would need a
   // huge shift where compressed contacts make a diagonal entry small or
@@ -562,7 +566,8 @@ int MinFiberNewton::solve(Model &model, bool again)
     const FiberPCG::BlockJacobi M(H, sigma, group, ngroup, symmetric);
     const FiberPCG::Step s = symmetric
         ? FiberPCG::solve(H, sigma, M, g, tol, maxcg)
-        : FiberPCG::gmres(H, sigma, M, g, tol, maxcg, restart > 0 ? restart : maxcg);
+        : FiberPCG::gmres(H, sigma, M, g, tol, maxcg, restart > 0 ? restart : maxcg,
+                          again ? &start : nullptr);
     nproduct += s.iterations;
     if (!s.negative && (symmetric || 2.0 * s.gHp + s.Hp2 < 0.0)) return take(s);
     if (!flow_descends) break;
