@@ -60,6 +60,19 @@ Eigen::MatrixXd random_matrix(double lo, double hi, bool block_only, unsigned se
   return H;
 }
 
+// a symmetric positive definite part plus an antisymmetric one of
+// comparable size, as the held springs add
+Eigen::MatrixXd nonsymmetric_matrix(unsigned seed)
+{
+  const Eigen::MatrixXd S = random_matrix(0.5, 10.0, false, seed);
+  std::mt19937 gen(seed + 1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd A(N, N);
+  for (int i = 0; i < N; i++)
+    for (int j = 0; j < N; j++) A(i, j) = u(gen);
+  return S + 0.5 * (A - A.transpose());
+}
+
 // H as the list of a force style's blocks (nodes from 1, as atom IDs), each
 // block split in two halves that the matrix must sum
 BlockMatrix blocks_of(const Eigen::MatrixXd &H)
@@ -164,13 +177,7 @@ TEST(FiberPCG, NegativeCurvatureIsReportedAndShiftedAway)
 // restarts, and returns the terms of the model of |g|^2
 TEST(FiberPCG, GmresSolvesANonSymmetricSystem)
 {
-  const Eigen::MatrixXd S = random_matrix(0.5, 10.0, false, 11);
-  std::mt19937 gen(12);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::MatrixXd A(N, N);
-  for (int i = 0; i < N; i++)
-    for (int j = 0; j < N; j++) A(i, j) = u(gen);
-  const Eigen::MatrixXd H = S + 0.5 * (A - A.transpose());
+  const Eigen::MatrixXd H = nonsymmetric_matrix(11);
   ASSERT_GT((H - H.transpose()).norm(), 0.3 * H.norm());
   const BlockMatrix B = blocks_of(H);
   const BlockJacobi M(B, 0.0, groups(), 5, false);
@@ -216,13 +223,9 @@ TEST(FiberPCG, GmresSolvesANonSymmetricSystem)
 // the product of its residual
 TEST(FiberPCG, GmresStartsFromTheStepItCorrects)
 {
-  const Eigen::MatrixXd S = random_matrix(0.5, 10.0, false, 21);
+  const Eigen::MatrixXd H = nonsymmetric_matrix(21);
   std::mt19937 gen(22);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Eigen::MatrixXd A(N, N);
-  for (int i = 0; i < N; i++)
-    for (int j = 0; j < N; j++) A(i, j) = u(gen);
-  const Eigen::MatrixXd H = S + 0.5 * (A - A.transpose());
   Eigen::MatrixXd H2 = H;
   for (int r = 0; r < 3; r++)
     for (int c = 0; c < 3; c++) H2(3 * 2 + r, 3 * 7 + c) += 0.05 * u(gen);

@@ -73,6 +73,24 @@ def rerun_table(before, after, label_before, label_after):
     return '\n'.join(out)
 
 
+def side_by_side_table(runs):
+    keys = ('wall_s', 'states', 'unconverged', 'iterations', 'products', 'solves_again')
+    total = {b: dict.fromkeys(keys, 0.0) for b in ('before', 'after')}
+    out = []
+    for r in runs:
+        out.append('| %s %s | %s | %s (%s) | %s | %s | %s |' %
+                   (r['run'], r['build'], r['wall_s'], r['states'], r['unconverged'], r['iterations'],
+                    r['products'], r['solves_again']))
+        for k in keys:
+            total[r['build']][k] += float(r[k])
+    for b in ('before', 'after'):
+        t = total[b]
+        out.append('| all %s | %.1f | %d (%d) | %d | %d | %d |' %
+                   (b, t['wall_s'], t['states'], t['unconverged'], t['iterations'], t['products'],
+                    t['solves_again']))
+    return '\n'.join(out)
+
+
 res = rows('results.tsv')
 thr = rows('threshold.tsv')
 text = open(os.path.join(here, 'relaxation_text.md')).read()
@@ -88,6 +106,10 @@ text = text.replace('@FASTRAISE@', rerun_table(rows('fast_rerun/runs.tsv'), rows
 raised = [r for r in rows('fast_rerun/raise.tsv') if r['file'].endswith('.truncate.dat')]
 text = text.replace('@FASTSEMI@', rerun_table(raised, rows('fast_rerun/semismooth.tsv'),
                                               'sliding Jacobian kept', 'the piece the step takes'))
+text = text.replace('@FASTWARM@', rerun_table(rows('fast_rerun/semismooth.tsv'),
+                                              rows('fast_rerun/warmstart.tsv'),
+                                              'solves again from zero', 'from the step they correct'))
+text = text.replace('@WARMAB@', side_by_side_table(rows('fast_rerun/warmstart_ab.tsv')))
 with open(os.path.join(root, 'doc', 'relaxation.md'), 'w') as f:
     f.write(text)
 print('wrote doc/relaxation.md')
