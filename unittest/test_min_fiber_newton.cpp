@@ -11,7 +11,8 @@
    state with static friction is brought to balance under the Coulomb rule,
    also next to jamming, where shortened steps raise the shift, and with
    slip truncate, whose steps take sliding or sticking at the bound (next
-   to jamming truncate's slides creep: not tested).
+   to jamming truncate's slides creep: not tested). A balanced state whose
+   steps are all rejected stops ("trust region too small").
    Styles without a Hessian are refused by name; min_modify fiber/progress
    writes its lines to the log.
 ------------------------------------------------------------------------- */
@@ -45,11 +46,11 @@ struct Relaxed {
   double einitial, eprevious, efinal;    // as Min::run reports them
 };
 
-Relaxed newton(Lammps &L, int maxiter = 300, int maxeval = 1000)
+Relaxed newton(Lammps &L, int maxiter = 300, int maxeval = 1000, double ftol = 1.0e-12)
 {
   const double step0 = L.thermo("step");
   L.cmds({"min_style fiber/newton", "min_modify norm max",
-          fmt::format("minimize 0 1.0e-12 {} {}", maxiter, maxeval)});
+          fmt::format("minimize 0 {} {} {}", ftol, maxiter, maxeval)});
   const LAMMPS_NS::Min *m = L.lmp->update->minimize;
   return {L.compute_scalar("pv"),
           L.thermo("fmax"),
@@ -177,6 +178,34 @@ TEST(MinFiberNewton, TruncatedSpringsTakeThePieceOfTheStep)
   EXPECT_GT(r.fn, 0.0);
   EXPECT_LT(r.fmax, 1e-9 * r.fn);
   EXPECT_LE(r.niter, 12.0);
+}
+
+/* at force balance to rounding (minimize 0 0: no tolerance stops it) every
+   step is rejected, the shift grows to its largest value and is rejected
+   there too: the state, its springs and the shift stay, so every later
+   iteration would be too. fiber/newton stops then ("trust region too
+   small") after 33-46 iterations, 21-24 with friction (1-4 ranks, both
+   LAMMPS releases), where it went on to the 3000 of the limit (8.3 s
+   against 0.1 s without friction) */
+TEST(MinFiberNewton, StopsWhenTheLargestShiftTakesNoStep)
+{
+  for (const bool friction : {false, true}) {
+    Lammps L;
+    if (friction)
+      frictional_state(L);
+    else
+      jammed_state(L);
+    const Relaxed r = newton(L);
+    ASSERT_LT(r.fmax, 1e-9 * r.fn);
+    const Relaxed again = newton(L, 3000, 30000, 0.0);
+    EXPECT_EQ(L.lmp->update->minimize->stop_condition, LAMMPS_NS::Min::TRSMALL);
+    EXPECT_LT(again.niter, 100.0);
+    EXPECT_LT(again.fmax, 1e-9 * again.fn);
+    EXPECT_NEAR(again.P, r.P, 1e-10 * std::fabs(r.P));
+    if (L.lmp->comm->me == 0)
+      std::printf("  balanced%s: stopped after %g more iterations\n",
+                  friction ? " with friction" : "", again.niter);
+  }
 }
 
 // with thermo_modify norm yes LAMMPS's minimizer energy is per atom: the

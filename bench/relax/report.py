@@ -73,21 +73,23 @@ def rerun_table(before, after, label_before, label_after):
     return '\n'.join(out)
 
 
-def side_by_side_table(runs):
-    keys = ('wall_s', 'states', 'unconverged', 'iterations', 'products', 'solves_again')
+def side_by_side_table(runs, extra):
+    """a row per run and build of side_by_side.sh's output, then the sums;
+    extra: the counts shown after the Hessian products"""
+    keys = ('wall_s', 'states', 'unconverged', 'iterations', 'products') + extra
     total = {b: dict.fromkeys(keys, 0.0) for b in ('before', 'after')}
     out = []
     for r in runs:
-        out.append('| %s %s | %s | %s (%s) | %s | %s | %s |' %
-                   (r['run'], r['build'], r['wall_s'], r['states'], r['unconverged'], r['iterations'],
-                    r['products'], r['solves_again']))
+        out.append('| %s %s | %s | %s (%s) | %s |' %
+                   (r['run'], r['build'], r['wall_s'], r['states'], r['unconverged'],
+                    ' | '.join(r[k] for k in keys[3:])))
         for k in keys:
             total[r['build']][k] += float(r[k])
     for b in ('before', 'after'):
         t = total[b]
-        out.append('| all %s | %.1f | %d (%d) | %d | %d | %d |' %
-                   (b, t['wall_s'], t['states'], t['unconverged'], t['iterations'], t['products'],
-                    t['solves_again']))
+        out.append('| all %s | %.1f | %d (%d) | %s |' %
+                   (b, t['wall_s'], t['states'], t['unconverged'],
+                    ' | '.join('%d' % t[k] for k in keys[3:])))
     return '\n'.join(out)
 
 
@@ -109,7 +111,8 @@ text = text.replace('@FASTSEMI@', rerun_table(raised, rows('fast_rerun/semismoot
 text = text.replace('@FASTWARM@', rerun_table(rows('fast_rerun/semismooth.tsv'),
                                               rows('fast_rerun/warmstart.tsv'),
                                               'solves again from zero', 'from the step they correct'))
-text = text.replace('@WARMAB@', side_by_side_table(rows('fast_rerun/warmstart_ab.tsv')))
+text = text.replace('@WARMAB@', side_by_side_table(rows('fast_rerun/warmstart_ab.tsv'), ('solves_again',)))
+text = text.replace('@STALLAB@', side_by_side_table(rows('fast_rerun/stall_ab.tsv'), ('stalled',)))
 with open(os.path.join(root, 'doc', 'relaxation.md'), 'w') as f:
     f.write(text)
 print('wrote doc/relaxation.md')

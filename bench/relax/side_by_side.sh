@@ -1,15 +1,17 @@
 #!/bin/bash
-# Two builds of the package on the same truncate cycles, side by side (one
-# rank each, both at once on the 2 cores, so that load hits both alike):
-# in.cycle with 40 fibers, slip truncate, gamma_S x seed over GAMMAS x
+# Two builds of the package on the same cycles, side by side (one rank
+# each, both at once on the 2 cores, so that load hits both alike):
+# in.cycle with 40 fibers, slip rule SLIP, gamma_S x seed over GAMMAS x
 # SEEDS, two cycles, cube side BOX (L+D), no analysis. Writes OUT (a row
 # per run and build: wall time, states, flagged states, and the
 # fiber/newton lines summed: Newton iterations, Hessian products, solves
-# again); report.py makes its table in doc/relaxation.md.
+# again, minimizations stopped by "trust region too small"); report.py
+# makes its table in doc/relaxation.md.
 #
 #   BEFORE="env LD_LIBRARY_PATH=/tmp/old /tmp/old/lmp" AFTER=build/lmp \
 #     bench/relax/side_by_side.sh    (env: GAMMAS="0.5 0.8", SEEDS="1 2 3",
 #                                     BOX=0.87: in.cycle's 40-fiber example,
+#                                     SLIP=truncate,
 #                                     OUT=fast_rerun/warmstart_ab.tsv)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -21,9 +23,10 @@ SEEDS=${SEEDS:-"1 2 3"}
 OUT=${OUT:-$here/fast_rerun/warmstart_ab.tsv}
 export OMP_NUM_THREADS=1
 BOX=${BOX:-0.87}
+SLIP=${SLIP:-truncate}
 work=$(mktemp -d /tmp/fiberfric_side.XXXXXX)
 trap 'rm -rf "$work"' EXIT
-printf "run\tbuild\twall_s\tstates\tunconverged\titerations\tproducts\tsolves_again\n" > "$OUT"
+printf "run\tbuild\twall_s\tstates\tunconverged\titerations\tproducts\tsolves_again\tstalled\n" > "$OUT"
 for g in $GAMMAS; do
   for s in $SEEDS; do
     for b in before after; do
@@ -32,7 +35,7 @@ for g in $GAMMAS; do
       [ "$b" = after ] && cmd=$AFTER
       (cd "$work/$b.g$g.s$s" &&
        /usr/bin/time -f "%e" -o time.txt $cmd -in "$root/examples/cycle/in.cycle" -var Nf 40 \
-         -var box "$BOX" -var slip truncate -var gamma "$g" -var seed "$s" -var analyze no \
+         -var box "$BOX" -var slip "$SLIP" -var gamma "$g" -var seed "$s" -var analyze no \
          -var images no -var tools "$root/tools" -var potentials "$root/potentials" \
          -log log.lammps -screen none > /dev/null) &
     done
@@ -44,7 +47,8 @@ for g in $GAMMAS; do
         /^RESULT states/ {states = $3; unconv = $5}
         /^  fiber\/newton: [0-9]+ Hessian products/ {products += $2; iterations += $6}
         /^  fiber\/newton: [0-9]+ springs at the Coulomb bound/ {again += $(NF - 2)}
-        END {printf "%d\t%d\t%d\t%d\t%d", states, unconv, iterations, products, again}' "$d/log.lammps")" >> "$OUT"
+        /Stopping criterion = trust region too small/ {stalled++}
+        END {printf "%d\t%d\t%d\t%d\t%d\t%d", states, unconv, iterations, products, again, stalled}' "$d/log.lammps")" >> "$OUT"
     done
   done
 done

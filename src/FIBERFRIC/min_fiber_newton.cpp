@@ -344,12 +344,18 @@ int MinFiberNewton::newton_iteration(double &f2current, double &fcurrent)
     const double amin = lin > actual ? 0.5 * a * lin / (lin - actual) : 0.5 * a;
     a = std::fmax(BACKTRACK_MIN * a, std::fmin(0.5 * a, amin));
   }
+  const bool at_largest_shift = lambda >= LAMBDA_MAX;
   adapt(rho, k > 0);
   if (rho > 0.0) {
     fcurrent = ftrial;
     f2current = f2trial;
-  } else
+  } else {
     restore();
+    // rejected at the largest shift: the state, its springs and the shift
+    // stay as they are, so every later iteration would be this one again (as
+    // LAMMPS's line searches stop at a zero step)
+    if (at_largest_shift) return TRSMALL;
+  }
   if (neval >= update->max_eval) return MAXEVAL;
   if (update->etol > 0.0 && ecurrent != eprevious &&
       std::fabs(ecurrent - eprevious) <
