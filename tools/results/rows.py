@@ -16,6 +16,12 @@ GB_MAX = 0.05                       # issue 14: G < 5% of B at gamma_S 0
 
 
 Row = namedtuple("Row", "quantity paper target measured verdict evidence")
+# where N_C is read, and the count it is compared with (doc/jamming.md's table, fixed text)
+NC_READ = ("N_C is z of the upper end of rho_C's bracket, the first state in balance past P = 0.001, at rho - "
+           "rho_C = %s; in %d of %d runs flagged states nearer to jamming are left out (issue 24), where z "
+           "rises steeply (the kept value above counts them); the rigid-rod count z_c = 8 + 2 f_0 of "
+           "frictionless spherocylinders is 9.0-9.1 at the first jammed states of 40 and 250 fibers, 9.3 at "
+           "rho 0.268 ([jamming.md](jamming.md))")
 
 
 def num(x, p=3):
@@ -162,6 +168,10 @@ def evidence_at(key, g, runs, others, p=3):
             facts.append("fit standard error of one run %s" % span([r[err] for r in runs], 2))
     if key in ("rhoC", "NC"):
         facts.append("with the unconverged states kept: %s" % cell(runs, key + "_all", p))
+    if key == "NC":
+        read = [r for r in runs if np.isfinite(r["NC"])]
+        skipped = sum(1 for r in read if r["NC_all"] != r["NC"])
+        facts.append(NC_READ % (span([r["bracket"][1] - r["rhoC"] for r in read], 2), skipped, len(read)))
     if key == "alpha":
         facts.append("alpha of the lower and upper half of the jammed states (by P): %s" % halves_cells(runs))
     facts.append("left out as unconverged: %d states of the measured cycle (%d of all cycles), %d moduli state(s)"
