@@ -11,7 +11,8 @@
 # A run already in runs.tsv is skipped: the study can be continued. A run
 # stopped in its cycle goes on from the cycle's last checkpoint, one stopped
 # in its moduli at the moduli (same OUT). The cycles' lines per state show
-# as they come.
+# as they come. runs.tsv's cycle_s is in.cycle's RESULT time, which counts the
+# parts of a resumed cycle before its resume.
 #
 #   tools/paper_study.sh                                 (the paper's set: 5 gamma_S x 3 seeds, 250 fibers)
 #   GAMMAS="0 0.5" SEEDS=1 NF=100 TAG=nf100 tools/paper_study.sh   (a variant of the model or the numerics)
@@ -113,6 +114,10 @@ one() {
     ms=$((ms + n)); mu=$((mu + u))
   done
   t2=$(date +%s)
+  # the cycle's time from in.cycle, which counts the parts before a resume too
+  # (a resumed sweep's own clock starts at the resume)
+  cyc=$(sed -n 's/^RESULT time \([0-9]*\) s$/\1/p' "$d/log.lammps" | tail -n 1)
+  [ -n "$cyc" ] || cyc=$((t1 - t0))
   cp "$d/cycle.dat" "$DATA/cycle.$name.dat"
   cp "$d/moduli.sum" "$DATA/moduli.$name.dat"
   # in.moduli's column description and names, with k first
@@ -122,9 +127,9 @@ one() {
   unconv=$(fiber_awk "$d/cycle.dat" converged '!/^#/ && $c_converged == 0 {n++} END {print n + 0}')
   knv=$(awk '/^# gamma_S/ {print $NF}' "$d/cycle.dat")
   cmd="GAMMAS=$g SEEDS=$s NF=$NF N=$N KN=$KN KT=$KT SLIP=$SLIP NMOD=$NMOD DEPS=$DEPS tools/paper_study.sh"
-  flock "$DATA/runs.tsv" -c "echo -e 'cycle.$name.dat\t$g\t$s\t$NF\t$N\t$knv\t$KT\t$version\t$((t1 - t0))\t$states\t$unconv\t$((t2 - t1))\t$ms\t$mu\t$(date -u +%FT%TZ)\t$cmd' >> '$DATA/runs.tsv'"
+  flock "$DATA/runs.tsv" -c "echo -e 'cycle.$name.dat\t$g\t$s\t$NF\t$N\t$knv\t$KT\t$version\t$cyc\t$states\t$unconv\t$((t2 - t1))\t$ms\t$mu\t$(date -u +%FT%TZ)\t$cmd' >> '$DATA/runs.tsv'"
   rm -f "$d"/restart.* "$d"/moduli.*.dat.restart
-  echo "$name: cycle $((t1 - t0)) s ($states states, $unconv unconverged), moduli $((t2 - t1)) s ($ms states, $mu unconverged)"
+  echo "$name: cycle $cyc s ($states states, $unconv unconverged), moduli $((t2 - t1)) s ($ms states, $mu unconverged)"
 }
 export -f one fiber_awk fiber_col fiber_moduli
 

@@ -8,7 +8,8 @@
 # command again: sweep.sh resumes the cycle from its last checkpoint.
 # Checks: the kill came before the cycle's end, the second study exits 0
 # and says it resumed, and its cycle, moduli and strain files equal the
-# uninterrupted study's (cmp; runs.tsv differs by its times).
+# uninterrupted study's (cmp; runs.tsv differs by its times), and its runs.tsv
+# cycle_s is in.cycle's RESULT time, at least the checkpoint's time before the kill.
 set -u
 LMP=$1 REPO=$2 WORK=$3 K=$4
 rm -rf "$WORK" && mkdir -p "$WORK" || exit 1
@@ -33,10 +34,19 @@ wait "$pid" 2>/dev/null
 at=$(rows "$cycle")
 echo "killed with $at of $total rows"
 [ "$at" -lt "$total" ] || fail "the cycle ended before the kill ($at rows)"
+# the wall time the checkpoint carries over the kill
+before=$(sed -n 's/^variable elapsed string \([0-9]*\).*/\1/p' "$cycle.checkpoint")
+[ -n "$before" ] || fail "no elapsed time in $cycle.checkpoint"
 study killed > "$WORK/resumed.txt" 2>&1 || fail "second study (exit $?): $WORK/resumed.txt"
 grep -q "$name: gamma 0.5 seed 1: started .*, resumed" "$WORK/resumed.txt" ||
   fail "the second study did not resume the cycle: $WORK/resumed.txt"
 for f in $files; do
   cmp "$WORK/full/data/$f" "$WORK/killed/data/$f" || fail "$f of the resumed study differs"
 done
+# runs.tsv's cycle_s is the resumed cycle's RESULT time, which counts the part before the kill
+cyc=$(awk -F'\t' -v f="cycle.$name.dat" '$1 == f {print $9}' "$WORK/killed/data/runs.tsv")
+res=$(sed -n 's/^RESULT time \([0-9]*\) s$/\1/p' "$WORK/killed/out/$name/0.5_1/log.lammps")
+[ -n "$res" ] && [ "$cyc" = "$res" ] || fail "cycle_s '$cyc' is not the log's RESULT time '$res'"
+[ "$cyc" -ge "$before" ] || fail "cycle_s $cyc is less than the $before s before the kill"
+echo "cycle_s $cyc s, $before s of it before the kill"
 echo "PASS: paper_study.sh killed at cycle row $at of $total, resumed to the same $files"
