@@ -127,7 +127,12 @@ one() {
   unconv=$(fiber_awk "$d/cycle.dat" converged '!/^#/ && $c_converged == 0 {n++} END {print n + 0}')
   knv=$(awk '/^# gamma_S/ {print $NF}' "$d/cycle.dat")
   cmd="GAMMAS=$g SEEDS=$s NF=$NF N=$N KN=$KN KT=$KT SLIP=$SLIP NMOD=$NMOD DEPS=$DEPS tools/paper_study.sh"
-  flock "$DATA/runs.tsv" -c "echo -e 'cycle.$name.dat\t$g\t$s\t$NF\t$N\t$knv\t$KT\t$version\t$cyc\t$states\t$unconv\t$((t2 - t1))\t$ms\t$mu\t$(date -u +%FT%TZ)\t$cmd' >> '$DATA/runs.tsv'"
+  # the lock on a descriptor of runs.tsv, not flock -c: that runs $SHELL,
+  # which may be dash, whose echo prints -e into the row
+  { flock 9
+    printf '%s\t' "cycle.$name.dat" "$g" "$s" "$NF" "$N" "$knv" "$KT" "$version" "$cyc" "$states" \
+      "$unconv" "$((t2 - t1))" "$ms" "$mu" "$(date -u +%FT%TZ)" >&9
+    printf '%s\n' "$cmd" >&9; } 9>> "$DATA/runs.tsv"
   rm -f "$d"/restart.* "$d"/moduli.*.dat.restart
   echo "$name: cycle $cyc s ($states states, $unconv unconverged), moduli $((t2 - t1)) s ($ms states, $mu unconverged)"
 }
