@@ -14,6 +14,9 @@
 
 #include "lammps_fixture.h"
 
+#include <fstream>
+#include <iterator>
+
 using namespace FiberTest;
 using ::testing::HasSubstr;
 
@@ -176,6 +179,39 @@ TEST(PairFiberHertz, LawSurvivesRestart)
   }
 }
 
+// a restart file of another settings layout stops read_restart with an error
+// naming the tag (not a misread): the file of LawSurvivesRestart with the
+// layout tag, which no double of the settings can contain by chance here,
+// overwritten by layout 1's
+TEST(PairFiberHertz, RestartOfOtherLayoutStops)
+{
+  const std::string file = "fiberfric_layout.restart";
+  {
+    Lammps L(MPI_COMM_SELF);
+    hertz_setup(L, {-5, -5, -5}, {5, 5, 5}, "f f f", 1.0, 1000.0, 2.5, "law linear");
+    add_fiber(L, {{-0.5, 0, 0}, {1.5, 0, 0}}, 1);
+    L.run0();
+    L.cmd("write_restart " + file);
+  }
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const int layout = 0x46460002, older = 0x46460001;
+  const std::string tag(reinterpret_cast<const char *>(&layout), sizeof(int));
+  const auto at = bytes.find(tag);
+  ASSERT_NE(at, std::string::npos) << "no layout tag in " << file;
+  EXPECT_EQ(bytes.find(tag, at + 1), std::string::npos) << "the tag is in the file twice";
+  bytes.replace(at, sizeof(int), reinterpret_cast<const char *>(&older), sizeof(int));
+  std::ofstream(file, std::ios::binary) << bytes;
+  Lammps L(MPI_COMM_SELF);
+  EXPECT_THAT(L.error_of("read_restart " + file),
+              HasSubstr("Pair style fiber/hertz: restart file of another FIBERFRIC layout "
+                        "(tag 0x46460001, this version reads 0x46460002)"));
+  std::remove(file.c_str());
+}
+
 // Parallel segments at distance d, overlapping over part of their length:
 // one point contact of F = k_n delta^1.5, shared half and half between the
 // two ends of the overlap (FiberContact::parallel_blend: both are equally
@@ -302,8 +338,7 @@ TEST(PairFiberHertz, CoincidentFibersConserveEnergy)
   add_fiber(L, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}}, 1);
   add_fiber(L, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}, {4, 0, 0}}, 2);
   L.cmds({"thermo_style custom step pe ke etotal", "thermo_modify norm no", "fix nve all nve",
-          "timestep 1.0e-4",
-          "run 0 post no"});
+          "timestep 1.0e-4", "run 0 post no"});
   const double e0 = L.thermo("etotal");
   EXPECT_NEAR(e0, 0.4 * 50.0, 1e-12 * 20.0);    // one contact of overlap D
   L.cmd("run 20000 post no");

@@ -42,6 +42,11 @@ using FiberGeometry::SegmentPair;
 static constexpr double SEGMAX_MARGIN = 1.2;
 // shorter segments, relative to segmax, have no reliable direction
 static constexpr double SEGMIN_RELATIVE = 1.0e-9;
+// the first int of the restart settings: "FF" and the layout's number, raised
+// whenever the settings written change, so that read_restart stops on a file
+// of another layout (layout 1, before law, had segmax's first bytes here)
+// instead of reading its fields into the wrong settings
+static constexpr int RESTART_LAYOUT = 0x46460002;
 
 /* ---------------------------------------------------------------------- */
 
@@ -851,6 +856,7 @@ void PairFiberHertz::read_restart(FILE *fp)
 
 void PairFiberHertz::write_restart_settings(FILE *fp)
 {
+  fwrite(&RESTART_LAYOUT, sizeof(int), 1, fp);
   fwrite(&segmax, sizeof(double), 1, fp);
   fwrite(&segmax_user, sizeof(int), 1, fp);
   fwrite(&mix_flag, sizeof(int), 1, fp);
@@ -861,6 +867,15 @@ void PairFiberHertz::write_restart_settings(FILE *fp)
 
 void PairFiberHertz::read_restart_settings(FILE *fp)
 {
+  int layout = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &layout, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&layout, 1, MPI_INT, 0, world);
+  if (layout != RESTART_LAYOUT)
+    error->all(FLERR,
+               "Pair style {}: restart file of another FIBERFRIC layout (tag {:#x}, this "
+               "version reads {:#x}); write it again with this version or start from a data file",
+               force->pair_style, static_cast<unsigned>(layout),
+               static_cast<unsigned>(RESTART_LAYOUT));
   if (comm->me == 0) {
     utils::sfread(FLERR, &segmax, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &segmax_user, sizeof(int), 1, fp, nullptr, error);
