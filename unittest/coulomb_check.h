@@ -10,8 +10,8 @@
 #define FIBERFRIC_TEST_COULOMB_CHECK_H
 
 #include "atom.h"
-#include "fiber_geometry.h"
 #include "domain.h"
+#include "fiber_geometry.h"
 #include "fix_fiber_springs.h"
 #include "force.h"
 #include "lammps.h"
@@ -37,9 +37,10 @@ struct PairPeek : public LAMMPS_NS::PairFiberHertzHistory {
   static PairView view(LAMMPS_NS::Pair *base)
   {
     auto *p = dynamic_cast<LAMMPS_NS::PairFiberHertzHistory *>(base);
-    return {p->*&PairPeek::diam,        p->*&PairPeek::kn,      p->*&PairPeek::kt,
-            p->*&PairPeek::gamma,          p->*&PairPeek::springs, p->*&PairPeek::partner_tag,
-            p->*&PairPeek::partner,     p};
+    return {p->*&PairPeek::diam,    p->*&PairPeek::kn,
+            p->*&PairPeek::kt,      p->*&PairPeek::gamma,
+            p->*&PairPeek::springs, p->*&PairPeek::partner_tag,
+            p->*&PairPeek::partner, p};
   }
 };
 
@@ -104,8 +105,8 @@ inline void coulomb_callback(void *ptr, LAMMPS_NS::bigint, int nlocal, LAMMPS_NS
     double ratio = HUGE_VAL;
     for (int p = 0; p < na; p++)
       for (int q = 0; q < nb; q++) {
-        const auto c = FiberGeometry::segment_closest(x[sa[p][0]], x[sa[p][1]], x[sb[q][0]],
-                                                      x[sb[q][1]]);
+        const auto c =
+            FiberGeometry::segment_closest(x[sa[p][0]], x[sa[p][1]], x[sb[q][0]], x[sb[q][1]]);
         const double delta = v.diam[it][jt] - c.dist;
         if (delta <= 0.0) continue;
         const double fn = v.kn[it][jt] * std::pow(delta, 1.5);

@@ -11,9 +11,9 @@
 #include "compute.h"
 #include "dump.h"
 #include "fiber_compat.h"
+#include "force.h"
 #include "modify.h"
 #include "output.h"
-#include "force.h"
 #include "pair_fiber_hertz.h"
 
 #include <fstream>
@@ -30,8 +30,8 @@ namespace {
 void crossed(Lammps &L, const std::string &pair)
 {
   fiber_box(L, {-6, -6, -6}, {6, 6, 6}, "p p p");
-  L.cmds({"bond_style fiber/stretch", "bond_coeff 1 100 2.0", "angle_style zero",
-          "angle_coeff 1", "special_bonds lj 1 1 1", pair});
+  L.cmds({"bond_style fiber/stretch", "bond_coeff 1 100 2.0", "angle_style zero", "angle_coeff 1",
+          "special_bonds lj 1 1 1", pair});
   add_fiber(L, {{-2, 0, 0}, {0, 0, 0}, {2, 0, 0}}, 1);
   add_fiber(L, {{0.6, -1, 0.9}, {0.6, 1, 0.9}}, 2);
   L.cmd("compute net all fiber/contacts");
@@ -217,8 +217,7 @@ TEST(ComputeFiberContacts, PairStyleNone)
   crossing_fibers(L);
   ASSERT_EQ(rows(L).size(), 1u);
   L.cmd("pair_style none");
-  EXPECT_THAT(write_rows(L, dir),
-              HasSubstr(PAIR_GONE));
+  EXPECT_THAT(write_rows(L, dir), HasSubstr(PAIR_GONE));
   EXPECT_EQ(FiberLammps::compute_by_id(L.lmp->modify, "net")->size_local_rows, 0);
   remove_dir(dir, MPI_COMM_SELF);
 }
@@ -236,8 +235,7 @@ TEST(ComputeFiberContacts, PairStyleNoneAfterDumpedRun)
   ASSERT_EQ(write_rows(L, dir), "no error");
   ASSERT_EQ(dumped_rows(dir).size(), 1u);
   L.cmd("pair_style none");
-  EXPECT_THAT(write_rows(L, dir),
-              HasSubstr(PAIR_GONE));
+  EXPECT_THAT(write_rows(L, dir), HasSubstr(PAIR_GONE));
   remove_dir(dir, MPI_COMM_SELF);
 }
 

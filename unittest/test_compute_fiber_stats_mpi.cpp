@@ -19,8 +19,8 @@ std::vector<double> evaluate(MPI_Comm comm)
   L.cmd("processors * 1 1");
   fiber_box(L, {0, 0, 0}, {6, 6, 6}, "p p p");
   L.cmds({"bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
-          "special_bonds lj 1 1 1", "pair_style fiber/hertz segmax 1.5",
-          "pair_coeff 1 1 0.4 100.0", "compute s all fiber/stats 0.4"});
+          "special_bonds lj 1 1 1", "pair_style fiber/hertz segmax 1.5", "pair_coeff 1 1 0.4 100.0",
+          "compute s all fiber/stats 0.4"});
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int m = 1; m <= 40; m++)

@@ -37,11 +37,10 @@ using ::testing::HasSubstr;
 
 namespace {
 
-
 double cP(Lammps &L, int k)
 {
-  auto *v = (double *) lammps_extract_compute(L.lmp, (char *) "P", LMP_STYLE_GLOBAL,
-                                              LMP_TYPE_VECTOR);
+  auto *v =
+      (double *) lammps_extract_compute(L.lmp, (char *) "P", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR);
   return v ? v[k - 1] : NAN;
 }
 
@@ -99,8 +98,7 @@ void random_fibers(Lammps &L, int nf, int nseg, double l0, double box, double th
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int m = 0; m < nf; m++) {
     const Vec3 start = {box * u(rng), box * u(rng), box * u(rng)};
-    add_fiber(L, random_fiber(rng, start, nseg, l0, thetamax > 0 ? 0.02 : 0.0, thetamax),
-              mol0 + m);
+    add_fiber(L, random_fiber(rng, start, nseg, l0, thetamax > 0 ? 0.02 : 0.0, thetamax), mol0 + m);
   }
 }
 
@@ -217,8 +215,7 @@ TEST(FiberExtremes, NearFolding)
     // directions e1 = x, e2 at angle th from e1 in the xy plane
     add_fiber(L, {{4, 5, 5}, {5, 5, 5}, {5 + std::cos(th), 5 + std::sin(th), 5}}, 1);
     check_finite(L, fmt::format("fold pi - {}", eps));
-    EXPECT_NEAR(L.thermo("eangle"), 0.5 * th * th, 1e-6 * 0.5 * th * th)
-        << "theta = pi - " << eps;
+    EXPECT_NEAR(L.thermo("eangle"), 0.5 * th * th, 1e-6 * 0.5 * th * th) << "theta = pi - " << eps;
     relax_bounded(L, fmt::format("unfold from pi - {}", eps), 2000);
     EXPECT_LT(L.thermo("eangle"), 0.5 * th * th);
   }
@@ -239,8 +236,8 @@ TEST(FiberExtremes, AspectRatios)
     const double L0 = (aspect - 1.0) / 4.0;
     const double box = aspect < 10 ? 5.0 : 150.0;
     const int nf = aspect < 10 ? 30 : 12;
-    const std::string style =
-        aspect < 10 ? fmt::format("fiber/hertz/history segmax {}", 1.5 * L0) : "fiber/hertz/history";
+    const std::string style = aspect < 10 ? fmt::format("fiber/hertz/history segmax {}", 1.5 * L0)
+                                          : "fiber/hertz/history";
     Lammps L(MPI_COMM_SELF);
     scene(L, box, style, "1.0 50.0 0.5", 16.0 * L0 * L0, L0, 1.0, false, "p p p",
           aspect < 10 ? 4.0 : 130.0);
@@ -386,8 +383,8 @@ void seq_step(Lammps &L, int kind)
   const double s = std::cbrt(0.98);
   if (kind == 0) {
     L.cmd("fix_modify aff mode affine");
-    L.cmd(fmt::format("change_box all x scale {0:.17g} y scale {0:.17g} z scale {0:.17g} remap",
-                      s));
+    L.cmd(
+        fmt::format("change_box all x scale {0:.17g} y scale {0:.17g} z scale {0:.17g} remap", s));
   } else if (kind == 1) {
     L.cmd("fix_modify aff mode affine");
     L.cmd(fmt::format("change_box all xy delta {:.17g} remap units box", 0.02 * SBOX));

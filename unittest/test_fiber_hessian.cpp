@@ -170,11 +170,14 @@ struct NormalCase {
   {
     const double *p0 = &x[0], *p1 = point ? &x[0] : &x[3], *q0 = &x[6], *q1 = &x[9];
     const FiberGeometry::SegmentPair c = FiberGeometry::segment_closest(p0, p1, q0, q1);
-    const bool free_s = !point && c.s > 0.0 && c.s < 1.0, free_t = c.t > 0.0 && c.t < 1.0;
+    const bool free_s = !point && c.s > 0.0 && c.s<1.0, free_t = c.t> 0.0 && c.t < 1.0;
     double H[12][12];
     FiberHessian::normal_term(p0, p1, q0, q1, c, free_s, free_t, law, diam, sign, H);
-    return fd_deviation([this](const std::vector<double> &y) { return gradient(y); }, x,
-                        &H[0][0], 12);
+    return fd_deviation(
+        [this](const std::vector<double> &y) {
+          return gradient(y);
+        },
+        x, &H[0][0], 12);
   }
 };
 
@@ -274,7 +277,7 @@ struct SpringCase {
   {
     const FiberGeometry::SegmentPair c =
         FiberGeometry::segment_closest(&x[12], &x[15], &x[18], &x[21]);
-    const bool free_s = c.s > 0.0 && c.s < 1.0, free_t = c.t > 0.0 && c.t < 1.0;
+    const bool free_s = c.s > 0.0 && c.s<1.0, free_t = c.t> 0.0 && c.t < 1.0;
     nfree = (free_s ? 1 : 0) + (free_t ? 1 : 0);
     const FiberHessian::Slide slide{gamma, normal.force(1.0 - c.dist),
                                     -normal.stiffness(1.0 - c.dist)};
@@ -410,8 +413,11 @@ TEST(FiberHessian, SpringJacobianMatchesFiniteDifferences)
     int nfree;
     sc.jacobian(x, J, nfree);
     ASSERT_EQ(nfree, 2 - kind);
-    const double dev = fd_deviation([&](const std::vector<double> &z) { return sc.force(z); }, x,
-                                    &J[0][0], 24);
+    const double dev = fd_deviation(
+        [&](const std::vector<double> &z) {
+          return sc.force(z);
+        },
+        x, &J[0][0], 24);
     EXPECT_LT(dev, 1e-6) << what[kind] << ", anchors " << where[place] << ", case " << n;
     worst[kind][place] = std::max(worst[kind][place], dev);
 
@@ -455,8 +461,11 @@ TEST(FiberHessian, SlidingSpringJacobianMatchesFiniteDifferences)
     double J[24][24];
     int nfree;
     sc.jacobian(x, J, nfree);
-    const double dev = fd_deviation([&](const std::vector<double> &z) { return sc.force(z); }, x,
-                                    &J[0][0], 24);
+    const double dev = fd_deviation(
+        [&](const std::vector<double> &z) {
+          return sc.force(z);
+        },
+        x, &J[0][0], 24);
     EXPECT_LT(dev, 1e-6) << "kind " << kind << ", place " << place << ", law "
                          << (n >= 90 ? "linear" : "hertz") << ", case " << n;
     worst = std::max(worst, dev);
@@ -579,7 +588,7 @@ TEST(FiberHessian, SpringJacobianIsNotSymmetric)
         const FiberGeometry::SegmentPair c =
             FiberGeometry::segment_closest(&y[0], &y[3], &y[6], &y[9]);
         double H[12][12];
-        const bool free_s = c.s > 0.0 && c.s < 1.0, free_t = c.t > 0.0 && c.t < 1.0;
+        const bool free_s = c.s > 0.0 && c.s<1.0, free_t = c.t> 0.0 && c.t < 1.0;
         FiberHessian::normal_term(&y[0], &y[3], &y[6], &y[9], c, free_s, free_t,
                                   {kn, FiberContact::NormalLaw::HERTZ}, diam, 1.0, H);
         std::vector<double> K(m * m, 0.0);

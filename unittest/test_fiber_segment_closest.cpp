@@ -236,37 +236,37 @@ TEST(FiberGeometrySegments, NearlyParallelFiniteAndContinuous)
   const double L = 1.0, h = 0.37;
   double maxexcess = 0.0, maxjump = 0.0, maxerr_far = 0.0;
   for (int inplane = 0; inplane <= 1; inplane++)
-  for (int sign = -1; sign <= 1; sign += 2)
-    for (double pivot : {0.0, 0.3, 0.5, 1.0}) {
-      double prev = -1.0, prevth = 0.0;
-      for (int i = 0; i <= 180; i++) {
-        const double th = sign * std::pow(10.0, -12.0 + 9.0 * i / 180.0);
-        const double p0[3] = {0, 0, 0}, p1[3] = {L, 0, 0};
-        // offset h out of the plane of rotation, or in it (then the distance
-        // varies to first order in theta along the overlap)
-        const double hy = inplane ? h : 0.0, hz = inplane ? 0.0 : h;
-        const double q0[3] = {pivot - pivot * std::cos(th), hy - pivot * std::sin(th), hz};
-        const double q1[3] = {q0[0] + L * std::cos(th), q0[1] + L * std::sin(th), hz};
-        const SegmentPair c = segment_closest(p0, p1, q0, q1);
-        expect_consistent(c, p0, p1, q0, q1, "nearly parallel");
-        const double ref = (double) brute_dist(p0, p1, q0, q1);
-        const double excess = c.dist - ref;
-        EXPECT_GT(excess, -1e-14) << th;
-        EXPECT_LT(excess, L * std::fabs(std::sin(th)) + 1e-14) << th;
-        maxexcess = std::max(maxexcess, excess);
-        if (std::fabs(th) > 1e-5) {
-          EXPECT_LT(std::fabs(excess), 1e-12) << th;
-          maxerr_far = std::max(maxerr_far, std::fabs(excess));
+    for (int sign = -1; sign <= 1; sign += 2)
+      for (double pivot : {0.0, 0.3, 0.5, 1.0}) {
+        double prev = -1.0, prevth = 0.0;
+        for (int i = 0; i <= 180; i++) {
+          const double th = sign * std::pow(10.0, -12.0 + 9.0 * i / 180.0);
+          const double p0[3] = {0, 0, 0}, p1[3] = {L, 0, 0};
+          // offset h out of the plane of rotation, or in it (then the distance
+          // varies to first order in theta along the overlap)
+          const double hy = inplane ? h : 0.0, hz = inplane ? 0.0 : h;
+          const double q0[3] = {pivot - pivot * std::cos(th), hy - pivot * std::sin(th), hz};
+          const double q1[3] = {q0[0] + L * std::cos(th), q0[1] + L * std::sin(th), hz};
+          const SegmentPair c = segment_closest(p0, p1, q0, q1);
+          expect_consistent(c, p0, p1, q0, q1, "nearly parallel");
+          const double ref = (double) brute_dist(p0, p1, q0, q1);
+          const double excess = c.dist - ref;
+          EXPECT_GT(excess, -1e-14) << th;
+          EXPECT_LT(excess, L * std::fabs(std::sin(th)) + 1e-14) << th;
+          maxexcess = std::max(maxexcess, excess);
+          if (std::fabs(th) > 1e-5) {
+            EXPECT_LT(std::fabs(excess), 1e-12) << th;
+            maxerr_far = std::max(maxerr_far, std::fabs(excess));
+          }
+          if (prev >= 0) {
+            const double jump = std::fabs(c.dist - prev);
+            EXPECT_LT(jump, 2 * L * std::max(std::fabs(th), std::fabs(prevth)) + 1e-14) << th;
+            maxjump = std::max(maxjump, jump);
+          }
+          prev = c.dist;
+          prevth = th;
         }
-        if (prev >= 0) {
-          const double jump = std::fabs(c.dist - prev);
-          EXPECT_LT(jump, 2 * L * std::max(std::fabs(th), std::fabs(prevth)) + 1e-14) << th;
-          maxjump = std::max(maxjump, jump);
-        }
-        prev = c.dist;
-        prevth = th;
       }
-    }
   std::printf("  nearly parallel: max dist - min = %.3g, max step jump = %.3g, "
               "max error theta > 1e-5: %.3g\n",
               maxexcess, maxjump, maxerr_far);
@@ -379,8 +379,8 @@ TEST(FiberGeometrySegments, IntersectingAxesGenericNormal)
       ah[k] = a[k] / ra;
       bh[k] = b[k] / rb;
     }
-    const double off = std::max(std::fabs(FiberGeometry::dot(sp.n, ah)),
-                                std::fabs(FiberGeometry::dot(sp.n, bh)));
+    const double off =
+        std::max(std::fabs(FiberGeometry::dot(sp.n, ah)), std::fabs(FiberGeometry::dot(sp.n, bh)));
     worst = std::max(worst, off);
     if (off > 1e-6) bad++;
   }

@@ -109,8 +109,9 @@ TEST(FiberAffine, SimpleShearChangeBox)
   double turned = 0.0;
   for (const auto &f : fibers) {
     const Vec3 a = endvec(u0, f), b = endvec(unwrapped(L), f);
-    turned = std::max(turned, norm({a[0] / norm(a) - b[0] / norm(b), a[1] / norm(a) - b[1] / norm(b),
-                                    a[2] / norm(a) - b[2] / norm(b)}));
+    turned = std::max(turned,
+                      norm({a[0] / norm(a) - b[0] / norm(b), a[1] / norm(a) - b[1] / norm(b),
+                            a[2] / norm(a) - b[2] / norm(b)}));
   }
   EXPECT_GT(turned, 1e-3);
 }
@@ -196,13 +197,15 @@ Final strain_path(bool deform)
   Lammps L(MPI_COMM_SELF);
   make_box(L, {8, 7, 6}, {0.6, -0.5, 0.8});
   add_fibers(L, 30, 15);
-  L.cmds({"fix aff all fiber/affine", "fix nve all nve", "velocity all set 0 0 0",
-          "min_style fire"});
+  L.cmds(
+      {"fix aff all fiber/affine", "fix nve all nve", "velocity all set 0 0 0", "min_style fire"});
   L.run0();
   // final cell: x 8 -> 7.8, y 7 -> 7.1, z 6 -> 5.9 (about the centre),
   // xy 0.8 -> 0.87, yz 0.6 -> 0.55
   const double lx = 7.8, ly = 7.1, lz = 5.9, xy = 0.87, yz = 0.55;
-  auto range = [](double l, double l0) { return fmt::format("{:.17g} {:.17g}", 0.5 * (l0 - l), 0.5 * (l0 + l)); };
+  auto range = [](double l, double l0) {
+    return fmt::format("{:.17g} {:.17g}", 0.5 * (l0 - l), 0.5 * (l0 + l));
+  };
   if (deform) {
     L.cmds({fmt::format("fix def all deform 1 x final {} y final {} z final {} xy final {:.17g} "
                         "yz final {:.17g} remap x",
@@ -229,7 +232,8 @@ TEST(FiberAffine, ChangeBoxStepsSameAsFixDeform)
   const Final a = strain_path(false), b = strain_path(true);
   for (int k = 0; k < 6; k++) EXPECT_NEAR(a.box.h[k], b.box.h[k], 1e-12);
   const double d = max_abs_diff(a.u, b.u);
-  if (me() == 0) std::printf("  change_box (5 steps) vs fix deform (40 steps): max |du| = %.3g\n", d);
+  if (me() == 0)
+    std::printf("  change_box (5 steps) vs fix deform (40 steps): max |du| = %.3g\n", d);
   EXPECT_LT(d, 1e-10);
 }
 
@@ -246,8 +250,7 @@ TEST(FiberAffineErrors, BadInput)
   Lammps L(MPI_COMM_SELF);
   make_box(L, {8, 7, 6}, {0, 0, 0});
   add_fibers(L, 3, 16);    // fiber 1: atoms 1-4
-  EXPECT_THAT(L.error_of("fix aff all fiber/affine bogus 1"),
-              HasSubstr("unknown keyword bogus"));
+  EXPECT_THAT(L.error_of("fix aff all fiber/affine bogus 1"), HasSubstr("unknown keyword bogus"));
   EXPECT_THAT(L.error_of("fix aff all fiber/affine mode sideways"),
               HasSubstr("mode sideways is not affine or fixed"));
   EXPECT_THAT(L.error_of("fix aff all fiber/affine mode"), HasSubstr("mode needs a value"));
@@ -258,7 +261,8 @@ TEST(FiberAffineErrors, BadInput)
   // a group with only part of fiber 1
   L.cmd("group part id 1:3");
   L.cmd("fix aff part fiber/affine");
-  EXPECT_THAT(L.error_of("run 0 post no"), HasSubstr("fiber (molecule) 1 is only partly in group part"));
+  EXPECT_THAT(L.error_of("run 0 post no"),
+              HasSubstr("fiber (molecule) 1 is only partly in group part"));
   L.cmd("unfix aff");
   // an atom without a molecule ID in the group
   L.cmd("create_atoms 1 single 1.0 1.0 1.0 units box");
@@ -274,7 +278,7 @@ TEST(FiberAffineErrors, BadInput)
 TEST(FiberAffine, FlipsInAnyOrder)
 {
   struct Case {
-    int tilt;           // index into h: 3 = yz, 5 = xy
+    int tilt;    // index into h: 3 = yz, 5 = xy
     bool deform_first;
   };
   for (const Case c : {Case{5, false}, Case{5, true}, Case{3, false}, Case{3, true}}) {

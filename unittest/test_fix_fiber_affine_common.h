@@ -232,8 +232,9 @@ inline AffineErrors affine_errors(const std::vector<Fiber> &fibers, const std::v
     e.centre = std::max(e.centre, norm(sub(c1, want)));
     const Vec3 e0 = endvec(u0, f), e1 = endvec(u1, f), ae = mul(A, e0);
     const double n1 = norm(e1), na = norm(ae);
-    e.direction = std::max(e.direction, norm({e1[0] / n1 - ae[0] / na, e1[1] / n1 - ae[1] / na,
-                                              e1[2] / n1 - ae[2] / na}));
+    e.direction =
+        std::max(e.direction,
+                 norm({e1[0] / n1 - ae[0] / na, e1[1] / n1 - ae[1] / na, e1[2] / n1 - ae[2] / na}));
     for (int i = 0; i < f.n; i++)
       for (int j = i + 1; j < f.n; j++) {
         const double d0 = norm(sub(node(u0, f.first + i), node(u0, f.first + j)));
@@ -278,8 +279,8 @@ inline int me()
 inline void report(const char *what, const AffineErrors &e)
 {
   if (me() == 0)
-    std::printf("  %s: centre %.3g direction %.3g distances %.3g angles %.3g rotation %.3g\n",
-                what, e.centre, e.direction, e.shape, e.angle, e.rotation);
+    std::printf("  %s: centre %.3g direction %.3g distances %.3g angles %.3g rotation %.3g\n", what,
+                e.centre, e.direction, e.shape, e.angle, e.rotation);
 }
 
 }    // namespace AffineTest

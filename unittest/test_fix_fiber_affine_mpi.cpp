@@ -92,7 +92,8 @@ TEST(FiberAffineParallel, FibersStraddleBoundaries)
     periodic += moved;
     split += left && right;
   }
-  if (me() == 0) std::printf("  fibers across periodic boundaries %d, across x = 1/2: %d\n", periodic, split);
+  if (me() == 0)
+    std::printf("  fibers across periodic boundaries %d, across x = 1/2: %d\n", periodic, split);
   EXPECT_GE(periodic, 5);
   EXPECT_GE(split, 3);
 }

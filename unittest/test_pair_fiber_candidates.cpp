@@ -53,7 +53,7 @@ struct Motion {
 };
 
 Motion moved(const std::string &scene, const std::string &pair_style, const std::string &coeff,
-          const std::string &neigh)
+             const std::string &neigh)
 {
   Lammps L;
   L.cmds({"units lj", "atom_style angle", "atom_modify map array",
@@ -61,8 +61,7 @@ Motion moved(const std::string &scene, const std::string &pair_style, const std:
               ".data extra/special/per/atom 6",
           "bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
           "special_bonds lj 1 1 1", "pair_style " + pair_style, "pair_coeff 1 1 " + coeff,
-          fmt::format("neighbor {} bin", SKIN), "neigh_modify " + neigh,
-          "comm_modify cutoff 4.0",
+          fmt::format("neighbor {} bin", SKIN), "neigh_modify " + neigh, "comm_modify cutoff 4.0",
           "compute p all pair " + pair_style.substr(0, pair_style.find(' ')),
           "thermo_style custom step pe c_p[1]", "thermo 1", "timestep 1.0",
           // displacement of each atom after step s: 0.49 skin s/NSTEP in a

@@ -137,8 +137,8 @@ double drag(Lammps &L, double du)
 {
   L.cmd(fmt::format("displace_atoms B move {:.17g} 0.0 0.0 units box", du));
   L.cmd("minimize 0.0 1.0e-10 1000 2000");
-  auto *v = (double *) lammps_extract_fix(L.lmp, (char *) "hold", LMP_STYLE_GLOBAL,
-                                          LMP_TYPE_VECTOR, 0, 0);
+  auto *v = (double *) lammps_extract_fix(L.lmp, (char *) "hold", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR,
+                                          0, 0);
   EXPECT_NE(v, nullptr);
   const double ft = v ? -*v : 0.0;
   lammps_free(v);
@@ -459,8 +459,8 @@ TEST(PairFiberFriction, SingleTellsTheWholeContact)
     EXPECT_NEAR(L.compute_vector("spl", 1), rfn, 1e-10 * rfn) << coeff;
     EXPECT_NEAR(L.compute_vector("spl", 2), L.compute_vector("snet", 1), 1e-10 * rfn) << coeff;
     EXPECT_EQ(L.compute_vector("spl", 3), L.compute_vector("snet", 2)) << coeff;
-    std::printf("[ single ] %s: energy %.15g, F_n %.15g, |F_t| %.15g, sticking %g\n", coeff,
-                epair, rfn, L.compute_vector("snet", 1), L.compute_vector("snet", 2));
+    std::printf("[ single ] %s: energy %.15g, F_n %.15g, |F_t| %.15g, sticking %g\n", coeff, epair,
+                rfn, L.compute_vector("snet", 1), L.compute_vector("snet", 2));
     if (std::string(coeff).back() == '3') {
       EXPECT_GT(L.compute_vector("spl", 2), 0.0);
       EXPECT_GT(L.compute_vector("spl", 3), 10.0);

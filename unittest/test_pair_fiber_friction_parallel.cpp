@@ -23,8 +23,8 @@ constexpr double BOX = 6.0;
 
 double cP(Lammps &L, int k)
 {
-  auto *v = (double *) lammps_extract_compute(L.lmp, (char *) "P", LMP_STYLE_GLOBAL,
-                                              LMP_TYPE_VECTOR);
+  auto *v =
+      (double *) lammps_extract_compute(L.lmp, (char *) "P", LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR);
   return v ? v[k - 1] : -1.0;
 }
 
@@ -66,7 +66,8 @@ void shear(Lammps &L)
 }
 void move_and_relax(Lammps &L, int c)
 {
-  if (c % 2 == 0) L.cmd(fmt::format("displace_atoms all move {:.17g} 0.7 0.3 units box", 0.4 * BOX));
+  if (c % 2 == 0)
+    L.cmd(fmt::format("displace_atoms all move {:.17g} 0.7 0.3 units box", 0.4 * BOX));
   L.cmd("minimize 0.0 1.0e-8 150 300");
 }
 void cycle(Lammps &L, int c)
@@ -81,7 +82,6 @@ double fmax_of(const std::vector<double> &f)
   for (double v : f) m = std::max(m, std::fabs(v));
   return m;
 }
-
 
 /* tags owned by this rank */
 std::vector<LAMMPS_NS::tagint> owned(Lammps &L)
@@ -249,16 +249,26 @@ double joint_at_boundary(bool build_every_step)
 {
   Lammps L(MPI_COMM_WORLD);
   const double D = 1.0, kn = 100.0, fn = 1.0, T = 0.45, h = D - std::pow(fn / kn, 2.0 / 3.0);
-  L.cmds({"units lj", "atom_style angle", "atom_modify map array", "boundary f f f",
+  L.cmds({"units lj",
+          "atom_style angle",
+          "atom_modify map array",
+          "boundary f f f",
           "processors * 1 1",
           "region box block -10 10 -10 10 -10 10 units box",
           "create_box 1 box bond/types 1 angle/types 1 extra/bond/per/atom 2 "
           "extra/angle/per/atom 1 extra/special/per/atom 6",
-          "mass 1 1.0", "bond_style zero", "bond_coeff 1 1.0", "angle_style zero", "angle_coeff 1",
-          "special_bonds lj 1 1 1", "pair_style fiber/hertz/history segmax 2.5",
+          "mass 1 1.0",
+          "bond_style zero",
+          "bond_coeff 1 1.0",
+          "angle_style zero",
+          "angle_coeff 1",
+          "special_bonds lj 1 1 1",
+          "pair_style fiber/hertz/history segmax 2.5",
           fmt::format("pair_coeff 1 1 {} {} 0.5", D, kn),
-          "compute P all pair fiber/hertz/history", "thermo_style custom step pe c_P[2] c_P[4]",
-          "min_style fire", "neighbor 0.3 bin",
+          "compute P all pair fiber/hertz/history",
+          "thermo_style custom step pe c_P[2] c_P[4]",
+          "min_style fire",
+          "neighbor 0.3 bin",
           build_every_step ? "neigh_modify every 1 delay 0 check no"
                            : "neigh_modify every 1 delay 0 check yes"});
   add_fiber(L, {{-4, 0, 0}, {-2, 0, 0}, {0, 0, 0}, {2, 0, 0}, {4, 0, 0}}, 1);

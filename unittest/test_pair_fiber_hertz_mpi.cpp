@@ -24,9 +24,9 @@ const Vec3 BOX = {7.0, 6.0, 5.0};
 
 struct Result {
   double e, ncontact;
-  std::array<double, 6> p;      // pxx pyy pzz pxy pxz pyz
-  double pe_atom_sum;           // sum of compute pe/atom pair
-  std::array<double, 6> sa;     // sums of compute stress/atom NULL pair
+  std::array<double, 6> p;     // pxx pyy pzz pxy pxz pyz
+  double pe_atom_sum;          // sum of compute pe/atom pair
+  std::array<double, 6> sa;    // sums of compute stress/atom NULL pair
   std::vector<double> f;
   bool peratom = false;
 };
@@ -120,10 +120,10 @@ void expect_same(const Result &a, const Result &b, const std::string &what)
   EXPECT_LE(df, tol * fscale) << what;
   // per-atom tallies add up to the global ones
   if (a.peratom) {
-  EXPECT_NEAR(a.pe_atom_sum, a.e, tol * std::fabs(a.e)) << what << " pe/atom";
-  const double V = BOX[0] * BOX[1] * BOX[2];
-  for (int k = 0; k < 6; k++)
-    EXPECT_NEAR(a.sa[k], -a.p[k] * V, tol * pscale * V) << what << " stress/atom " << k;
+    EXPECT_NEAR(a.pe_atom_sum, a.e, tol * std::fabs(a.e)) << what << " pe/atom";
+    const double V = BOX[0] * BOX[1] * BOX[2];
+    for (int k = 0; k < 6; k++)
+      EXPECT_NEAR(a.sa[k], -a.p[k] * V, tol * pscale * V) << what << " stress/atom " << k;
   }
   if (me() == 0)
     std::printf("  %-28s E %.15g (ref %.15g) contacts %g, max|df|/max|f| = %.3g\n", what.c_str(),

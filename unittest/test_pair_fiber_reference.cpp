@@ -153,8 +153,11 @@ void joint_crossings(Lammps &L)
   for (int k = 0; k < 4; k++) {
     const double x0 = 10.0 * k, bend = 0.25 * k;
     // fiber A bent at its middle node (x0, 0, 0)
-    add_fiber(L, {{x0 - std::cos(bend), -std::sin(bend), 0}, {x0, 0, 0},
-                  {x0 + std::cos(bend), -std::sin(bend), 0}}, mol++);
+    add_fiber(L,
+              {{x0 - std::cos(bend), -std::sin(bend), 0},
+               {x0, 0, 0},
+               {x0 + std::cos(bend), -std::sin(bend), 0}},
+              mol++);
     // fiber B across it: through the joint, 0.05 beside it, inside the bend
     const double xs[4] = {x0, x0 + 0.05, x0 - 0.3, x0};
     const double zs[4] = {h, h, h, -h};
@@ -164,9 +167,18 @@ void joint_crossings(Lammps &L)
 
 std::vector<std::pair<std::string, std::function<void(Lammps &)>>> configurations()
 {
-  return {{"straight", [](Lammps &L) { periodic_assembly(L, false, false, 101); }},
-          {"bent", [](Lammps &L) { periodic_assembly(L, true, false, 202); }},
-          {"tilted", [](Lammps &L) { periodic_assembly(L, true, true, 303); }},
+  return {{"straight",
+           [](Lammps &L) {
+             periodic_assembly(L, false, false, 101);
+           }},
+          {"bent",
+           [](Lammps &L) {
+             periodic_assembly(L, true, false, 202);
+           }},
+          {"tilted",
+           [](Lammps &L) {
+             periodic_assembly(L, true, true, 303);
+           }},
           {"joints", joint_crossings}};
 }
 
@@ -284,7 +296,8 @@ TEST(PairFiberReference, ReproducesRecordedPhysics)
       EXPECT_EQ(r.ncontact, ref.ncontact) << what;
       double ps = 0.0;
       for (double v : ref.p) ps = std::max(ps, std::fabs(v));
-      for (int k = 0; k < 6; k++) EXPECT_NEAR(r.p[k], ref.p[k], tol * ps) << what << " " << PRESS[k];
+      for (int k = 0; k < 6; k++)
+        EXPECT_NEAR(r.p[k], ref.p[k], tol * ps) << what << " " << PRESS[k];
       ASSERT_EQ(r.f.size(), ref.f.size()) << what;
       // forces of nearly parallel segment pairs carry the rounding of their
       // closest points, eps / sin^2: computing every pair in one canonical
@@ -306,5 +319,6 @@ TEST(PairFiberReference, ReproducesRecordedPhysics)
     }
   }
   if (!writing) EXPECT_EQ(ncompared, 8);
-  if (me == 0 && !writing) std::printf("[ reference ] %d scenes compared on %d rank(s)\n", ncompared, np);
+  if (me == 0 && !writing)
+    std::printf("[ reference ] %d scenes compared on %d rank(s)\n", ncompared, np);
 }
