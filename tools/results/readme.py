@@ -50,9 +50,10 @@ converged`.
 `runs.tsv`: one line per run, written by tools/paper_study.sh when the run finished: `file gamma_S seed Nf N
 k_n k_t_factor LAMMPS cycle_s states unconverged moduli_s moduli_states moduli_unconverged finished command`
 (times in seconds of wall clock, single-rank runs; `command` repeats the run alone). cycle_s is in.cycle's
-`RESULT time` since 25 Dec 2026, which counts the parts of a cycle before a resume from its checkpoint; a
-cycle resumed before then counts from its last resume, and runs paused by SIGSTOP had the pauses subtracted
-by hand (the commits that added them say so).
+`RESULT time` since 25 Dec 2026, which counts the parts of a cycle before a resume from its checkpoint; the
+cycles resumed before then have their sweeps' wall times summed by hand, runs paused by SIGSTOP had the pauses
+subtracted, and runs that shared the 2 cores with other jobs (two runs at a time, or at nice 10 beside the
+test suite) took longer than alone would: the commits that added them say which.
 """
 
 
